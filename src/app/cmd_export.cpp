@@ -1,0 +1,6 @@
+// `iamatree export`: not implemented yet; registers nothing so it does not appear in --help.
+#include "app/commands.h"
+
+namespace iamatree::app {
+void add_export_command(CLI::App&, int&) {}
+}  // namespace iamatree::app

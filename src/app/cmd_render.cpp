@@ -1,0 +1,6 @@
+// `iamatree render`: not implemented yet; registers nothing so it does not appear in --help.
+#include "app/commands.h"
+
+namespace iamatree::app {
+void add_render_command(CLI::App&, int&) {}
+}  // namespace iamatree::app

@@ -1,0 +1,2 @@
+iat_add_module(color
+  DEPS iamatree::core)

@@ -1,0 +1,3 @@
+iat_add_module(descriptors
+  SOURCES descriptor_table.cpp
+  DEPS iamatree::motion iamatree::core)

@@ -1,0 +1,2 @@
+iat_add_module(mapping
+  DEPS iamatree::descriptors iamatree::core)

@@ -1,0 +1,3 @@
+iat_add_module(motion
+  SOURCES motion.cpp
+  DEPS iamatree::core)

@@ -1,0 +1,49 @@
+#pragma once
+// Everything a renderer needs of one frame, as pure data (float, world space: Z up, metres).
+// Built by pipeline/ from the simulation; renderers (path, raster) see only this plus the scene
+// description — never motion files, descriptors or the simulation.
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+
+namespace iamatree::scene {
+
+// The trunk: a straight generalized cylinder, radius linear from r0 (at p0) to r1 (at p1).
+struct TrunkGeometry {
+    Vec3f p0{0.0f}, p1{0.0f, 0.0f, 1.0f};
+    float r0 = 0.05f, r1 = 0.03f;
+    int material = 0;  // index into Scene::materials
+};
+
+// A branch: generalized cylinder around the cubic Hermite curve of the paper's equation (1),
+// p(t) = (2t³-3t²+1)p0 + (t³-2t²+t)m0 + (-2t³+3t²)p1 + (t³-t²)m1, radius linear r0 -> r1.
+struct BranchGeometry {
+    Vec3f p0{0.0f}, m0{0.0f, 0.0f, 1.0f}, p1{0.0f}, m1{0.0f, 0.0f, -1.0f};
+    float r0 = 0.03f, r1 = 0.01f;
+    int material = 0;
+};
+
+// A leaf billboard. The renderer faces it to the camera and rotates it about the view axis by
+// angle = dot(camera up, velocity) (the paper's rule).
+struct LeafGeometry {
+    std::uint64_t id = 0;  // stable across frames: (tree, emitter, index)
+    Vec3f position{0.0f};
+    Vec3f velocity{0.0f};
+    float size = 0.05f;        // edge length of the quad [m]
+    Vec3f albedo{0.3f, 0.5f, 0.1f};  // linear Rec.709 reflectance, each channel in [0, 1]
+};
+
+struct TreeGeometry {
+    TrunkGeometry trunk;
+    std::vector<BranchGeometry> branches;
+};
+
+struct FrameGeometry {
+    int frame = 0;
+    double time_s = 0.0;
+    std::vector<TreeGeometry> trees;
+    std::vector<LeafGeometry> leaves;  // all trees' leaves
+};
+
+}  // namespace iamatree::scene

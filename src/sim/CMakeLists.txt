@@ -1,0 +1,2 @@
+iat_add_module(sim
+  DEPS iamatree::mapping iamatree::core)

@@ -1,0 +1,1 @@
+# Tests for src/color/ (one file per unit). Add: iat_add_tests(color SOURCES ... DEPS iamatree::color)

@@ -1,0 +1,1 @@
+# Tests for src/motion/ (one file per unit). Add: iat_add_tests(motion SOURCES ... DEPS iamatree::motion)

@@ -1,0 +1,1 @@
+# Tests for src/render/ (one file per unit). Add: iat_add_tests(render SOURCES ... DEPS iamatree::render)

@@ -1,0 +1,77 @@
+#include "support/test_support.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace iamatree::test {
+namespace fs = std::filesystem;
+
+std::optional<fs::path> shared_dir() {
+    const char* env = std::getenv("IAT_SHARED_DIR");
+    if (!env) env = IAT_DEFAULT_SHARED_DIR;  // the environment overrides the configured path
+    if (!*env) return std::nullopt;
+    fs::path p(env);
+    std::error_code ec;
+    if (!fs::is_directory(p, ec)) return std::nullopt;
+    return fs::canonical(p, ec);
+}
+
+fs::path source_dir() {
+    const char* env = std::getenv("IAT_SOURCE_DIR");
+    return fs::path(env ? env : IAT_DEFAULT_SOURCE_DIR);
+}
+
+fs::path temp_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "test";
+    for (char& c : name)
+        if (c == '/') c = '_';
+    fs::path p = fs::path(IAT_TEST_TMP_ROOT) / (name + "." + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+CliResult run_cli(const std::vector<std::string>& args) {
+    CliResult r;
+    const char* bin = std::getenv("IAT_BINARY");
+    if (!bin) bin = IAT_DEFAULT_BINARY;
+    fs::path dir = temp_dir() / "cli";
+    fs::create_directories(dir);
+    fs::path out = dir / "stdout", err = dir / "stderr";
+    pid_t pid = fork();
+    if (pid == 0) {
+        int in = open("/dev/null", O_RDONLY);
+        int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(in, 0);
+        dup2(o, 1);
+        dup2(e, 2);
+        std::vector<char*> argv;
+        argv.push_back(const_cast<char*>(bin));
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(bin, argv.data());
+        _exit(127);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+    else if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    auto slurp = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    };
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+}  // namespace iamatree::test

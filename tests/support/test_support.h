@@ -1,0 +1,35 @@
+#pragma once
+// Helpers for tests: shared data (skip when absent), the CLI binary, temporary directories.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace iamatree::test {
+
+// ../shared (from IAT_SHARED_DIR), or nullopt when absent.
+std::optional<std::filesystem::path> shared_dir();
+// The repository root (IAT_SOURCE_DIR).
+std::filesystem::path source_dir();
+// A fresh, empty directory under the build tree, unique per test.
+std::filesystem::path temp_dir();
+
+struct CliResult {
+    int exit_code = -1;  // -1 if killed by a signal
+    int signal = 0;
+    std::string out, err;
+};
+// Runs the iamatree binary (IAT_BINARY) with `args`; stdin is /dev/null.
+CliResult run_cli(const std::vector<std::string>& args);
+
+}  // namespace iamatree::test
+
+// Skips the current test with a clear message when ../shared (or a file in it) is missing.
+#define IAT_REQUIRE_SHARED(var, relative)                                                     \
+    auto var##_root = ::iamatree::test::shared_dir();                                          \
+    if (!var##_root || !std::filesystem::exists(*var##_root / (relative)))                     \
+        GTEST_SKIP() << "shared test data not found (" << (relative)                           \
+                     << "); set IAT_SHARED_DIR to the shared/ folder to run this test";        \
+    const std::filesystem::path var = *var##_root / (relative)
