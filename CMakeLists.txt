@@ -24,6 +24,10 @@ include(cmake/Modules.cmake)
 # Where tests find the read-only shared data (real captures, colour vectors). Absent => tests skip.
 set(IAT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared read-only test data")
 
+if(IAT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_subdirectory(src)
 if(IAT_FUZZ)
   add_subdirectory(tests/fuzz)

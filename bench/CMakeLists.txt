@@ -8,3 +8,8 @@ function(iat_add_bench name)
 endfunction()
 
 iat_add_bench(bench_core SOURCES core_bench.cpp DEPS iamatree::core)
+# One file per area, each adding its own benchmark programs:
+include(motion.cmake OPTIONAL)
+include(descriptors.cmake OPTIONAL)
+include(sim.cmake OPTIONAL)
+include(render.cmake OPTIONAL)

@@ -3,15 +3,13 @@
 # third-party targets) it may use, so an include across a forbidden edge fails to link.
 function(iat_add_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
-  if(NOT M_SOURCES)  # header-only so far
-    add_library(iat_${name} INTERFACE)
-    target_include_directories(iat_${name} INTERFACE ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(iat_${name} INTERFACE ${M_DEPS})
-  else()
-    add_library(iat_${name} STATIC ${M_SOURCES})
-    target_include_directories(iat_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
-    target_link_libraries(iat_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS} iat_warnings)
+  if(NOT M_SOURCES)  # header-only so far; parts may add sources with target_sources()
+    set(M_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/iat_${name}_empty.cpp)
+    file(WRITE ${M_SOURCES} "// no sources yet\n")
   endif()
+  add_library(iat_${name} STATIC ${M_SOURCES})
+  target_include_directories(iat_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(iat_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS} iat_warnings)
   add_library(iamatree::${name} ALIAS iat_${name})
 endfunction()
 

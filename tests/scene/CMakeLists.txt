@@ -1,1 +1,2 @@
-# Tests for src/scene/ (one file per unit). Add: iat_add_tests(scene SOURCES ... DEPS iamatree::scene)
+include(trees.cmake OPTIONAL)
+include(rendering.cmake OPTIONAL)
