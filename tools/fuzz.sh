@@ -18,9 +18,15 @@ for t in "${targets[@]}"; do
   corpus_seed="tests/fuzz/corpus/${name#fuzz_}"
   work="build/fuzz/corpus-$name"
   mkdir -p "$work"
+  # Real captures from ../shared seed the corpus in place when present (never copied into the repo).
+  extra=()
+  case "$name" in
+    fuzz_bvh) [ -d ../shared/motions/bandai ] && extra+=(../shared/motions/bandai) ;;
+    fuzz_c3d) [ -d ../shared/motions/c3d ] && extra+=(../shared/motions/c3d) ;;
+  esac
   echo "fuzz: $name for ${seconds}s (seed corpus $corpus_seed)"
   "$t" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -print_final_stats=1 \
-       "$work" "$corpus_seed" 2>&1 | tail -n 12
+       "$work" "$corpus_seed" "${extra[@]}" 2>&1 | tail -n 12
   # libFuzzer exits non-zero on a crash; pipefail carries it.
 done
 echo "fuzz: all targets ran ${seconds}s without a crash"

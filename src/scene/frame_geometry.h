@@ -10,6 +10,8 @@
 namespace iamatree::scene {
 
 // The trunk: a straight generalized cylinder, radius linear from r0 (at p0) to r1 (at p1).
+// Material fields are indices the renderer resolves; the pipeline leaves them 0 and the
+// renderer maps each tree's TreeSpec::bark_material / leaf_material names to its own table.
 struct TrunkGeometry {
     Vec3f p0{0.0f}, p1{0.0f, 0.0f, 1.0f};
     float r0 = 0.05f, r1 = 0.03f;
@@ -28,6 +30,7 @@ struct BranchGeometry {
 // angle = dot(camera up, velocity) (the paper's rule).
 struct LeafGeometry {
     std::uint64_t id = 0;  // stable across frames: (tree, emitter, index)
+    int tree = 0;          // index into FrameGeometry::trees (and the scene's [[tree]] list)
     Vec3f position{0.0f};
     Vec3f velocity{0.0f};
     float size = 0.05f;        // edge length of the quad [m]
