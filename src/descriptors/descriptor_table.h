@@ -28,13 +28,16 @@ struct DescriptorTable {
 
 // Per-descriptor scaling to [0, 1] (the paper scales all five motions by the same factors).
 struct Range {
-    double lo = 0.0, hi = 1.0;
+    double lo = 0.0, hi = 1.0;  // the scaling range used by normalise()
+    // Statistics over the calibration set (informative; lo/hi are min/max or p1/p99 of these).
+    double min = 0.0, max = 1.0, p1 = 0.0, p99 = 1.0;
 };
 struct Calibration {
     int version = 1;
     double rate_hz = 200.0;
     std::string mode = "robust";  // "robust" (p1/p99) or "minmax"
     std::map<std::string, Range> ranges;
+    std::vector<std::string> motions;  // sources of the calibration set (informative)
     // clamp((x - lo) / (hi - lo), 0, 1); hi == lo gives 0.5. Throws if name is absent.
     double normalise(const std::string& name, double x) const;
 };
