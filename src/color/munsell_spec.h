@@ -1,0 +1,35 @@
+#pragma once
+// Munsell notation <-> numbers. Accepted forms (case-insensitive hue letters, spaces optional
+// around '/'):
+//   "5GY 6/8", "7.5R 4.5/10.2"   hue number (0..10] + hue family, value / chroma
+//   "N 5", "N5", "N 5/0"          neutral (chroma 0)
+//   "37.5 6/8"                   hue100 form: hue on the 100-step circle, value / chroma
+// hue100 convention (as munsell.js): R = (0, 10], YR = (10, 20], ..., RP = (90, 100]; 0 and 100
+// are the same hue (10RP = 0R); numbers are kept in [0, 100).
+#include <string>
+#include <string_view>
+
+namespace iamatree::color {
+
+struct MunsellColor {
+    double hue100 = 0.0;  // [0, 100); meaningless when chroma == 0
+    double value = 5.0;   // Munsell Value [0, 10]
+    double chroma = 0.0;  // >= 0; 0 = neutral grey
+};
+
+// Message fragment listing the accepted forms (used by every parse error).
+extern const char* const kMunsellFormsHelp;
+
+// Parses a spec; throws an input error "bad Munsell spec '...': expected ..." on anything else
+// (value outside [0, 10], negative chroma, hue number outside [0, 10], unknown family).
+MunsellColor parse_munsell(std::string_view spec);
+
+// Canonical form: "5GY 6/8", "7.5R 4.5/10.2", "N 5". Numbers are printed with the shortest
+// round-trip representation, so parse_munsell(format_munsell(c)) == c exactly. The hue is written
+// with its family and a number in (0, 10] (hue100 0 -> "10RP", as munsell.js does).
+std::string format_munsell(const MunsellColor& c);
+
+// Hue family names in hue100 order: R YR Y GY G BG B PB P RP.
+extern const char* const kHueFamilies[10];
+
+}  // namespace iamatree::color
