@@ -1,0 +1,28 @@
+#include "image/image_reader.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <memory>
+
+#include "core/error.h"
+
+namespace iamatree::image {
+
+FloatImage read_float_image(const std::string& path) {
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+    if (!in) throw_input_error(SourceLoc{path}, "cannot read image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
+        static_cast<long long>(spec.width) * spec.height > (1LL << 26))
+        throw_input_error(SourceLoc{path}, "image size out of range (expected up to 64 Mpixel)");
+    FloatImage img;
+    img.width = spec.width;
+    img.height = spec.height;
+    img.channels = spec.nchannels;
+    img.pixels.resize(static_cast<std::size_t>(img.width) * img.height * img.channels);
+    if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+        throw_input_error(SourceLoc{path}, "cannot read image pixels: " + in->geterror());
+    return img;
+}
+
+}  // namespace iamatree::image

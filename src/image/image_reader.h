@@ -1,0 +1,20 @@
+#pragma once
+// Reading images for the renderer (environment maps, leaf opacity masks) through OIIO, so no
+// other module needs OIIO. Pixels as float, row 0 at the top, channels interleaved.
+#include <string>
+#include <vector>
+
+namespace iamatree::image {
+
+struct FloatImage {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> pixels;
+    float at(int x, int y, int c) const {
+        return pixels[(static_cast<std::size_t>(y) * width + x) * channels + c];
+    }
+};
+
+// Throws an input error naming the file if it is missing or unreadable.
+FloatImage read_float_image(const std::string& path);
+
+}  // namespace iamatree::image
