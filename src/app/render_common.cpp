@@ -1,0 +1,39 @@
+#include "app/render_common.h"
+
+#include <filesystem>
+
+#include "core/error.h"
+
+#ifndef IAT_SOURCE_ROOT
+#define IAT_SOURCE_ROOT "."
+#endif
+
+namespace fs = std::filesystem;
+
+namespace iamatree::app {
+
+std::string default_scene_path() {
+    const fs::path built = fs::path(IAT_SOURCE_ROOT) / "scenes" / "figure1.toml";
+    const fs::path local = fs::path("scenes") / "figure1.toml";
+    std::error_code ec;
+    if (fs::is_regular_file(built, ec)) return built.string();
+    if (fs::is_regular_file(local, ec)) return local.string();
+    throw_input_error("", 0,
+                      "no SCENE given and the default scene was not found (looked for " + built.string() +
+                          " and ./" + local.string() + "); pass a scene file");
+}
+
+std::string toml_quote(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (c == '\n') {
+            out += "\\n";
+            continue;
+        }
+        out += c;
+    }
+    return out + "\"";
+}
+
+}  // namespace iamatree::app

@@ -1,0 +1,296 @@
+#include "scene/scene_file.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "scene/frame_range.h"
+#include "scene/material_library.h"
+
+namespace fs = std::filesystem;
+
+namespace iamatree::scene {
+namespace {
+
+[[noreturn]] void define_error(const std::string& define, const std::string& message) {
+    throw_input_error("", 0, "-D " + define + ": " + message);
+}
+
+// FNV-1a, 64 bit: h = (h ^ byte) * 1099511628211.
+std::uint64_t fnv1a(std::uint64_t h, const std::string& s) {
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    return h;
+}
+
+Vec3 nonnegative3(const TomlTable& t, const std::string& key, const Vec3& def) {
+    const Vec3 v = t.vec3(key, def);
+    for (int i = 0; i < 3; ++i)
+        if (!(v[i] >= 0.0 && v[i] < 1e7)) t.fail(key, "each channel must be >= 0");
+    return v;
+}
+
+Vec3 unit_direction(const TomlTable& t, const std::string& key, const Vec3& def) {
+    const Vec3 v = t.vec3(key, def);
+    const double len = glm::length(v);
+    if (!(len > 1e-9)) t.fail(key, "must be a non-zero direction");
+    return v / len;
+}
+
+}  // namespace
+
+void apply_define(toml::table& root, const std::string& define) {
+    const auto eq = define.find('=');
+    if (eq == std::string::npos || eq == 0) define_error(define, "expected key=value");
+    const std::string key = define.substr(0, eq);
+    const std::string value = define.substr(eq + 1);
+
+    // Split "a.b[2].c" into (name, index) parts; index -1 = none.
+    std::vector<std::pair<std::string, int>> parts;
+    std::size_t start = 0;
+    while (start <= key.size()) {
+        std::size_t dot = key.find('.', start);
+        if (dot == std::string::npos) dot = key.size();
+        std::string part = key.substr(start, dot - start);
+        int index = -1;
+        if (auto lb = part.find('['); lb != std::string::npos) {
+            if (part.back() != ']' || lb + 2 > part.size() - 1) define_error(define, "bad index in '" + part + "'");
+            const std::string digits = part.substr(lb + 1, part.size() - lb - 2);
+            if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 6)
+                define_error(define, "bad index in '" + part + "' (expected name[N])");
+            index = std::stoi(digits);
+            part = part.substr(0, lb);
+        }
+        if (part.empty() || part.find_first_of(" \t[]\"'") != std::string::npos)
+            define_error(define, "bad key '" + key + "' (expected e.g. render.spp or tree[0].seed)");
+        parts.emplace_back(part, index);
+        start = dot + 1;
+    }
+
+    // The value as TOML ("16", "true", "[1, 2]", "\"text\""), else a bare string ("filmic").
+    toml::table parsed;
+    try {
+        parsed = toml::parse("v = " + value);
+    } catch (const toml::parse_error&) {
+        parsed = toml::table{};
+    }
+    if (parsed.size() != 1 || !parsed.contains("v")) {
+        parsed = toml::table{};
+        parsed.insert("v", value);
+    }
+
+    toml::table* table = &root;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const auto& [name, index] = parts[i];
+        const bool last = (i + 1 == parts.size());
+        if (index >= 0) {
+            toml::array* arr = table->get_as<toml::array>(name);
+            if (!arr) define_error(define, "the scene has no [[" + name + "]] tables");
+            if (index >= static_cast<int>(arr->size()))
+                define_error(define, "the scene has " + std::to_string(arr->size()) + " [[" + name + "]] table(s)");
+            if (last) define_error(define, "cannot replace a whole table; set one of its keys");
+            toml::table* element = (*arr)[index].as_table();
+            if (!element) define_error(define, "'" + name + "' is not an array of tables");
+            table = element;
+            continue;
+        }
+        if (last) {
+            parsed["v"].visit([&](auto&& node) { table->insert_or_assign(name, node); });
+            break;
+        }
+        toml::node* child = table->get(name);
+        if (!child) {
+            table->insert(name, toml::table{});
+            child = table->get(name);
+        }
+        if (!child->is_table()) define_error(define, "'" + name + "' is not a table");
+        table = child->as_table();
+    }
+}
+
+Camera parse_camera(const TomlTable& t) {
+    Camera c;
+    c.position = t.vec3("position", c.position);
+    c.look_at = t.vec3("look_at", c.look_at);
+    c.up = unit_direction(t, "up", c.up);
+    c.fov_deg = t.number("fov_deg", c.fov_deg, 1.0, 170.0);
+    c.aperture_radius = t.number("aperture_radius", c.aperture_radius, 0.0, 10.0);
+    c.focus_distance = t.number("focus_distance", c.focus_distance, 0.0, 1e6);
+    const Vec3 view = c.look_at - c.position;
+    if (!(glm::length(view) > 1e-6)) t.fail("look_at", "must differ from position");
+    if (glm::length(glm::cross(glm::normalize(view), c.up)) < 1e-6)
+        t.fail("up", "must not be parallel to the view direction (look_at - position)");
+    t.reject_unknown();
+    return c;
+}
+
+Sun parse_sun(const TomlTable& t) {
+    Sun s;
+    s.enabled = t.boolean("enabled", s.enabled);
+    const bool by_angles = t.has("elevation_deg") || t.has("azimuth_deg");
+    if (by_angles && t.has("direction"))
+        t.fail("direction", "give either direction or elevation_deg/azimuth_deg, not both");
+    if (by_angles) {
+        // Azimuth counter-clockwise from +X towards +Y; elevation above the XY plane:
+        // d = (cos e cos a, cos e sin a, sin e).
+        const double e = t.number("elevation_deg", 45.0, -90.0, 90.0) * kPi / 180.0;
+        const double a = t.number("azimuth_deg", 0.0, -360.0, 360.0) * kPi / 180.0;
+        s.direction = Vec3(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    } else {
+        s.direction = unit_direction(t, "direction", s.direction);
+    }
+    s.angular_diameter_deg = t.number("angular_diameter_deg", s.angular_diameter_deg, 0.0, 30.0);
+    if (t.has("irradiance") && t.raw().get("irradiance")->is_number()) {
+        const double e = t.number("irradiance", 0.0, 0.0, 1e7);
+        s.irradiance = Vec3(e);
+    } else {
+        s.irradiance = nonnegative3(t, "irradiance", s.irradiance);
+    }
+    t.reject_unknown();
+    return s;
+}
+
+Sky parse_sky(const TomlTable& t, const std::string& scene_dir) {
+    Sky s;
+    s.type = t.choice("type", s.type, {"gradient", "constant", "environment", "none"});
+    s.zenith = nonnegative3(t, "zenith", s.zenith);
+    s.horizon = nonnegative3(t, "horizon", s.horizon);
+    s.ground = nonnegative3(t, "ground", s.ground);
+    s.constant = nonnegative3(t, "constant", s.constant);
+    s.intensity = t.number("intensity", s.intensity, 0.0, 1e6);
+    s.rotation_deg = t.number("rotation_deg", s.rotation_deg, -360.0, 360.0);
+    const std::string env = t.string("environment", "");
+    if (!env.empty()) {
+        fs::path p(env);
+        if (p.is_relative()) p = fs::path(scene_dir) / p;
+        p = p.lexically_normal();
+        if (!fs::is_regular_file(p)) t.fail("environment", "file not found: " + p.string());
+        s.environment = p.string();
+    }
+    if (s.type == "environment" && s.environment.empty())
+        t.fail("type", "type = \"environment\" needs environment = \"FILE.exr\"");
+    if (s.type == "none") {  // black sky: only the sun lights the scene
+        s.type = "constant";
+        s.constant = Vec3(0.0);
+    }
+    t.reject_unknown();
+    return s;
+}
+
+Ground parse_ground(const TomlTable& t) {
+    Ground g;
+    g.enabled = t.boolean("enabled", g.enabled);
+    g.height = t.number("height", g.height, -1e4, 1e4);
+    g.size = t.number("size", g.size, 1e-3, 1e6);
+    g.material = t.string("material", g.material);
+    t.reject_unknown();
+    return g;
+}
+
+RenderSettings parse_render_settings(const TomlTable& t) {
+    RenderSettings r;
+    r.width = static_cast<int>(t.integer("width", r.width, 1, 16384));
+    r.height = static_cast<int>(t.integer("height", r.height, 1, 16384));
+    r.spp = static_cast<int>(t.integer("spp", r.spp, 1, 1 << 20));
+    r.max_depth = static_cast<int>(t.integer("max_depth", r.max_depth, 1, 1024));
+    r.filter = t.choice("filter", r.filter, {"box", "triangle", "gaussian", "blackman-harris"});
+    r.filter_radius_px = t.number("filter_radius_px", r.filter_radius_px, 0.5, 4.0);
+    r.seed = static_cast<std::uint64_t>(t.integer("seed", 0, 0, INT64_MAX));
+    r.lock_seed = t.boolean("lock_seed", r.lock_seed);
+    r.threads = static_cast<int>(t.integer("threads", r.threads, 0, 4096));
+    r.exposure_ev = t.number("exposure_ev", r.exposure_ev, -20.0, 20.0);
+    r.view = t.choice("view", r.view, {"filmic", "srgb"});
+    if (t.has("frames")) {
+        const toml::node* n = t.raw().get("frames");
+        if (auto i = n->as_integer()) {
+            t.accept("frames");
+            r.frames = std::to_string(i->get());
+        } else {
+            r.frames = t.string("frames", "");
+        }
+        try {
+            parse_frame_range(r.frames, "frames");
+        } catch (const Error& e) {
+            t.fail("frames", e.message());
+        }
+    }
+    r.fps = t.number("fps", r.fps, 1.0, 1000.0);
+    t.reject_unknown();
+    return r;
+}
+
+std::string resolve_output_path(const std::string& pattern, const std::string& scene_dir) {
+    if (pattern.rfind("//", 0) == 0) return (fs::path(scene_dir) / pattern.substr(2)).lexically_normal().string();
+    fs::path p(pattern);
+    if (p.is_relative()) p = fs::current_path() / p;
+    return p.lexically_normal().string();
+}
+
+int Scene::material_index(const std::string& name) const {
+    for (std::size_t i = 0; i < materials.size(); ++i)
+        if (materials[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& defines) {
+    Scene scene;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw_input_error(path, 0, "scene file not found");
+    scene.file = fs::absolute(path).lexically_normal().string();
+    scene.dir = fs::path(scene.file).parent_path().string();
+
+    const std::string text = read_file(scene.file, 64u << 20);
+    TomlDocument doc = parse_toml_string(text, path);
+    std::uint64_t h = fnv1a(1469598103934665603ull, text);
+    for (const auto& d : defines) {
+        apply_define(doc.table, d);
+        h = fnv1a(h, "\n-D " + d);
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    scene.hash = hex;
+
+    const TomlTable root = doc.root();
+    root.string("title", "");
+    root.string("description", "");
+    for (const auto& tree : root.table_array("tree")) scene.trees.push_back(parse_tree_spec(tree, scene.dir));
+    if (auto t = root.table("camera")) scene.camera = parse_camera(*t);
+    if (auto t = root.table("sun")) scene.sun = parse_sun(*t);
+    if (auto t = root.table("sky")) scene.sky = parse_sky(*t, scene.dir);
+    if (auto t = root.table("ground")) scene.ground = parse_ground(*t);
+    if (auto t = root.table("render")) scene.render = parse_render_settings(*t);
+    const std::string stem = fs::path(scene.file).stem().string();
+    scene.output = resolve_output_path(root.string("output", "output/" + stem + ".exr"), scene.dir);
+
+    // Materials: inline [[material]] tables first (optionally `from` a library material), then
+    // every name the trees and the ground refer to, from the library.
+    MaterialLibrary library({scene.dir, (fs::path(scene.dir) / "materials").string(),
+                             (fs::path(scene.dir).parent_path() / "materials").lexically_normal().string()});
+    for (const auto& t : root.table_array("material")) {
+        const std::string name = t.required_string("name");
+        if (scene.material_index(name) >= 0) t.fail("name", "material '" + name + "' is defined twice");
+        Material base;
+        if (t.has("from")) base = library.get(t.string("from", ""), t.file(), t.line_of("from"));
+        base.name = name;
+        base.file = scene.file;
+        scene.materials.push_back(parse_material(t, base, scene.dir));
+    }
+    auto need = [&](const std::string& name, int line) {
+        if (scene.material_index(name) < 0) scene.materials.push_back(library.get(name, scene.file, line));
+    };
+    for (const auto& tree : scene.trees) {
+        need(tree.bark_material, tree.source_line);
+        need(tree.leaf_material, tree.source_line);
+    }
+    if (scene.ground.enabled) {
+        int line = 0;
+        if (auto g = root.table("ground")) line = g->line_of("material");
+        need(scene.ground.material, line);
+    }
+    root.reject_unknown();
+    return scene;
+}
+
+}  // namespace iamatree::scene

@@ -1,0 +1,30 @@
+#pragma once
+// Scene-file mechanics behind load_scene (scene/scene.h): "-D key=value" overrides applied to
+// the parsed TOML before validation, and the parts of the file this half owns.
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/toml_reader.h"
+#include "scene/scene.h"
+
+namespace iamatree::scene {
+
+// Applies one "-D key=value": `key` is a dotted path whose parts may carry an index into an
+// array of tables ("tree[0].branch[2].length"); missing tables are created, array elements must
+// exist. `value` is TOML ("16", "true", "[1, 2, 3]", "\"x\"") or else a bare string.
+void apply_define(toml::table& root, const std::string& define);
+
+// Parses the rendering sections of a scene ([camera], [sun], [sky], [ground], [render],
+// top-level `output`); `scene_dir` resolves relative paths, `stem` names the default output.
+Camera parse_camera(const TomlTable& t);
+Sun parse_sun(const TomlTable& t);
+Sky parse_sky(const TomlTable& t, const std::string& scene_dir);
+Ground parse_ground(const TomlTable& t);
+RenderSettings parse_render_settings(const TomlTable& t);
+
+// "//x" -> scene_dir/x (Blender), relative -> current directory, absolute unchanged.
+std::string resolve_output_path(const std::string& pattern, const std::string& scene_dir);
+
+}  // namespace iamatree::scene
