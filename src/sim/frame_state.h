@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "mapping/controls.h"
 
 namespace iamatree::sim {
 
@@ -30,24 +31,21 @@ struct LeafState {
     Vec3 position{0.0};
     Vec3 velocity{0.0};    // m/s, constant after birth
     double age_s = 0.0;
+    double lifetime_s = 0.0;  // fixed at birth: the tree's lifetime, or the time to reach the ground
     double size = 0.0;     // quad edge [m] (shrinks with age)
     double hue_control = 0.5, value_control = 0.5;  // colour controls recorded at birth, [0, 1]
     Vec3f albedo{0.0f};    // linear Rec.709, filled by pipeline/ from the tree's palette
 };
 
 // Controls in effect at the frame (informative: lets a cache reader see why the tree looks so).
-struct ControlSnapshot {
-    Vec3 center_offset{0.0};
-    double rest_length_scale = 1.0, spring_factor = 0.0, m1_z = -1.0;
-    double leaf_rate = 0.0, leaf_vz = -1.0, leaf_spread = 0.0, leaf_hue = 0.5, leaf_value = 0.5;
-};
+using ControlSnapshot = mapping::ControlSample;
 
 struct TreeState {
     std::array<Vec3, kParticleCount> particles{};
     std::array<Vec3, kParticleCount> velocities{};
     std::array<SplineState, kBranchCount> splines{};
     ControlSnapshot controls;
-    std::vector<LeafState> leaves;  // live leaves, sorted by id
+    std::vector<LeafState> leaves;  // live leaves, in birth order
 };
 
 struct FrameState {

@@ -1,1 +1,4 @@
-# Tests for src/mapping/ (one file per unit). Add: iat_add_tests(mapping SOURCES ... DEPS iamatree::mapping)
+# Tests for src/mapping/ (one file per unit).
+iat_add_tests(mapping
+  SOURCES mapping_test.cpp controls_test.cpp
+  DEPS iamatree::mapping)

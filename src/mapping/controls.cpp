@@ -1,0 +1,172 @@
+// Mapping + descriptors + calibration -> Controls (docs/MAPPING.md).
+#include "mapping/controls.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+
+namespace iamatree::mapping {
+
+ControlSample lerp(const ControlSample& a, const ControlSample& b, double t) {
+    auto l = [t](double x, double y) { return x + (y - x) * t; };
+    ControlSample s;
+    s.center_offset = a.center_offset + (b.center_offset - a.center_offset) * t;
+    s.rest_length_scale = l(a.rest_length_scale, b.rest_length_scale);
+    s.spring_factor = l(a.spring_factor, b.spring_factor);
+    s.m1_z = l(a.m1_z, b.m1_z);
+    s.leaf_rate = l(a.leaf_rate, b.leaf_rate);
+    s.leaf_vz = l(a.leaf_vz, b.leaf_vz);
+    s.leaf_spread = l(a.leaf_spread, b.leaf_spread);
+    s.leaf_hue = l(a.leaf_hue, b.leaf_hue);
+    s.leaf_value = l(a.leaf_value, b.leaf_value);
+    return s;
+}
+
+Controls::Controls(double rate_hz, std::vector<ControlSample> samples, double leaf_velocity_unit_m_s)
+    : m_rate_hz(rate_hz), m_samples(std::move(samples)), m_velocity_unit(leaf_velocity_unit_m_s) {
+    if (m_samples.empty()) m_samples.emplace_back();
+}
+
+Controls Controls::constant(const ControlSample& s, double rate_hz, int frames, double unit) {
+    return Controls(rate_hz, std::vector<ControlSample>(static_cast<std::size_t>(std::max(frames, 1)), s),
+                    unit);
+}
+
+double Controls::duration_s() const { return static_cast<double>(m_samples.size() - 1) / m_rate_hz; }
+
+ControlSample Controls::at(long long k, double frac) const {
+    const long long last = static_cast<long long>(m_samples.size()) - 1;
+    if (k >= last) return m_samples.back();
+    if (k < 0) return m_samples.front();
+    const auto i = static_cast<std::size_t>(k);
+    if (frac <= 0.0) return m_samples[i];
+    return lerp(m_samples[i], m_samples[i + 1], std::min(frac, 1.0));
+}
+
+ControlSample Controls::at_time(double t_s) const {
+    const double x = t_s * m_rate_hz;
+    const double k = std::floor(x);
+    return at(static_cast<long long>(k), x - k);
+}
+
+namespace {
+
+// The window (frames at 200 Hz) `iamatree analyze` computes each column with (paper windows).
+int native_window(const std::string& column) {
+    static const std::map<std::string, int> k = {{"flow_effort", 20},      {"time_effort", 10},
+                                                 {"time_effort_1", 1},     {"space_effort", 10},
+                                                 {"weight_effort", 20},    {"shape_directional", 10}};
+    auto it = k.find(column);
+    return it == k.end() ? 1 : it->second;
+}
+
+}  // namespace
+
+ColumnSource resolve_column(const MappingRow& row, const std::string& base, double rate_hz) {
+    const int native = native_window(base);
+    if (row.window == native) return {base, 1};
+    // A different window is built from the per-frame column by a trailing mean in the mapping.
+    std::string per_frame = base == "time_effort" ? "time_effort_1" : (native == 1 ? base : "");
+    if (per_frame.empty())
+        throw_input_error(row.file, row.line,
+                          "descriptor " + base + " is computed by analyze with a window of " +
+                              std::to_string(native) + " frames; window " + std::to_string(row.window) +
+                              " is not available (expected window = " + std::to_string(native) + ")");
+    const int extra = std::max(1, static_cast<int>(std::lround(row.window * rate_hz / 200.0)));
+    return {per_frame, extra};
+}
+
+namespace {
+
+// One series per row component: the resolved column, trailing-mean smoothed if asked, NaN kept.
+std::vector<double> read_series(const MappingRow& row, const descriptors::DescriptorTable& table,
+                                const ColumnSource& src) {
+    auto it = table.columns.find(src.column);
+    if (it == table.columns.end())
+        throw_input_error(row.file, row.line,
+                          "descriptor column '" + src.column + "' is not in the descriptor table");
+    const std::vector<double>& x = it->second;
+    if (x.size() != table.time_s.size())
+        throw_internal_error("descriptor column " + src.column + " has the wrong length");
+    if (src.extra_window <= 1) return x;
+    // Trailing mean over the last `extra_window` finite values' frames (shrinks at the start).
+    std::vector<double> out(x.size());
+    double sum = 0.0;
+    int count = 0;
+    const auto w = static_cast<std::size_t>(src.extra_window);
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        if (std::isfinite(x[k])) sum += x[k], ++count;
+        if (k >= w && std::isfinite(x[k - w])) sum -= x[k - w], --count;
+        out[k] = count > 0 ? sum / count : std::nan("");
+    }
+    return out;
+}
+
+const descriptors::Range& range_of(const MappingRow& row, const descriptors::Calibration& c,
+                                   const std::string& column) {
+    auto it = c.ranges.find(column);
+    if (it == c.ranges.end())
+        throw_input_error(row.file, row.line,
+                          "the calibration has no range for descriptor '" + column + "'");
+    return it->second;
+}
+
+// Descriptor value -> parameter value for one row (docs/MAPPING.md "Scaling").
+double apply_row(const MappingRow& row, const descriptors::Range& r, double x) {
+    if (row.scaling == Scaling::Raw) {
+        if (row.clamp) x = std::clamp(x, std::min(r.lo, r.hi), std::max(r.lo, r.hi));
+        return std::clamp(row.scale * x, row.range_lo, row.range_hi);
+    }
+    // n = (x - lo) / (hi - lo); a degenerate range gives 0.5 (as Calibration::normalise).
+    double n = r.hi == r.lo ? 0.5 : (x - r.lo) / (r.hi - r.lo);
+    if (row.clamp) n = std::clamp(n, 0.0, 1.0);
+    return row.decreasing ? row.range_hi - n * (row.range_hi - row.range_lo)
+                          : row.range_lo + n * (row.range_hi - row.range_lo);
+}
+
+void assign(ControlSample& s, Parameter p, int component, double v) {
+    switch (p) {
+        case Parameter::CenterOffset: s.center_offset[component] = v; break;
+        case Parameter::RestLengthScale: s.rest_length_scale = v; break;
+        case Parameter::SpringFactor: s.spring_factor = v; break;
+        case Parameter::M1Z: s.m1_z = v; break;
+        case Parameter::LeafRate: s.leaf_rate = v; break;
+        case Parameter::LeafVz: s.leaf_vz = v; break;
+        case Parameter::LeafSpread: s.leaf_spread = v; break;
+        case Parameter::LeafHue: s.leaf_hue = v; break;
+        case Parameter::LeafValue: s.leaf_value = v; break;
+    }
+}
+
+}  // namespace
+
+Controls compute_controls(const Mapping& mapping, const descriptors::DescriptorTable& table,
+                          const descriptors::Calibration& calibration) {
+    const std::size_t n = table.time_s.size();
+    std::vector<ControlSample> samples(std::max<std::size_t>(n, 1));
+    for (const MappingRow& row : mapping.rows) {
+        const bool vector = row.parameter == Parameter::CenterOffset;
+        const int components = vector ? 3 : 1;
+        for (int c = 0; c < components; ++c) {
+            const std::string base = vector ? row.descriptor + "_" + "xyz"[c] : row.descriptor;
+            const ColumnSource src = resolve_column(row, base, table.rate_hz);
+            const std::vector<double> x = read_series(row, table, src);
+            const descriptors::Range& r = range_of(row, calibration, src.column);
+            // Gaps (NaN) hold the last valid control; before the first, the neutral value.
+            double held = 0.0;
+            bool have = false;
+            for (std::size_t k = 0; k < n; ++k) {
+                if (std::isfinite(x[k])) {
+                    held = apply_row(row, r, x[k]);
+                    have = true;
+                }
+                if (have) assign(samples[k], row.parameter, c, held);
+            }
+        }
+    }
+    return Controls(table.rate_hz, std::move(samples), mapping.leaf_velocity_unit_m_s);
+}
+
+}  // namespace iamatree::mapping
