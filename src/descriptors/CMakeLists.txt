@@ -1,3 +1,21 @@
 iat_add_module(descriptors
-  SOURCES descriptor_table.cpp
-  DEPS iamatree::motion iamatree::core)
+  SOURCES
+    descriptor_table.cpp
+    finite_differences.cpp
+    windows.cpp
+    lowpass.cpp
+    joint_set.cpp
+    com_offset.cpp
+    bounding_volume.cpp
+    shape_directional.cpp
+    flow_effort.cpp
+    time_effort.cpp
+    space_effort.cpp
+    weight_effort.cpp
+    extensiveness.cpp
+    analysis.cpp
+    calibration.cpp
+    summary.cpp
+    descriptor_csv.cpp
+    plot.cpp
+  DEPS iamatree::motion iamatree::core nlohmann_json::nlohmann_json)

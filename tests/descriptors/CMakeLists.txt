@@ -1,1 +1,10 @@
-# Tests for src/descriptors/ (one file per unit). Add: iat_add_tests(descriptors SOURCES ... DEPS iamatree::descriptors)
+# Tests for src/descriptors/ (one file per unit); synthetic_motion.h builds motions in code.
+iat_add_tests(descriptors
+  SOURCES
+    finite_differences_test.cpp
+    windows_test.cpp
+    efforts_test.cpp
+    lowpass_test.cpp
+    calibration_test.cpp
+    analysis_test.cpp
+  DEPS iamatree::descriptors)
