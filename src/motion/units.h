@@ -1,0 +1,34 @@
+#pragma once
+// Length units and up axes of input files, and their conversion to the project frame
+// (right-handed, Z up, metres).
+#include <string>
+
+#include "core/math.h"
+
+namespace iamatree::motion {
+
+// Metres per unit for "m", "cm", "mm", "in"; any other name is an input error naming `context`.
+double metres_per_unit(const std::string& unit, const std::string& context);
+
+// The unit that makes a raw standing height most human (closest to 1.7 m in log scale):
+// "m", "cm", "mm" or "in". Raw heights <= 0 give "cm".
+std::string infer_units_from_stature(double raw_stature);
+
+// Rotation from a file frame with the given up axis to Z up (all proper rotations):
+//   "y": (x, y, z) -> (x, -z, y)   (BVH: Y up, actor facing +Z -> facing -Y, left stays +X)
+//   "z": identity
+//   "x": (x, y, z) -> (y, z, x)
+// Any other axis is an input error naming `context`.
+struct AxisMap {
+    char up = 'y';
+    Vec3 apply(const Vec3& v) const {
+        switch (up) {
+            case 'z': return v;
+            case 'x': return Vec3(v.y, v.z, v.x);
+            default: return Vec3(v.x, -v.z, v.y);
+        }
+    }
+};
+AxisMap axis_map(const std::string& up_axis, const std::string& context);
+
+}  // namespace iamatree::motion
