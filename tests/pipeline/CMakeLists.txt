@@ -1,1 +1,4 @@
-# Tests for src/pipeline/ (one file per unit). Add: iat_add_tests(pipeline SOURCES ... DEPS iamatree::pipeline)
+# Tests for src/pipeline/ (one file per unit).
+iat_add_tests(pipeline
+  SOURCES tree_geometry_test.cpp scene_animation_test.cpp
+  DEPS iamatree::pipeline)

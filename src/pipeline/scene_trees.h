@@ -1,0 +1,14 @@
+#pragma once
+// The [[tree]] tables of a scene file, for `simulate`: the other top-level sections a full scene
+// may have (camera, sun, sky, ground, render, output, material(s), title, description) are
+// accepted without validation here (render validates them); any other key is an error.
+#include <string>
+#include <vector>
+
+#include "scene/tree_spec.h"
+
+namespace iamatree::pipeline {
+
+std::vector<scene::TreeSpec> load_scene_trees(const std::string& path);
+
+}  // namespace iamatree::pipeline

@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.h"
+
+namespace iamatree {
+namespace {
+
+std::string slurp(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(SimulateCli, RealCaptureTwiceGivesIdenticalBytes) {
+    IAT_REQUIRE_SHARED(motion, "motions/bandai/dataset-1_bow_happy_001.bvh");
+    const auto dir = test::temp_dir();
+    std::ofstream(dir / "one.toml") << "[[tree]]\nname = \"happy\"\nmotion = \"" << motion.string() << "\"\n";
+    const auto a = test::run_cli({"simulate", (dir / "one.toml").string(), "-o", (dir / "a.cache").string()});
+    ASSERT_EQ(a.exit_code, 0) << a.err;
+    const auto b = test::run_cli({"simulate", (dir / "one.toml").string(), "-o", (dir / "b.cache").string()});
+    ASSERT_EQ(b.exit_code, 0) << b.err;
+    const std::string ca = slurp(dir / "a.cache");
+    EXPECT_GT(ca.size(), 1000u);
+    EXPECT_EQ(ca, slurp(dir / "b.cache"));
+    EXPECT_EQ(ca.substr(0, 8), "IATCACHE");
+
+    const auto j = test::run_cli({"simulate", (dir / "one.toml").string(), "--fps", "10", "--format", "json", "-o",
+                                  (dir / "a.json").string()});
+    ASSERT_EQ(j.exit_code, 0) << j.err;
+    const auto doc = nlohmann::json::parse(slurp(dir / "a.json"));
+    EXPECT_EQ(doc["format"], "iamatree-cache");
+    EXPECT_EQ(doc["fps"], 10.0);
+    ASSERT_GT(doc["frames"].size(), 10u);
+    std::size_t leaves = 0;
+    for (const auto& f : doc["frames"]) leaves += f["trees"][0]["leaves"].size();
+    EXPECT_GT(leaves, 0u);
+}
+
+TEST(SimulateCli, BadScenesAreErrorsWithFileAndLine) {
+    const auto dir = test::temp_dir();
+    std::ofstream(dir / "bad.toml") << "[[tree]]\nmotion = \"nowhere.bvh\"\n";
+    const auto r = test::run_cli({"simulate", (dir / "bad.toml").string(), "-o", (dir / "x.cache").string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("bad.toml:2"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.cache"));
+
+    std::ofstream(dir / "syntax.toml") << "[[tree]\n";
+    const auto s = test::run_cli({"simulate", (dir / "syntax.toml").string()});
+    EXPECT_EQ(s.exit_code, 2);
+    EXPECT_NE(s.err.find("syntax.toml:1"), std::string::npos) << s.err;
+
+    std::ofstream(dir / "empty.toml") << "title = \"nothing\"\n";
+    const auto e = test::run_cli({"simulate", (dir / "empty.toml").string()});
+    EXPECT_EQ(e.exit_code, 2);
+    EXPECT_NE(e.err.find("[[tree]]"), std::string::npos) << e.err;
+
+    const auto m = test::run_cli({"simulate", (dir / "missing.toml").string()});
+    EXPECT_EQ(m.exit_code, 2);
+    const auto f = test::run_cli({"simulate", (dir / "bad.toml").string(), "--format", "xml"});
+    EXPECT_EQ(f.exit_code, 2);
+}
+
+TEST(SimulateCli, DemoScene) {
+    const auto demo = test::source_dir() / "scenes/demo.toml";
+    if (!std::filesystem::exists(test::source_dir() / "motions/happy.bvh"))
+        GTEST_SKIP() << "motions/happy.bvh not generated yet";
+    const auto dir = test::temp_dir();
+    const auto r = test::run_cli({"simulate", demo.string(), "-o", (dir / "demo.cache").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_GT(std::filesystem::file_size(dir / "demo.cache"), 1000u);
+}
+
+}  // namespace
+}  // namespace iamatree
