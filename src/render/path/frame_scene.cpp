@@ -1,0 +1,294 @@
+#include "render/path/frame_scene.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "core/error.h"
+#include "core/rng.h"
+#include "render/path/camera.h"
+#include "render/path/device.h"
+#include "scene/hermite.h"
+
+namespace iamatree::render {
+namespace {
+constexpr float kPiF = static_cast<float>(kPi);
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::uint64_t float_bits(float f) {
+    std::uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+bool mask_inside(const image::FloatImage& m, float u, float v) {
+    // Image row 0 is the leaf tip (v = 1), column 0 is x = -1.
+    const int x = std::clamp(static_cast<int>(u * static_cast<float>(m.width)), 0, m.width - 1);
+    const int y = std::clamp(static_cast<int>((1.0f - v) * static_cast<float>(m.height)), 0, m.height - 1);
+    const int c = m.channels == 4 ? 3 : (m.channels == 2 ? 1 : 0);
+    return m.at(x, y, c) >= 0.5f;
+}
+
+// Embree filter: rejects hits outside the leaf outline, so the ray continues behind it.
+void leaf_filter(const RTCFilterFunctionNArguments* args) {
+    const auto* data = static_cast<const FrameScene::FilterData*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
+        const float u = RTCHitN_u(args->hit, args->N, i);
+        const float v = RTCHitN_v(args->hit, args->N, i);
+        const int mask = data->leaves[prim].mask;
+        const bool inside = mask < 0 ? analytic_leaf_inside(2.0f * u - 1.0f, 2.0f * v - 1.0f)
+                                     : mask_inside(data->masks[mask], u, v);
+        if (!inside) args->valid[i] = 0;
+    }
+}
+}  // namespace
+
+bool analytic_leaf_inside(float x, float y) {
+    if (y < -1.0f || y > 1.0f) return false;
+    const float s = 0.5f * (y + 1.0f);
+    return std::fabs(x) <= 0.85f * std::sin(kPiF * s) * (1.2f - 0.4f * s);
+}
+
+FrameScene::FrameScene(const Device& device, std::vector<image::FloatImage> masks)
+    : m_device(device), m_masks(std::move(masks)) {
+    m_leaves = rtcNewScene(m_device.handle());
+    rtcSetSceneBuildQuality(m_leaves, RTC_BUILD_QUALITY_LOW);
+    rtcSetSceneFlags(m_leaves, RTC_SCENE_FLAG_DYNAMIC);
+    m_filter_data.masks = m_masks.data();
+    m_device.check("creating the leaf scene");
+}
+
+FrameScene::~FrameScene() {
+    if (m_leaf_geom) rtcReleaseGeometry(m_leaf_geom);
+    if (m_leaves) rtcReleaseScene(m_leaves);
+    if (m_static) rtcReleaseScene(m_static);
+}
+
+FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, const Camera& camera,
+                                          const PartMaterials& materials, float gh, float gs) {
+    BuildTimes times;
+    // Content hash of everything the static BVH holds: rebuild only when it changed.
+    std::uint64_t h = hash_words({float_bits(gh), float_bits(gs), static_cast<std::uint64_t>(materials.ground)});
+    for (std::size_t i = 0; i < geometry.trees.size(); ++i) {
+        const auto& tree = geometry.trees[i];
+        const float* tf = &tree.trunk.p0.x;
+        for (int k = 0; k < 8; ++k) h = hash_words({h, float_bits(tf[k])});
+        for (const auto& b : tree.branches) {
+            const float* bf = &b.p0.x;
+            for (int k = 0; k < 14; ++k) h = hash_words({h, float_bits(bf[k])});
+        }
+        h = hash_words({h, static_cast<std::uint64_t>(i < materials.bark.size() ? materials.bark[i] : 0)});
+    }
+    if (!m_has_static || h != m_static_hash) {
+        const auto t0 = std::chrono::steady_clock::now();
+        build_static(geometry, materials, gh, gs);
+        times.static_ms = ms_since(t0);
+        times.static_rebuilt = true;
+        m_static_hash = h;
+        m_has_static = true;
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    build_leaves(geometry, camera, materials);
+    times.leaves_ms = ms_since(t1);
+    return times;
+}
+
+void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials, float gh,
+                              float gs) {
+    if (m_static) rtcReleaseScene(m_static);
+    RTCDevice dev = m_device.handle();
+    m_static = rtcNewScene(dev);
+    rtcSetSceneBuildQuality(m_static, RTC_BUILD_QUALITY_MEDIUM);
+    m_ground_id = m_curve_id = RTC_INVALID_GEOMETRY_ID;
+    m_ground_material = materials.ground;
+
+    if (gs > 0.0f) {
+        RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_QUAD);
+        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                              3 * sizeof(float), 4));
+        const float c[4][2] = {{-gs, -gs}, {gs, -gs}, {gs, gs}, {-gs, gs}};
+        for (int i = 0; i < 4; ++i) { v[3 * i] = c[i][0]; v[3 * i + 1] = c[i][1]; v[3 * i + 2] = gh; }
+        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
+                                                                   4 * sizeof(unsigned), 1));
+        for (unsigned i = 0; i < 4; ++i) idx[i] = i;
+        rtcCommitGeometry(g);
+        m_ground_id = rtcAttachGeometry(m_static, g);
+        rtcReleaseGeometry(g);
+    }
+
+    // Trunks and branches as round cubic Bézier curves (x, y, z, radius per control point).
+    // A Hermite piece on [ta, tb] is exactly the Bézier with b0 = p(ta), b1 = p(ta) + p'(ta)Δ/3,
+    // b2 = p(tb) - p'(tb)Δ/3, b3 = p(tb), Δ = tb - ta; a linear radius has control values r(ta),
+    // r(ta + Δ/3), r(ta + 2Δ/3), r(tb). Consecutive segments share their end control point.
+    std::vector<Vec4f> cps;
+    std::vector<unsigned> seg_index;
+    m_segment_material.clear();
+    auto add_curve = [&](auto point, auto tangent, float r0, float r1, int segments, int material) {
+        const unsigned base = static_cast<unsigned>(cps.size());
+        for (int s = 0; s < segments; ++s) {
+            const float ta = static_cast<float>(s) / static_cast<float>(segments);
+            const float tb = static_cast<float>(s + 1) / static_cast<float>(segments);
+            const float d = tb - ta;
+            const Vec3f pa = point(ta), pb = point(tb);
+            const Vec3f b1 = pa + tangent(ta) * (d / 3.0f), b2 = pb - tangent(tb) * (d / 3.0f);
+            auto r = [&](float t) { return r0 + (r1 - r0) * t; };
+            if (s == 0) cps.emplace_back(pa, r(ta));
+            cps.emplace_back(b1, r(ta + d / 3.0f));
+            cps.emplace_back(b2, r(ta + 2.0f * d / 3.0f));
+            cps.emplace_back(pb, r(tb));
+            seg_index.push_back(base + 3u * static_cast<unsigned>(s));
+            m_segment_material.push_back(material);
+        }
+    };
+    for (std::size_t i = 0; i < geometry.trees.size(); ++i) {
+        const auto& tree = geometry.trees[i];
+        const int mat = i < materials.bark.size() ? materials.bark[i] : 0;
+        const auto& tr = tree.trunk;
+        add_curve([&](float t) { return tr.p0 + (tr.p1 - tr.p0) * t; }, [&](float) { return tr.p1 - tr.p0; },
+                  tr.r0, tr.r1, 1, mat);
+        for (const auto& b : tree.branches)
+            add_curve([&](float t) { return scene::hermite_point(b.p0, b.m0, b.p1, b.m1, t); },
+                      [&](float t) { return scene::hermite_tangent(b.p0, b.m0, b.p1, b.m1, t); }, b.r0, b.r1,
+                      kBranchSegments, mat);
+    }
+    if (!seg_index.empty()) {
+        RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE);
+        auto* v = static_cast<Vec4f*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                              sizeof(Vec4f), cps.size()));
+        std::copy(cps.begin(), cps.end(), v);
+        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT,
+                                                                   sizeof(unsigned), seg_index.size()));
+        std::copy(seg_index.begin(), seg_index.end(), idx);
+        rtcCommitGeometry(g);
+        m_curve_id = rtcAttachGeometry(m_static, g);
+        rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(m_static);
+    m_device.check("building the static BVH");
+}
+
+void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const Camera& camera,
+                              const PartMaterials& materials) {
+    const std::size_t n = geometry.leaves.size();
+    m_leaf_count = n;
+    if (n == 0) return;
+    if (!m_leaf_geom) {
+        m_leaf_geom = rtcNewGeometry(m_device.handle(), RTC_GEOMETRY_TYPE_QUAD);
+        rtcSetGeometryBuildQuality(m_leaf_geom, RTC_BUILD_QUALITY_LOW);
+        rtcSetGeometryIntersectFilterFunction(m_leaf_geom, &leaf_filter);
+        rtcSetGeometryOccludedFilterFunction(m_leaf_geom, &leaf_filter);
+        rtcSetGeometryUserData(m_leaf_geom, &m_filter_data);
+        rtcAttachGeometryByID(m_leaves, m_leaf_geom, 0);
+    }
+    if (n > m_leaf_capacity) {  // grow only; the buffers are ours and shared with Embree
+        m_leaf_capacity = std::max<std::size_t>(n, m_leaf_capacity * 3 / 2);
+        m_leaf_vertices.assign(12 * m_leaf_capacity + 4, 0.0f);  // +4: Embree reads 16 bytes past the last vertex
+        m_leaf_indices.resize(4 * m_leaf_capacity);
+        for (std::size_t i = 0; i < m_leaf_indices.size(); ++i) m_leaf_indices[i] = static_cast<unsigned>(i);
+        m_leaf_records.resize(m_leaf_capacity);
+    }
+    float* v = m_leaf_vertices.data();
+    const Vec3f right = camera.right(), up = camera.up();
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto& leaf = geometry.leaves[i];
+        // Facing the camera (parallel to the image plane), rotated about the view axis by
+        // angle = dot(camera up, velocity) [rad] (the paper's rule).
+        const float a = glm::dot(up, leaf.velocity);
+        const float c = std::cos(a), s = std::sin(a);
+        const float half = 0.5f * leaf.size;
+        const Vec3f ax = (c * right + s * up) * half;   // across the leaf (x)
+        const Vec3f ay = (-s * right + c * up) * half;  // stem -> tip (y)
+        const Vec3f q[4] = {leaf.position - ax - ay, leaf.position + ax - ay, leaf.position + ax + ay,
+                            leaf.position - ax + ay};
+        for (int k = 0; k < 4; ++k) {
+            v[12 * i + 3 * k] = q[k].x;
+            v[12 * i + 3 * k + 1] = q[k].y;
+            v[12 * i + 3 * k + 2] = q[k].z;
+        }
+        const std::size_t t = static_cast<std::size_t>(leaf.tree);
+        m_leaf_records[i] = {leaf.albedo, t < materials.leaf.size() ? materials.leaf[t] : 0,
+                             t < materials.leaf_mask.size() ? materials.leaf_mask[t] : -1};
+    }
+    m_filter_data.leaves = m_leaf_records.data();
+    rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_leaf_vertices.data(), 0,
+                               3 * sizeof(float), 4 * n);
+    rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, m_leaf_indices.data(), 0,
+                               4 * sizeof(unsigned), n);
+    rtcCommitGeometry(m_leaf_geom);
+    rtcCommitScene(m_leaves);
+    m_device.check("building the leaf BVH");
+}
+
+bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRayHit rh;
+    rh.ray.org_x = org.x; rh.ray.org_y = org.y; rh.ray.org_z = org.z;
+    rh.ray.dir_x = dir.x; rh.ray.dir_y = dir.y; rh.ray.dir_z = dir.z;
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = tfar;
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    hit.part = HitPart::None;
+    if (m_static) rtcIntersect1(m_static, &ctx, &rh);
+    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+        hit.t = rh.ray.tfar;
+        hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+        if (rh.hit.geomID == m_ground_id) {
+            hit.part = HitPart::Ground;
+            hit.material = m_ground_material;
+        } else {
+            hit.part = HitPart::Bark;
+            hit.material = m_segment_material[rh.hit.primID];
+        }
+    }
+    if (m_leaf_count > 0) {
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;  // tfar stays clipped at the static hit
+        rtcIntersect1(m_leaves, &ctx, &rh);
+        if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+            const LeafRecord& rec = m_leaf_records[rh.hit.primID];
+            hit.part = HitPart::Leaf;
+            hit.t = rh.ray.tfar;
+            hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+            hit.material = rec.material;
+            hit.albedo = rec.albedo;
+        }
+    }
+    return hit.part != HitPart::None && std::isfinite(hit.ng.x);
+}
+
+bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRay ray;
+    ray.org_x = org.x; ray.org_y = org.y; ray.org_z = org.z;
+    ray.dir_x = dir.x; ray.dir_y = dir.y; ray.dir_z = dir.z;
+    ray.tnear = 0.0f;
+    ray.tfar = tfar;
+    ray.time = 0.0f;
+    ray.mask = 0xFFFFFFFFu;
+    ray.id = 0;
+    ray.flags = 0;
+    if (m_static) {
+        rtcOccluded1(m_static, &ctx, &ray);
+        if (ray.tfar < 0.0f) return true;  // Embree sets tfar = -inf when occluded
+    }
+    if (m_leaf_count > 0) {
+        rtcOccluded1(m_leaves, &ctx, &ray);
+        if (ray.tfar < 0.0f) return true;
+    }
+    return false;
+}
+
+}  // namespace iamatree::render

@@ -1,0 +1,124 @@
+#include "render/path/integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "render/path/frame_scene.h"
+#include "render/path/lights.h"
+#include "render/path/sampler.h"
+
+namespace iamatree::render {
+namespace {
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+float power_heuristic(float a, float b) {  // w = a² / (a² + b²)
+    const float a2 = a * a, b2 = b * b;
+    return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
+}
+
+Vec3f clamp_max(const Vec3f& c, float limit) {
+    const float m = std::max(c.r, std::max(c.g, c.b));
+    return limit > 0.0f && m > limit ? c * (limit / m) : c;
+}
+
+// Ray origin lifted off the surface on the side of `dir`, so the new ray cannot re-hit it.
+Vec3f offset_origin(const Vec3f& p, const Vec3f& n, const Vec3f& dir) {
+    const float scale = 1e-4f * (1.0f + std::max(std::fabs(p.x), std::max(std::fabs(p.y), std::fabs(p.z))));
+    return p + (glm::dot(dir, n) >= 0.0f ? n : -n) * scale;
+}
+}  // namespace
+
+PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, const Vec3f& view_axis) const {
+    PathResult out;
+    const LightSampling mode = m_settings.light_sampling;
+    const bool use_nee = mode != LightSampling::BsdfOnly;
+    Vec3f beta(1.0f);
+    Vec3f org = camera_ray.origin, dir = camera_ray.direction;
+    float prev_bsdf_pdf = 0.0f;
+
+    for (int depth = 0;; ++depth) {
+        Hit hit;
+        ++out.rays;
+        const bool found = m_scene.intersect(org, dir, kInf, hit);
+        if (!found) {
+            // Escaped: the sky and (inside the disc) the sun. Seen directly from the camera they
+            // have no competing strategy; after a bounce, NEE sampled them too, so weight by MIS.
+            const Vec3f sky = m_sky.radiance(dir), sun = m_sun.radiance(dir);
+            Vec3f add(0.0f);
+            if (depth == 0 || mode == LightSampling::BsdfOnly) {
+                add = sky + sun;
+            } else if (mode == LightSampling::Mis) {
+                add = sky * power_heuristic(prev_bsdf_pdf, m_sky.pdf(dir));
+                if (m_sun.contains(dir)) add += sun * power_heuristic(prev_bsdf_pdf, m_sun.pdf());
+            }
+            Vec3f c = beta * add;
+            if (depth > 1) c = clamp_max(c, m_settings.indirect_clamp);
+            out.radiance += c;
+            break;
+        }
+        const Vec3f p = org + dir * hit.t;
+        const Vec3f wo = -dir;
+        const Vec3f n = glm::dot(hit.ng, wo) >= 0.0f ? hit.ng : -hit.ng;  // faces the incoming ray
+        const MaterialParams& mat = m_materials[static_cast<std::size_t>(hit.material)];
+        const Bsdf bsdf(mat, hit.part == HitPart::Leaf ? hit.albedo : mat.base_color, n);
+        if (depth == 0) {
+            out.hit = true;
+            out.albedo = bsdf.albedo();
+            out.normal = n;
+            out.depth = hit.t * glm::dot(dir, view_axis);
+        }
+        sampler.set_dimension(kCameraDims + kVertexDims * static_cast<std::uint32_t>(depth));
+        const Vec2f u_sun = sampler.next2(), u_sky = sampler.next2();
+        const float u_lobe = sampler.next();
+        const Vec2f u_bsdf = sampler.next2();
+        const float u_rr = sampler.next();
+        const bool last = depth + 1 >= m_settings.max_depth;
+
+        // Next-event estimation: one sun and one sky sample. At the last vertex no BSDF ray
+        // follows, so NEE carries the full weight there.
+        if (use_nee) {
+            Vec3f nee(0.0f);
+            auto add_light = [&](const LightSample& ls, bool is_sun) {
+                if (!(ls.pdf > 0.0f)) return;
+                const Vec3f f = bsdf.eval(wo, ls.wi);
+                if (f.r <= 0.0f && f.g <= 0.0f && f.b <= 0.0f) return;
+                ++out.rays;
+                if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf)) return;
+                float w = 1.0f;
+                if (mode == LightSampling::Mis && !last) w = power_heuristic(ls.pdf, bsdf.pdf(wo, ls.wi));
+                // A sky sample inside the sun disc still counts as sky: the two are separate lights.
+                (void)is_sun;
+                nee += f * ls.radiance * (w / ls.pdf);
+            };
+            if (m_sun.enabled()) add_light(m_sun.sample(u_sun), true);
+            if (!m_sky.black()) add_light(m_sky.sample(u_sky), false);
+            Vec3f c = beta * nee;
+            if (depth > 0) c = clamp_max(c, m_settings.indirect_clamp);
+            out.radiance += c;
+        }
+        if (last && mode != LightSampling::BsdfOnly) break;
+
+        BsdfSample bs;
+        if (!bsdf.sample(wo, u_lobe, u_bsdf, bs)) break;
+        beta *= bs.weight;
+        prev_bsdf_pdf = bs.pdf;
+        org = offset_origin(p, n, bs.wi);
+        dir = bs.wi;
+        if (last) {  // BSDF-only estimator: the final bounce may still escape to a light
+            Hit h2;
+            ++out.rays;
+            if (!m_scene.intersect(org, dir, kInf, h2))
+                out.radiance += clamp_max(beta * (m_sky.radiance(dir) + m_sun.radiance(dir)), m_settings.indirect_clamp);
+            break;
+        }
+        if (depth >= 2) {  // Russian roulette: continue with p = min(0.95, max β), β /= p
+            const float q = std::min(0.95f, std::max(beta.r, std::max(beta.g, beta.b)));
+            if (u_rr >= q) break;
+            beta /= q;
+        }
+    }
+    return out;
+}
+
+}  // namespace iamatree::render

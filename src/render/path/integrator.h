@@ -1,0 +1,51 @@
+#pragma once
+// Unidirectional path tracing with next-event estimation to the sun and the sky, combined with
+// BSDF sampling by multiple importance sampling (power heuristic, β = 2), Russian roulette
+// from the third vertex on. Every light path is counted exactly once (docs/RENDERING.md).
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "render/path/bsdf.h"
+#include "render/path/camera.h"
+#include "render/path/renderer.h"
+
+namespace iamatree::render {
+
+class FrameScene;
+class Sampler;
+class Sun;
+class Sky;
+
+struct PathResult {
+    Vec3f radiance{0.0f};
+    bool hit = false;          // the camera ray hit geometry (coverage / alpha)
+    Vec3f albedo{0.0f}, normal{0.0f};
+    float depth = 0.0f;        // along the view axis; only when hit
+    std::uint32_t rays = 0;
+};
+
+struct IntegratorSettings {
+    int max_depth = 8;         // surface vertices after the camera
+    LightSampling light_sampling = LightSampling::Mis;
+    float indirect_clamp = 0.0f;  // 0 = off
+};
+
+class Integrator {
+public:
+    Integrator(const FrameScene& scene, const Sun& sun, const Sky& sky, const std::vector<MaterialParams>& materials,
+               const IntegratorSettings& settings)
+        : m_scene(scene), m_sun(sun), m_sky(sky), m_materials(materials), m_settings(settings) {}
+
+    // Allocates nothing, takes no locks.
+    PathResult trace(const CameraRay& ray, Sampler& sampler, const Vec3f& view_axis) const;
+
+private:
+    const FrameScene& m_scene;
+    const Sun& m_sun;
+    const Sky& m_sky;
+    const std::vector<MaterialParams>& m_materials;
+    IntegratorSettings m_settings;
+};
+
+}  // namespace iamatree::render

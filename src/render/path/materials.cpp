@@ -1,0 +1,84 @@
+#include "render/path/materials.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace iamatree::render {
+namespace {
+scene::Material builtin(const std::string& name) {
+    scene::Material m;
+    m.name = name;
+    m.file = "<built-in>";
+    if (name == "bark") {
+        m.base_color = {0.16, 0.11, 0.07};
+        m.specular_weight = 0.5;
+        m.specular_roughness = 0.6;
+    } else if (name == "leaf") {
+        m.base_color = {0.2, 0.4, 0.08};
+        m.transmission_weight = 0.35;
+        m.geometry_thin_walled = true;
+    } else {  // ground
+        m.base_color = {0.25, 0.23, 0.2};
+    }
+    return m;
+}
+}  // namespace
+
+MaterialParams material_params(const scene::Material& m) {
+    MaterialParams p;
+    p.kind = m.geometry_thin_walled ? BsdfKind::Leaf : (m.specular_weight > 0.0 ? BsdfKind::Layered : BsdfKind::Diffuse);
+    p.base_color = Vec3f(m.base_color);
+    p.base_weight = static_cast<float>(m.base_weight);
+    p.specular_weight = static_cast<float>(m.specular_weight);
+    p.specular_color = Vec3f(m.specular_color);
+    p.alpha = static_cast<float>(m.specular_roughness * m.specular_roughness);
+    const double r = (m.specular_ior - 1.0) / (m.specular_ior + 1.0);
+    p.f0 = static_cast<float>(r * r);
+    p.transmission = static_cast<float>(m.transmission_weight);
+    p.transmission_color = Vec3f(m.transmission_color);
+    p.opacity = static_cast<float>(m.geometry_opacity);
+    return p;
+}
+
+MaterialTable build_material_table(const scene::Scene& scene) {
+    MaterialTable table;
+    std::vector<std::string> names;
+    auto resolve = [&](const std::string& name, bool want_mask) -> int {
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == name) return static_cast<int>(i);
+        const scene::Material* found = nullptr;
+        for (const auto& m : scene.materials)
+            if (m.name == name) found = &m;
+        scene::Material fallback;
+        if (!found) {
+            if (name != "bark" && name != "leaf" && name != "ground")
+                throw_input_error(SourceLoc{scene.file}, "material '" + name +
+                                                             "' is used but not defined (expected a materials/*.toml entry)");
+            fallback = builtin(name);
+            found = &fallback;
+        }
+        MaterialParams p = material_params(*found);
+        if (want_mask && !found->opacity_mask.empty()) {
+            table.masks.push_back(image::read_float_image(found->opacity_mask));
+            p.mask = static_cast<int>(table.masks.size()) - 1;
+        }
+        names.push_back(name);
+        table.params.push_back(p);
+        return static_cast<int>(table.params.size()) - 1;
+    };
+    table.parts.ground = resolve(scene.ground.material, false);
+    for (const auto& tree : scene.trees) {
+        table.parts.bark.push_back(resolve(tree.bark_material, false));
+        const int leaf = resolve(tree.leaf_material, true);
+        table.parts.leaf.push_back(leaf);
+        table.parts.leaf_mask.push_back(table.params[static_cast<std::size_t>(leaf)].mask);
+    }
+    // Frames with more trees than the scene lists (hand-built test geometry) use the defaults.
+    table.parts.bark.push_back(resolve("bark", false));
+    table.parts.leaf.push_back(resolve("leaf", true));
+    table.parts.leaf_mask.push_back(table.params[static_cast<std::size_t>(table.parts.leaf.back())].mask);
+    return table;
+}
+
+}  // namespace iamatree::render

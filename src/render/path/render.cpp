@@ -1,0 +1,107 @@
+#include "render/path/render.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+#include "render/path/camera.h"
+#include "render/path/integrator.h"
+#include "render/path/sampler.h"
+
+namespace iamatree::render {
+namespace {
+bool finite3(const Vec3f& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+
+void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s, int x, int y,
+                  image::Film& film, TileStats& stats) {
+    const std::size_t index = film.index(x, y);
+    double sum_w = 0.0, cover_w = 0.0;
+    glm::dvec3 sum(0.0);
+    Vec3f albedo(0.0f), normal(0.0f);
+    double depth_sum = 0.0;
+    int accepted = 0, hits = 0;
+    const float r = s.filter.radius;
+    for (int k = 0; k < s.spp; ++k) {
+        Sampler sampler(s.seed, s.frame_key, index, static_cast<std::uint64_t>(k));
+        // Sample offsets uniform over the filter support, weighted by the filter (filter.h).
+        const Vec2f u = sampler.next2();
+        const float dx = (2.0f * u.x - 1.0f) * r, dy = (2.0f * u.y - 1.0f) * r;
+        const Vec2f lens = sampler.next2();
+        const CameraRay ray = camera.generate({static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
+        const PathResult res = integrator.trace(ray, sampler, camera.forward());
+        stats.rays += res.rays;
+        if (!finite3(res.radiance)) {
+            ++stats.nonfinite;
+            continue;
+        }
+        const double w = s.filter.evaluate(dx, dy);
+        sum += glm::dvec3(res.radiance) * w;
+        sum_w += w;
+        ++accepted;
+        if (res.hit) {
+            cover_w += w;
+            ++hits;
+            albedo += res.albedo;
+            normal += res.normal;
+            depth_sum += res.depth;
+        }
+    }
+    if (sum_w > 0.0) {
+        const glm::dvec3 c = sum / sum_w;
+        film.beauty[index] = Vec4f(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
+                                   static_cast<float>(cover_w / sum_w));
+    }
+    if (hits > 0) {
+        film.albedo[index] = albedo / static_cast<float>(hits);
+        const float len = glm::length(normal);
+        film.normal[index] = len > 0.0f ? normal / len : Vec3f(0.0f);
+        film.depth[index] = static_cast<float>(depth_sum / hits);
+    }
+    film.sample_count[index] = static_cast<float>(accepted);
+}
+}  // namespace
+
+TileStats render_tiles(const Integrator& integrator, const Camera& camera, const TileSettings& s, image::Film& film,
+                       const std::function<void(double)>& progress) {
+    const int tiles_x = (s.width + kTileSize - 1) / kTileSize;
+    const int tiles_y = (s.height + kTileSize - 1) / kTileSize;
+    const int tiles = tiles_x * tiles_y;
+    std::vector<TileStats> per_tile(static_cast<std::size_t>(tiles));
+    std::atomic<int> done{0};
+    std::mutex progress_mutex;
+    auto body = [&](const tbb::blocked_range<int>& range) {
+        for (int t = range.begin(); t != range.end(); ++t) {
+            const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
+            TileStats& st = per_tile[static_cast<std::size_t>(t)];
+            for (int y = y0; y < std::min(y0 + kTileSize, s.height); ++y)
+                for (int x = x0; x < std::min(x0 + kTileSize, s.width); ++x)
+                    render_pixel(integrator, camera, s, x, y, film, st);
+            const int finished = ++done;
+            if (progress) {
+                std::lock_guard<std::mutex> lock(progress_mutex);  // per tile, never per sample
+                progress(static_cast<double>(finished) / tiles);
+            }
+        }
+    };
+    auto run = [&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner()); };
+    if (s.threads > 0) {
+        tbb::task_arena arena(s.threads);
+        arena.execute(run);
+    } else {
+        run();
+    }
+    TileStats total;  // summed in tile order
+    for (const TileStats& st : per_tile) {
+        total.rays += st.rays;
+        total.nonfinite += st.nonfinite;
+    }
+    return total;
+}
+
+}  // namespace iamatree::render

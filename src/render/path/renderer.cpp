@@ -1,0 +1,111 @@
+#include "render/path/renderer.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/error.h"
+#include "image/filter.h"
+#include "render/path/camera.h"
+#include "render/path/device.h"
+#include "render/path/frame_scene.h"
+#include "render/path/integrator.h"
+#include "render/path/lights.h"
+#include "render/path/materials.h"
+#include "render/path/render.h"
+
+namespace iamatree::render {
+
+struct PathRenderer::Impl {
+    scene::Scene scene;
+    RendererOptions options;
+    Device device;
+    MaterialTable materials;
+    Sun sun;
+    Sky sky;
+    image::Filter filter;
+    FrameScene frame_scene;
+
+    Impl(const scene::Scene& s, const RendererOptions& o)
+        : scene(s),
+          options(o),
+          device(o.embree_config),
+          materials(build_material_table(s)),
+          sun(s.sun),
+          sky(s.sky),
+          frame_scene(device, materials.masks) {
+        const auto& r = s.render;
+        if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
+            throw_input_error(SourceLoc{s.file}, "render resolution out of range (expected 1..16384)");
+        if (r.spp <= 0) throw_input_error(SourceLoc{s.file}, "render.spp must be >= 1");
+        if (r.max_depth <= 0) throw_input_error(SourceLoc{s.file}, "render.max_depth must be >= 1");
+        filter.kind = image::filter_from_name(r.filter);
+        filter.radius = static_cast<float>(r.filter_radius_px);
+        if (!(filter.radius >= 0.5f && filter.radius <= 4.0f))
+            throw_input_error(SourceLoc{s.file}, "render.filter_radius_px out of range (expected 0.5..4)");
+        Camera probe(s.camera, r.width, r.height);  // validates the camera now, not at frame 1
+        (void)probe;
+    }
+};
+
+PathRenderer::PathRenderer(const scene::Scene& scene, const RendererOptions& options)
+    : m_impl(std::make_unique<Impl>(scene, options)) {}
+
+PathRenderer::~PathRenderer() = default;
+
+const std::string& PathRenderer::embree_config() const { return m_impl->device.config(); }
+
+RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame, image::Film& film,
+                                 const std::function<void(double)>& progress) {
+    Impl& im = *m_impl;
+    const auto& r = im.scene.render;
+    for (const auto& leaf : geometry.leaves)
+        if (leaf.tree < 0) throw_internal_error("leaf with a negative tree index");
+    const Camera camera(im.scene.camera, r.width, r.height);
+    RenderStats stats;
+    const FrameScene::BuildTimes bt =
+        im.frame_scene.update(geometry, camera, im.materials.parts, static_cast<float>(im.scene.ground.height),
+                              im.scene.ground.enabled ? static_cast<float>(im.scene.ground.size) : 0.0f);
+    stats.bvh_build_ms = bt.static_ms + bt.leaves_ms;
+    stats.static_rebuilt = bt.static_rebuilt;
+
+    film.reset(r.width, r.height);
+    IntegratorSettings is;
+    is.max_depth = r.max_depth;
+    is.light_sampling = im.options.light_sampling;
+    is.indirect_clamp = static_cast<float>(im.options.indirect_clamp);
+    const Integrator integrator(im.frame_scene, im.sun, im.sky, im.materials.params, is);
+    TileSettings ts;
+    ts.width = r.width;
+    ts.height = r.height;
+    ts.spp = r.spp;
+    ts.seed = r.seed;
+    ts.frame_key = r.lock_seed ? 0u : static_cast<std::uint64_t>(static_cast<std::int64_t>(frame));
+    ts.filter = im.filter;
+    ts.threads = r.threads;
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const TileStats tiles = render_tiles(integrator, camera, ts, film, progress);
+    stats.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats.rays = tiles.rays;
+    stats.nonfinite_samples = tiles.nonfinite;
+    stats.mrays_per_s = stats.render_s > 0.0 ? static_cast<double>(stats.rays) / stats.render_s * 1e-6 : 0.0;
+    return stats;
+}
+
+image::ExrMetadata PathRenderer::metadata(int frame, const RenderStats& stats) const {
+    const auto& r = m_impl->scene.render;
+    const Camera camera(m_impl->scene.camera, r.width, r.height);
+    image::ExrMetadata md;
+    md.world_to_camera = camera.world_to_camera();
+    md.world_to_ndc = camera.world_to_ndc();
+    md.samples_per_pixel = r.spp;
+    md.render_time_s = stats.render_s;
+    md.seed = r.seed;
+    md.frame = frame;
+    md.embree_config = m_impl->device.config();
+    md.extra.emplace_back("filter", r.filter);
+    if (!m_impl->scene.hash.empty()) md.extra.emplace_back("sceneHash", m_impl->scene.hash);
+    return md;
+}
+
+}  // namespace iamatree::render

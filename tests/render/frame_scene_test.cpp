@@ -1,0 +1,97 @@
+// Leaf billboards: alpha-cut outline, orientation rule, static BVH reuse.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/rng.h"
+#include "render/path/camera.h"
+#include "render/path/device.h"
+#include "render/path/frame_scene.h"
+#include "render_fixtures.h"
+
+namespace iamatree::render {
+namespace {
+
+TEST(FrameScene, RaysThroughTheCutPartOfALeafHitWhatIsBehind) {
+    Device device;
+    FrameScene fs(device, {});
+    scene::Scene s = test::base_scene();
+    const Camera cam(s.camera, 40, 30);
+    scene::FrameGeometry g;
+    scene::LeafGeometry leaf;
+    leaf.position = {0.0f, 0.0f, 1.0f};
+    leaf.velocity = {0.3f, 0.0f, 0.5f};  // rotated by dot(up, v) = 0.5 rad
+    leaf.size = 0.4f;
+    g.leaves.push_back(leaf);
+    PartMaterials pm;
+    pm.leaf = {0};
+    pm.leaf_mask = {-1};
+    fs.update(g, cam, pm, -1.0f, 0.0f);  // no ground: what is behind is nothing
+
+    const float a = glm::dot(cam.up(), leaf.velocity);
+    const Vec3f ax = (std::cos(a) * cam.right() + std::sin(a) * cam.up()) * 0.2f;
+    const Vec3f ay = (-std::sin(a) * cam.right() + std::cos(a) * cam.up()) * 0.2f;
+    Rng rng = Rng::for_key(1, RngPurpose::Test);
+    int agree = 0, inside = 0;
+    const int n = 4000;
+    for (int i = 0; i < n; ++i) {
+        const float x = rng.uniform_float() * 2.0f - 1.0f, y = rng.uniform_float() * 2.0f - 1.0f;
+        const Vec3f target = leaf.position + x * ax + y * ay;
+        const Vec3f dir = glm::normalize(target - cam.position());
+        Hit h;
+        const bool hit = fs.intersect(cam.position(), dir, 1e30f, h);
+        const bool expect = analytic_leaf_inside(x, y);
+        inside += expect;
+        agree += hit == expect;
+        // Shadow rays see the same outline.
+        EXPECT_EQ(fs.occluded(cam.position(), dir, 1e30f), hit);
+    }
+    EXPECT_GT(inside, n / 3);
+    EXPECT_LT(inside, n);
+    EXPECT_GE(agree, n - n / 200);  // only rays within float error of the outline may differ
+}
+
+TEST(FrameScene, StaticBvhRebuiltOnlyWhenTheTreeChanges) {
+    Device device;
+    FrameScene fs(device, {});
+    const Camera cam(test::base_scene().camera, 40, 30);
+    scene::FrameGeometry g = test::small_tree(100);
+    PartMaterials pm;
+    pm.bark = {0};
+    pm.leaf = {0};
+    pm.leaf_mask = {-1};
+    EXPECT_TRUE(fs.update(g, cam, pm, 0.0f, 10.0f).static_rebuilt);
+    g.leaves[0].position.x += 0.1f;
+    EXPECT_FALSE(fs.update(g, cam, pm, 0.0f, 10.0f).static_rebuilt);
+    g.trees[0].branches[1].p1.z += 0.01f;
+    EXPECT_TRUE(fs.update(g, cam, pm, 0.0f, 10.0f).static_rebuilt);
+}
+
+TEST(FrameScene, BranchCurvesFollowTheHermiteSpline) {
+    Device device;
+    FrameScene fs(device, {});
+    const Camera cam(test::base_scene().camera, 40, 30);
+    scene::FrameGeometry g = test::small_tree(0);
+    PartMaterials pm;
+    pm.bark = {0};
+    fs.update(g, cam, pm, 0.0f, 0.0f);
+    const auto& b = g.trees[0].branches[0];
+    // A ray straight down onto the spline's mid point hits the branch top within its radius.
+    const Vec3f mid = 0.5f * (b.p0 + b.p1) + 0.125f * (b.m0 - b.m1);  // p(0.5)
+    Hit h;
+    ASSERT_TRUE(fs.intersect(mid + Vec3f(0, 0, 5), Vec3f(0, 0, -1), 1e30f, h));
+    const float z = 5.0f - h.t + mid.z;
+    EXPECT_GT(z, mid.z);
+    EXPECT_LT(z, mid.z + 0.04f);
+    EXPECT_EQ(h.part, HitPart::Bark);
+}
+
+TEST(Device, ConfigPinsTheIsa) {
+    Device d;
+    EXPECT_NE(d.config().find("max_isa=avx2"), std::string::npos);
+    Device e("threads=1");
+    EXPECT_EQ(e.config().rfind("max_isa=avx2", 0), 0u);
+}
+
+}  // namespace
+}  // namespace iamatree::render
