@@ -28,7 +28,7 @@ enum class ChromaMode { Fixed, Ellipse };
 
 struct LeafPalette {
     std::string name = "default";
-    double hue_start = 0.0;   // Munsell hue100 at u = 0
+    double hue_start = 5.0;   // Munsell hue100 at u = 0 (5R)
     double hue_span = 40.0;   // hue100 steps from u = 0 to u = 1 (may be negative)
     double value_lo = 3.0;    // Munsell Value range
     double value_hi = 8.0;
@@ -42,11 +42,17 @@ struct LeafPalette {
     double ellipse_value_height = 0.0;  // h (Value units); 0 = chroma independent of value
     double chroma_min = 0.0;            // floor for the ellipse chroma
 
-    // Precomputed albedo over the control square (lut_size x lut_size nodes, bilinear). Built by
-    // default_leaf_palette / load_leaf_palette / build_leaf_lut; if empty, leaf_albedo computes
-    // the colour exactly (slower, still allocation-free).
+    // Precomputed albedo over the control square: lut_size x lut_size nodes, bilinear inside a
+    // cell. Cells where bilinear interpolation is not accurate (a gamut-boundary or renotation
+    // grid kink crosses them; checked at build time at the cell centre and edge midpoints) are
+    // flagged and computed exactly at lookup. Built by default_leaf_palette / load_leaf_palette /
+    // build_leaf_lut; if empty, leaf_albedo always computes exactly (slower, allocation-free).
     int lut_size = 0;
-    std::shared_ptr<const std::vector<Vec3>> lut;
+    struct Lut {
+        std::vector<Vec3> nodes;           // (lut_size)^2, row j = value control, column i = hue
+        std::vector<unsigned char> exact;  // (lut_size - 1)^2 cell flags
+    };
+    std::shared_ptr<const Lut> lut;
 };
 
 LeafPalette default_leaf_palette();                      // = materials/leaves.toml
