@@ -243,17 +243,20 @@ ExportResult export_embree_xml(const scene::Scene& s, const scene::FrameGeometry
         << " --righthanded\n";
     if (s.sun.enabled) {
         // --distantlight wants the direction light travels (from the sun), its radiance and the
-        // opening angle [deg]; radiance of a disc of half-angle a with irradiance E:
-        // L = E / (2π (1 - cos a)).
-        const double half = 0.5 * s.sun.angular_diameter_deg * kPi / 180.0;
-        const double solid = 2.0 * kPi * (1.0 - std::cos(std::max(half, 1e-4)));
+        // cone's HALF angle [deg] (checked: a white plane under it renders E·ρ/π). Radiance of a
+        // disc of half-angle a with irradiance E: L = E / (2π (1 - cos a)).
+        const double half_deg = std::max(0.5 * s.sun.angular_diameter_deg, 0.01);
+        const double solid = 2.0 * kPi * (1.0 - std::cos(half_deg * kPi / 180.0));
         ecs << "--distantlight " << f3(-s.sun.direction) << " " << f3(s.sun.irradiance / solid) << " "
-            << s.sun.angular_diameter_deg << "\n";
+            << half_deg << "\n";
     }
     // The tutorial's sky is uniform: use the mean of the gradient's zenith and horizon (or the
-    // constant sky), times intensity.
+    // constant sky), times intensity. Its pathtracer counts an ambient light twice once paths
+    // have more than one vertex (light sample + BSDF-sampled escape, no MIS): measured, a white
+    // plane under --ambientlight 0.3 renders 0.30 at --max-path-length 1 and 0.60 at 2..8. So
+    // the .ecs passes half the radiance, which renders the sky's true contribution.
     Vec3 sky = s.sky.type == "gradient" ? 0.5 * (s.sky.zenith + s.sky.horizon) : s.sky.constant;
-    ecs << "--ambientlight " << f3(sky * s.sky.intensity) << "\n"
+    ecs << "--ambientlight " << f3(0.5 * sky * s.sky.intensity) << "\n"
         << "--size " << s.render.width << " " << s.render.height << "\n"
         << "--spp " << s.render.spp << " --max-path-length " << s.render.max_depth << "\n";
     write_file_atomically(fs::path(dir) / (stem + ".ecs"), ecs.str());
