@@ -88,10 +88,11 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
         nodes[i].end_site = j.end_site;
         nodes[i].is_point = !zero_length_end_site(j) && !is_dummy_root(bvh, i);
     }
-    std::vector<Vec3> raw = bvh_world_positions(bvh);
     // Frame-0 pose in the project axes (scale does not matter for left/right).
+    std::vector<Vec3> frame(nj);
+    bvh_frame_positions(bvh, 0, frame.data());
     std::vector<Vec3> pose0(nj);
-    for (int i = 0; i < nj; ++i) pose0[i] = axes.apply(raw[i]);
+    for (int i = 0; i < nj; ++i) pose0[i] = axes.apply(frame[i]);
     RoleArray node_roles = map_roles(nodes, pose0);
     if (!options.roles_file.empty()) apply_role_overrides(options.roles_file, nodes, node_roles);
 
@@ -102,6 +103,34 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
     m.frame_count = bvh.frame_count;
     m.up_axis_in = options.up_axis.empty() ? "y" : lower(options.up_axis);
 
+    std::vector<int> point_of(nj, -1);
+    for (int i = 0; i < nj; ++i)
+        if (nodes[i].is_point) {
+            point_of[i] = m.point_count();
+            m.point_names.push_back(bvh.joints[i].name);
+        }
+    if (m.point_names.empty()) throw_input_error(bvh.source, 0, "the hierarchy has no body points");
+    const int np = m.point_count();
+    // Memory guard for hierarchies with many channel-less joints (positions are 24 B each).
+    if (static_cast<double>(bvh.frame_count) * np > kMaxPointFrames)
+        throw_input_error(bvh.source, 0, "motion too large: " + std::to_string(bvh.frame_count) + " frames x " +
+                                             std::to_string(np) + " points (limit " +
+                                             std::to_string(static_cast<long long>(kMaxPointFrames)) + " point-frames)");
+    // World positions in file units, project axes; scaled once the unit is known.
+    m.positions.resize(static_cast<std::size_t>(bvh.frame_count) * np);
+    for (int f = 0; f < bvh.frame_count; ++f) {
+        bvh_frame_positions(bvh, f, frame.data());
+        for (int i = 0; i < nj; ++i)
+            if (point_of[i] >= 0) {
+                const Vec3 p = axes.apply(frame[i]);
+                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+                    std::abs(p.x) + std::abs(p.y) + std::abs(p.z) > 1e12)
+                    throw_input_error(bvh.source, 0, "forward kinematics overflowed at frame " + std::to_string(f) +
+                                                         " (implausible OFFSET or position values)");
+                m.positions[static_cast<std::size_t>(f) * np + point_of[i]] = p;
+            }
+    }
+
     const double stature_raw = bvh_stature_raw(bvh, node_roles);
     double raw_height = stature_raw;
     if (raw_height <= 0.0) {
@@ -111,41 +140,20 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
         extent.reserve(bvh.frame_count);
         for (int f = 0; f < bvh.frame_count; ++f) {
             double lo = 1e300, hi = -1e300;
-            for (int i = 0; i < nj; ++i) {
-                if (!nodes[i].is_point) continue;
-                const double z = axes.apply(raw[static_cast<std::size_t>(f) * nj + i]).z;
-                lo = std::min(lo, z);
-                hi = std::max(hi, z);
+            for (int p = 0; p < np; ++p) {
+                lo = std::min(lo, m.at(f, p).z);
+                hi = std::max(hi, m.at(f, p).z);
             }
-            if (hi >= lo) extent.push_back(hi - lo);
+            extent.push_back(hi - lo);
         }
-        if (!extent.empty()) {
-            const std::size_t k = extent.size() * 95 / 100;
-            std::nth_element(extent.begin(), extent.begin() + std::min(k, extent.size() - 1), extent.end());
-            raw_height = extent[std::min(k, extent.size() - 1)];
-        }
+        const std::size_t k = std::min(extent.size() * 95 / 100, extent.size() - 1);
+        std::nth_element(extent.begin(), extent.begin() + static_cast<std::ptrdiff_t>(k), extent.end());
+        raw_height = extent[k];
     }
     m.units_in = options.units.empty() ? infer_units_from_stature(raw_height) : options.units;
     const double scale = metres_per_unit(m.units_in, bvh.source);
     m.stature_m = raw_height * scale;
-
-    std::vector<int> point_of(nj, -1);
-    for (int i = 0; i < nj; ++i)
-        if (nodes[i].is_point) {
-            point_of[i] = m.point_count();
-            m.point_names.push_back(bvh.joints[i].name);
-        }
-    if (m.point_names.empty()) throw_input_error(bvh.source, 0, "the hierarchy has no body points");
-    const int np = m.point_count();
-    m.positions.resize(static_cast<std::size_t>(bvh.frame_count) * np);
-    for (int f = 0; f < bvh.frame_count; ++f)
-        for (int i = 0; i < nj; ++i)
-            if (point_of[i] >= 0) {
-                const Vec3 p = axes.apply(raw[static_cast<std::size_t>(f) * nj + i]) * scale;
-                if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-                    throw_input_error(bvh.source, 0, "forward kinematics overflowed at frame " + std::to_string(f));
-                m.positions[static_cast<std::size_t>(f) * np + point_of[i]] = p;
-            }
+    for (Vec3& p : m.positions) p *= scale;
     for (int r = 0; r < kRoleCount; ++r) m.roles[r] = node_roles[r] >= 0 ? point_of[node_roles[r]] : -1;
     return m;
 }

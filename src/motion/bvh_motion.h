@@ -19,6 +19,10 @@ bool is_dummy_root(const BvhFile& bvh, int joint);
 // End Site; Drillis & Contini). Returns 0 when the roles are missing.
 double bvh_stature_raw(const BvhFile& bvh, const RoleArray& node_roles);
 
+// Larger motions (frames x body points) are refused as input errors: 1e7 point-frames are
+// 240 MB of positions, e.g. 70 points for 40 min at 60 Hz.
+inline constexpr double kMaxPointFrames = 1e7;
+
 Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options);
 Motion load_bvh_motion(const std::string& path, const LoadOptions& options);
 
