@@ -1,6 +1,8 @@
 // The C3D part of `iamatree info`: what the file stores and what the reader made of it.
 #include "app/info_c3d.h"
 
+#include <cmath>
+
 #include "core/log.h"
 #include "motion/c3d_motion.h"
 
@@ -43,14 +45,20 @@ nlohmann::json c3d_info(const std::string& path, const motion::LoadOptions& opti
         j["markerset"] = nullptr;
     } else {
         j["markerset"] = rep.markerset;
+        j["markerset_source"] = rep.markerset_source;
+        // roles: role -> point name (as for BVH); role_markers: the labels averaged into it.
         nlohmann::json roles = nlohmann::json::object();
-        for (const auto& r : rep.roles) roles[std::string(motion::role_name(r.role))] = r.markers;
+        for (int r = 0; r < motion::kRoleCount; ++r)
+            if (m.roles[r] >= 0) roles[std::string(motion::role_name(static_cast<motion::Role>(r)))] = m.point_names[m.roles[r]];
         j["roles"] = roles;
+        nlohmann::json markers = nlohmann::json::object();
+        for (const auto& r : rep.roles) markers[std::string(motion::role_name(r.role))] = r.markers;
+        j["role_markers"] = markers;
     }
     nlohmann::json missing = nlohmann::json::array();
     for (auto r : rep.missing_roles) missing.push_back(std::string(motion::role_name(r)));
     j["missing_roles"] = missing;
-    if (m.stature_m > 0.0) j["stature_m"] = m.stature_m;
+    if (m.stature_m > 0.0) j["stature_m"] = std::round(m.stature_m * 1e4) / 1e4;
 
     nlohmann::json notes = nlohmann::json::array();
     for (const auto& n : f.label_notes) notes.push_back(n);

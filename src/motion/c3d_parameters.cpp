@@ -81,6 +81,7 @@ float C3dDecoder::float32(const unsigned char* p) const {
 std::size_t C3dParameter::count() const {
     if (type == -1) {
         if (dims.empty()) return chars.empty() ? 0 : 1;
+        if (dims[0] == 0) return 0;  // zero-length strings: nothing stored, whatever the count
         std::size_t n = 1;
         for (std::size_t i = 1; i < dims.size(); ++i) n *= static_cast<std::size_t>(dims[i]);
         return n;

@@ -69,6 +69,13 @@ void decode_points(const unsigned char* data, C3dFile& f) {
     else decode_points<P, false>(data, f);
 }
 
+// Labels end up in JSON and messages: keep printable ASCII, replace anything else with '_'.
+std::string printable(std::string s) {
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7E) c = '_';
+    return s;
+}
+
 std::vector<std::string> unique_labels(std::vector<std::string> labels, std::vector<std::string>& notes) {
     std::set<std::string> seen;
     for (std::size_t i = 0; i < labels.size(); ++i) {
@@ -110,7 +117,12 @@ C3dFile parse_c3d(std::string_view bytes, std::string name) {
         fail_at(file, 0, "header parameter-section pointer: block " + std::to_string(param_block) +
                              " is outside the file (" + std::to_string(size) + " bytes, " +
                              std::to_string((size + kBlock - 1) / kBlock) + " blocks)");
-    f.parameters = parse_c3d_parameters(bytes, (param_block - 1) * kBlock, file);
+    std::size_t param_start = (param_block - 1) * kBlock;
+    // Files with a wrong parameter pointer exist (c3d.org notes): if the pointed block has no
+    // valid processor byte but block 2 (the usual place) has, read block 2.
+    auto proc_ok = [&](std::size_t at) { return at + 4 <= size && data[at + 3] >= 84 && data[at + 3] <= 86; };
+    if (!proc_ok(param_start) && param_start != kBlock && proc_ok(kBlock)) param_start = kBlock;
+    f.parameters = parse_c3d_parameters(bytes, param_start, file);
     const C3dParameterSection& ps = f.parameters;
     f.processor = ps.processor;
     const C3dDecoder dec{f.processor};
@@ -230,16 +242,16 @@ C3dFile parse_c3d(std::string_view bytes, std::string name) {
                (h_last == 65535 || h_last < h_first || p_frames->type == 4)) {
         // POINT:FRAMES as unsigned int16 (up to 65535) or as float beyond.
         frames = static_cast<std::int64_t>(std::min(p_frames->number(0, true), 1e12));
-    } else if (h_last == 65535) {
+    } else if (h_last == 65535 || h_last < h_first) {
         frames_from_file_size = true;  // resolved below once the frame size is known
     }
 
     // --- Layout: prefer parameter counts, fall back to the header's when only those fit.
-    struct Layout { int points; int analog_values; };
+    struct Layout { int points; std::int64_t analog_values; };
     std::vector<Layout> layouts;
-    const int param_analog = channels * spf;
+    const std::int64_t param_analog = static_cast<std::int64_t>(channels) * spf;  // < 2^32
     for (int pts : {used, h_points})
-        for (int an : {param_analog, h_analog_values}) {
+        for (std::int64_t an : {param_analog, static_cast<std::int64_t>(h_analog_values)}) {
             Layout l{pts, an};
             bool dup = false;
             for (const auto& o : layouts) dup = dup || (o.points == l.points && o.analog_values == l.analog_values);
@@ -282,7 +294,7 @@ C3dFile parse_c3d(std::string_view bytes, std::string name) {
         f.notes.push_back("ANALOG:USED x samples per frame = " + std::to_string(param_analog) +
                           " does not fit the data; using the header's " + std::to_string(chosen->analog_values));
     f.point_count = chosen->points;
-    f.analog_values_per_frame = chosen->analog_values;
+    f.analog_values_per_frame = static_cast<int>(chosen->analog_values);  // fits: <= file size
     f.frame_bytes = frame_bytes_of(*chosen);
     frames = frames_of(*chosen);
     if (frames_from_file_size && f.frame_bytes > 0) {
@@ -309,13 +321,13 @@ C3dFile parse_c3d(std::string_view bytes, std::string name) {
             if (k > 1) break;
             continue;
         }
-        for (auto& s : p->strings()) labels.push_back(std::move(s));
+        for (auto& s : p->strings()) labels.push_back(printable(std::move(s)));
     }
     labels.resize(static_cast<std::size_t>(f.point_count));
     f.labels = unique_labels(std::move(labels), f.label_notes);
-    if (const auto* p = ps.find("POINT", "UNITS")) f.units = p->string();
-    if (const auto* p = ps.find("POINT", "X_SCREEN")) f.x_screen = p->string();
-    if (const auto* p = ps.find("POINT", "Y_SCREEN")) f.y_screen = p->string();
+    if (const auto* p = ps.find("POINT", "UNITS")) f.units = printable(p->string());
+    if (const auto* p = ps.find("POINT", "X_SCREEN")) f.x_screen = printable(p->string());
+    if (const auto* p = ps.find("POINT", "Y_SCREEN")) f.y_screen = printable(p->string());
 
     // --- Samples.
     const std::size_t n = static_cast<std::size_t>(f.frame_count) * static_cast<std::size_t>(f.point_count);

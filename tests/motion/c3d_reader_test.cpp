@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 
 #include "core/error.h"
 #include "motion/c3d_test_writer.h"
@@ -229,6 +230,32 @@ TEST(C3dReader, FuzzedBytesNeverCrash) {
             EXPECT_EQ(e.kind(), ErrorKind::Input);
         }
     }
+}
+
+}  // namespace
+}  // namespace iamatree::motion
+
+namespace iamatree::motion {
+namespace {
+
+TEST(C3dReader, TenMegabytesParseInTensOfMilliseconds) {
+    // 100 float points x 6250 frames = 10 MB of point data (docs/PERFORMANCE.md, ## C3D).
+    C3dSpec s;
+    s.float_storage = true;
+    s.frames = 6250;
+    s.labels.clear();
+    for (int i = 0; i < 100; ++i) s.labels.push_back("M" + std::to_string(i));
+    const std::string bytes = write_c3d(s);
+    ASSERT_GT(bytes.size(), 10'000'000u);
+    double best = 1e9;
+    for (int rep = 0; rep < 5; ++rep) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const C3dFile f = parse_c3d(bytes, "big.c3d");
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        ASSERT_EQ(f.frame_count, 6250);
+    }
+    std::printf("parse_c3d: %.1f MB in %.1f ms (best of 5)\n", bytes.size() / 1e6, best * 1e3);
+    EXPECT_LT(best, 0.5);  // generous for a loaded CI machine; typical figures are ~10x lower
 }
 
 }  // namespace
