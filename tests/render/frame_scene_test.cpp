@@ -8,6 +8,7 @@
 #include "render/path/device.h"
 #include "render/path/frame_scene.h"
 #include "render_fixtures.h"
+#include "scene/tessellate.h"
 
 namespace iamatree::render {
 namespace {
@@ -26,11 +27,11 @@ TEST(FrameScene, RaysThroughTheCutPartOfALeafHitWhatIsBehind) {
     PartMaterials pm;
     pm.leaf = {0};
     pm.leaf_mask = {-1};
-    fs.update(g, cam, pm, -1.0f, 0.0f);  // no ground: what is behind is nothing
+    fs.update(g, s.camera, pm, -1.0f, 0.0f);  // no ground: what is behind is nothing
 
-    const float a = glm::dot(cam.up(), leaf.velocity);
-    const Vec3f ax = (std::cos(a) * cam.right() + std::sin(a) * cam.up()) * 0.2f;
-    const Vec3f ay = (-std::sin(a) * cam.right() + std::cos(a) * cam.up()) * 0.2f;
+    // Quad corners 0..3 = (-x,-y), (+x,-y), (+x,+y), (-x,+y); y runs stem -> tip.
+    const scene::LeafQuad q = scene::leaf_quad(leaf, s.camera);
+    const Vec3f ax = 0.5f * (q.corners[1] - q.corners[0]), ay = 0.5f * (q.corners[3] - q.corners[0]);
     Rng rng = Rng::for_key(1, RngPurpose::Test);
     int agree = 0, inside = 0;
     const int n = 4000;
@@ -54,27 +55,25 @@ TEST(FrameScene, RaysThroughTheCutPartOfALeafHitWhatIsBehind) {
 TEST(FrameScene, StaticBvhRebuiltOnlyWhenTheTreeChanges) {
     Device device;
     FrameScene fs(device, {});
-    const Camera cam(test::base_scene().camera, 40, 30);
     scene::FrameGeometry g = test::small_tree(100);
     PartMaterials pm;
     pm.bark = {0};
     pm.leaf = {0};
     pm.leaf_mask = {-1};
-    EXPECT_TRUE(fs.update(g, cam, pm, 0.0f, 10.0f).static_rebuilt);
+    EXPECT_TRUE(fs.update(g, test::base_scene().camera, pm, 0.0f, 10.0f).static_rebuilt);
     g.leaves[0].position.x += 0.1f;
-    EXPECT_FALSE(fs.update(g, cam, pm, 0.0f, 10.0f).static_rebuilt);
+    EXPECT_FALSE(fs.update(g, test::base_scene().camera, pm, 0.0f, 10.0f).static_rebuilt);
     g.trees[0].branches[1].p1.z += 0.01f;
-    EXPECT_TRUE(fs.update(g, cam, pm, 0.0f, 10.0f).static_rebuilt);
+    EXPECT_TRUE(fs.update(g, test::base_scene().camera, pm, 0.0f, 10.0f).static_rebuilt);
 }
 
 TEST(FrameScene, BranchCurvesFollowTheHermiteSpline) {
     Device device;
     FrameScene fs(device, {});
-    const Camera cam(test::base_scene().camera, 40, 30);
     scene::FrameGeometry g = test::small_tree(0);
     PartMaterials pm;
     pm.bark = {0};
-    fs.update(g, cam, pm, 0.0f, 0.0f);
+    fs.update(g, test::base_scene().camera, pm, 0.0f, 0.0f);
     const auto& b = g.trees[0].branches[0];
     // A ray straight down onto the spline's mid point hits the branch top within its radius.
     const Vec3f mid = 0.5f * (b.p0 + b.p1) + 0.125f * (b.m0 - b.m1);  // p(0.5)

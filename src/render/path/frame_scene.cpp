@@ -8,9 +8,9 @@
 
 #include "core/error.h"
 #include "core/rng.h"
-#include "render/path/camera.h"
 #include "render/path/device.h"
 #include "scene/hermite.h"
+#include "scene/tessellate.h"
 
 namespace iamatree::render {
 namespace {
@@ -71,7 +71,7 @@ FrameScene::~FrameScene() {
     if (m_static) rtcReleaseScene(m_static);
 }
 
-FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, const Camera& camera,
+FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                                           const PartMaterials& materials, float gh, float gs) {
     BuildTimes times;
     // Content hash of everything the static BVH holds: rebuild only when it changed.
@@ -174,7 +174,7 @@ void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMa
     m_device.check("building the static BVH");
 }
 
-void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const Camera& camera,
+void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                               const PartMaterials& materials) {
     const std::size_t n = geometry.leaves.size();
     m_leaf_count = n;
@@ -195,22 +195,15 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const Camera
         m_leaf_records.resize(m_leaf_capacity);
     }
     float* v = m_leaf_vertices.data();
-    const Vec3f right = camera.right(), up = camera.up();
     for (std::size_t i = 0; i < n; ++i) {
         const auto& leaf = geometry.leaves[i];
-        // Facing the camera (parallel to the image plane), rotated about the view axis by
-        // angle = dot(camera up, velocity) [rad] (the paper's rule).
-        const float a = glm::dot(up, leaf.velocity);
-        const float c = std::cos(a), s = std::sin(a);
-        const float half = 0.5f * leaf.size;
-        const Vec3f ax = (c * right + s * up) * half;   // across the leaf (x)
-        const Vec3f ay = (-s * right + c * up) * half;  // stem -> tip (y)
-        const Vec3f q[4] = {leaf.position - ax - ay, leaf.position + ax - ay, leaf.position + ax + ay,
-                            leaf.position - ax + ay};
+        // Facing the eye, rotated about the view axis by angle = dot(camera up, velocity) [rad]
+        // (the paper's rule) — the same quad the exporters write (scene/tessellate.h).
+        const scene::LeafQuad quad = scene::leaf_quad(leaf, camera);
         for (int k = 0; k < 4; ++k) {
-            v[12 * i + 3 * k] = q[k].x;
-            v[12 * i + 3 * k + 1] = q[k].y;
-            v[12 * i + 3 * k + 2] = q[k].z;
+            v[12 * i + 3 * k] = quad.corners[k].x;
+            v[12 * i + 3 * k + 1] = quad.corners[k].y;
+            v[12 * i + 3 * k + 2] = quad.corners[k].z;
         }
         const std::size_t t = static_cast<std::size_t>(leaf.tree);
         m_leaf_records[i] = {leaf.albedo, t < materials.leaf.size() ? materials.leaf[t] : 0,

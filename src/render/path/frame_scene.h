@@ -1,7 +1,7 @@
 #pragma once
 // One frame's Embree scenes: a "static" BVH (ground, trunks, branches) rebuilt only when its
 // content hash changes, and a leaf BVH rebuilt every frame (RTC_BUILD_QUALITY_LOW) from
-// camera-facing quads whose leaf outline is cut out by an intersection/occlusion filter.
+// eye-facing quads (scene::leaf_quad) whose leaf outline is cut out by an intersection/occlusion filter.
 // Rays query both BVHs (the leaf query is clipped at the static hit).
 #include <embree3/rtcore.h>
 
@@ -11,11 +11,11 @@
 #include "core/math.h"
 #include "image/image_reader.h"
 #include "scene/frame_geometry.h"
+#include "scene/scene.h"
 
 namespace iamatree::render {
 
 class Device;
-class Camera;
 
 enum class HitPart : std::uint8_t { None, Ground, Bark, Leaf };
 
@@ -51,7 +51,7 @@ public:
 
     struct BuildTimes { double static_ms = 0.0, leaves_ms = 0.0; bool static_rebuilt = false; };
     // Ground: z = ground_height, half-extent ground_size (disabled when ground_size <= 0).
-    BuildTimes update(const scene::FrameGeometry& geometry, const Camera& camera, const PartMaterials& materials,
+    BuildTimes update(const scene::FrameGeometry& geometry, const scene::Camera& camera, const PartMaterials& materials,
                       float ground_height, float ground_size);
 
     bool intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;
@@ -70,7 +70,7 @@ public:
 
 private:
     void build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials, float gh, float gs);
-    void build_leaves(const scene::FrameGeometry& geometry, const Camera& camera, const PartMaterials& materials);
+    void build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera, const PartMaterials& materials);
 
     const Device& m_device;
     RTCScene m_static = nullptr;
