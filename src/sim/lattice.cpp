@@ -17,7 +17,7 @@ std::string spring_name(int s) {
     return particle_name(d.a) + "-" + particle_name(d.b);
 }
 
-Lattice::Lattice(const std::array<Vec3, kBranchCount>& tips_rest) : m_x(tips_rest) {
+Lattice::Lattice(const std::array<Vec3, kBranchCount>& tips_rest) : m_x(tips_rest), m_x0(tips_rest) {
     // Centre of mass of the tree: centroid of the apex (origin) and the three tips.
     m_centre_rest = (tips_rest[0] + tips_rest[1] + tips_rest[2]) * 0.25;
     for (int s = 0; s < kSpringCount; ++s) m_rest[static_cast<std::size_t>(s)] = spring_length(s, m_centre_rest);
@@ -53,8 +53,13 @@ void Lattice::accelerations(const std::array<Vec3, kBranchCount>& x,
         force[a] += f;
         force[b] -= f;
     }
-    for (int i = 0; i < kBranchCount; ++i)
-        acc[static_cast<std::size_t>(i)] = force[static_cast<std::size_t>(kTip0 + i)] / kTipMassKg;
+    const double kb = kAnchor * in.ks, kbd = kAnchor * in.kd;
+    for (int i = 0; i < kBranchCount; ++i) {
+        const auto t = static_cast<std::size_t>(i);
+        // Branch elasticity towards the (breathing-scaled) rest position: -kb (x - s x0) - kbd v.
+        const Vec3 anchor = -(x[t] - m_x0[t] * in.rest_scale) * kb - v[t] * kbd;
+        acc[t] = (force[static_cast<std::size_t>(kTip0 + i)] + anchor) / kTipMassKg;
+    }
 }
 
 void Lattice::step_rk4(double dt, const StageInputs& in0, const StageInputs& in_half,

@@ -21,10 +21,15 @@
 
 namespace iamatree::sim {
 
-inline constexpr double kTipMassKg = 1e-3;
+inline constexpr double kTipMassKg = 2.5e-4;
 inline constexpr double kTimeUnitS = 0.05;
 inline constexpr double kBaseStiffness = 1e-3;  // the paper's 10^-3 (per unit of f)
 inline constexpr double kBaseDamping = 1e-3;    // the paper's 10^-3 (per unit of f)
+// Branch elasticity: each tip is also pulled towards its rest position (apex-relative, x the
+// breathing scale) with kAnchor * ks and kAnchor * kd. The paper's 9 springs alone leave a
+// zero-stiffness mechanism (the tip triangle twisting about the apex-centre axis: every spring
+// is perpendicular to that motion), which real input excites into metre-sized wandering.
+inline constexpr double kAnchor = 0.5;
 
 // ks, kd in SI for spring factor f (formula above).
 inline double stiffness_si(double f) { return kBaseStiffness * f / (kTimeUnitS * kTimeUnitS); }
@@ -85,7 +90,7 @@ public:
     }
 
 private:
-    std::array<Vec3, kBranchCount> m_x{}, m_v{};
+    std::array<Vec3, kBranchCount> m_x{}, m_v{}, m_x0{};
     Vec3 m_centre_rest{0.0};
     std::array<double, kSpringCount> m_rest{};
 };

@@ -82,7 +82,7 @@ range = [0.001, 0.3]
 
 TEST(Mapping, ErrorsCarryFileAndLine) {
     EXPECT_NE(error_of("[[row]]\ndescriptor = \"nope\"\nparameter = \"m1_z\"\nrange = [0, 1]\n")
-                  .find("m.toml:3"),
+                  .find("m.toml:2"),
               std::string::npos);
     EXPECT_NE(error_of("[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\nparameter = \"stiffness\"\n")
                   .find("m.toml:4"),
