@@ -9,10 +9,10 @@
 // Units (docs/MAPPING.md "Flow and the paper's units"): the paper's ks = kd = 1e-3 * f has no
 // units. We read it in the unit system (kg, m, tau) with tau = kTimeUnitS = 0.05 s:
 //   ks [N/m]   = 1e-3 f / tau²        kd [N s/m] = 1e-3 f / tau
-// and give each tip kTipMassKg = 1 g. Then a branch's natural period is ~1.1 s at f = 0.025
-// (F = 25 m/s³), 0.4 s at f = 0.2 and 2 s at f = 0.003, with damping ratio ~0.05-0.4, and
-// omega * dt <= 0.4 (dt = 5 ms) at the mapping's hard limit f = 0.5: RK4 (stable to 2.8) has a
-// wide margin.
+// and give each tip kTipMassKg = 0.25 g. Then a branch's natural period (tests/sim/lattice_test)
+// is 0.37 s at f = 0.2 (F = 200 m/s³), 1.05 s at f = 0.025 and 3.0 s at f = 0.003, damping ratio
+// ~0.05-0.4, and omega * dt < 0.15 (dt = 5 ms) at the mapping's hard limit f = 0.5: RK4 (stable
+// to ~2.8) has a wide margin.
 #include <array>
 #include <string>
 
