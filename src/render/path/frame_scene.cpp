@@ -14,7 +14,6 @@
 
 namespace iamatree::render {
 namespace {
-constexpr float kPiF = static_cast<float>(kPi);
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -26,12 +25,11 @@ std::uint64_t float_bits(float f) {
     return u;
 }
 
-bool mask_inside(const image::FloatImage& m, float u, float v) {
+bool mask_inside(const FrameScene::LeafMask& m, float u, float v) {
     // Image row 0 is the leaf tip (v = 1), column 0 is x = -1.
     const int x = std::clamp(static_cast<int>(u * static_cast<float>(m.width)), 0, m.width - 1);
     const int y = std::clamp(static_cast<int>((1.0f - v) * static_cast<float>(m.height)), 0, m.height - 1);
-    const int c = m.channels == 4 ? 3 : (m.channels == 2 ? 1 : 0);
-    return m.at(x, y, c) >= 0.5f;
+    return m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) + static_cast<std::size_t>(x)] != 0;
 }
 
 // Embree filter: rejects hits outside the leaf outline, so the ray continues behind it.
@@ -53,14 +51,26 @@ void leaf_filter(const RTCFilterFunctionNArguments* args) {
 bool analytic_leaf_inside(float x, float y) {
     if (y < -1.0f || y > 1.0f) return false;
     const float s = 0.5f * (y + 1.0f);
-    return std::fabs(x) <= 0.85f * std::sin(kPiF * s) * (1.2f - 0.4f * s);
+    return std::fabs(x) <= 3.4f * s * (1.0f - s) * (1.2f - 0.4f * s);
 }
 
-FrameScene::FrameScene(const Device& device, std::vector<image::FloatImage> masks)
-    : m_device(device), m_masks(std::move(masks)) {
+FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage>& masks) : m_device(device) {
+    // Masks as one byte per texel (opacity >= 0.5; alpha channel if there is one): 64 KiB for
+    // a 256² mask, so the filter's lookups stay in cache.
+    for (const auto& img : masks) {
+        LeafMask m;
+        m.width = img.width;
+        m.height = img.height;
+        const int c = img.channels == 4 ? 3 : (img.channels == 2 ? 1 : 0);
+        m.inside.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+        for (int y = 0; y < img.height; ++y)
+            for (int x = 0; x < img.width; ++x)
+                m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)] =
+                    img.at(x, y, c) >= 0.5f ? 1 : 0;
+        m_masks.push_back(std::move(m));
+    }
     m_leaves = rtcNewScene(m_device.handle());
-    rtcSetSceneBuildQuality(m_leaves, RTC_BUILD_QUALITY_LOW);
-    rtcSetSceneFlags(m_leaves, RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneBuildQuality(m_leaves, kLeafBuildQuality);
     m_filter_data.masks = m_masks.data();
     m_device.check("creating the leaf scene");
 }
@@ -181,7 +191,7 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
     if (n == 0) return;
     if (!m_leaf_geom) {
         m_leaf_geom = rtcNewGeometry(m_device.handle(), RTC_GEOMETRY_TYPE_QUAD);
-        rtcSetGeometryBuildQuality(m_leaf_geom, RTC_BUILD_QUALITY_LOW);
+        rtcSetGeometryBuildQuality(m_leaf_geom, kLeafBuildQuality);
         rtcSetGeometryIntersectFilterFunction(m_leaf_geom, &leaf_filter);
         rtcSetGeometryOccludedFilterFunction(m_leaf_geom, &leaf_filter);
         rtcSetGeometryUserData(m_leaf_geom, &m_filter_data);

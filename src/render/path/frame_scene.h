@@ -36,15 +36,22 @@ struct PartMaterials {
 };
 
 // Leaf outline in quad coordinates x ∈ [-1,1] (across), y ∈ [-1,1] (stem -> tip):
-// inside iff |x| <= 0.85 sin(πs)(1.2 - 0.4s), s = (y+1)/2 (widest a little below the middle).
+// inside iff |x| <= 3.4 s(1-s)(1.2 - 0.4s), s = (y+1)/2 (widest a little below the middle).
 bool analytic_leaf_inside(float x, float y);
 
 // Number of Bézier segments each Hermite branch is split into (one long segment traces ~3× slower).
 inline constexpr int kBranchSegments = 4;
+// Leaf BVH build quality: MEDIUM (binned SAH) traces clearly faster than LOW (Morton) and still
+// builds 10k leaves in a few ms (docs/PERFORMANCE.md).
+inline constexpr RTCBuildQuality kLeafBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 
 class FrameScene {
 public:
-    FrameScene(const Device& device, std::vector<image::FloatImage> masks);
+    struct LeafMask {
+        int width = 0, height = 0;
+        std::vector<std::uint8_t> inside;  // row 0 = leaf tip
+    };
+    FrameScene(const Device& device, const std::vector<image::FloatImage>& masks);
     ~FrameScene();
     FrameScene(const FrameScene&) = delete;
     FrameScene& operator=(const FrameScene&) = delete;
@@ -65,7 +72,7 @@ public:
     // Public for the filter callback.
     struct FilterData {
         const LeafRecord* leaves = nullptr;
-        const image::FloatImage* masks = nullptr;
+        const LeafMask* masks = nullptr;
     };
 
 private:
@@ -86,7 +93,7 @@ private:
     std::vector<LeafRecord> m_leaf_records;
     std::vector<float> m_leaf_vertices;
     std::vector<unsigned> m_leaf_indices;
-    std::vector<image::FloatImage> m_masks;
+    std::vector<LeafMask> m_masks;
     FilterData m_filter_data;
 };
 

@@ -58,44 +58,50 @@ LightSample Sun::sample(Vec2f u) const {
 
 Distribution2D::Distribution2D(const std::vector<float>& weights, int nu, int nv)
     : m_nu(nu), m_nv(nv), m_cell(weights) {
-    m_conditional_cdf.assign(static_cast<std::size_t>(nv) * (nu + 1), 0.0f);
-    m_row_weight.assign(nv, 0.0f);
-    m_marginal_cdf.assign(nv + 1, 0.0f);
+    const std::size_t n = weights.size();
     double total = 0.0;
-    for (int v = 0; v < nv; ++v) {
-        float* cdf = &m_conditional_cdf[static_cast<std::size_t>(v) * (nu + 1)];
-        double acc = 0.0;
-        for (int u = 0; u < nu; ++u) {
-            acc += weights[static_cast<std::size_t>(v) * nu + u];
-            cdf[u + 1] = static_cast<float>(acc);
-        }
-        m_row_weight[v] = static_cast<float>(acc);
-        total += acc;
-        m_marginal_cdf[v + 1] = static_cast<float>(total);
-    }
+    for (float w : weights) total += w;
     m_total = static_cast<float>(total);
+    m_threshold.assign(n, 1.0f);
+    m_alias.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_alias[i] = static_cast<std::uint32_t>(i);
+    if (!(total > 0.0)) return;
+    // Vose's alias method: scaled weights p_i = w_i n / total; pair each small with a large.
+    std::vector<double> p(n);
+    std::vector<std::uint32_t> small, large;
+    for (std::size_t i = 0; i < n; ++i) {
+        p[i] = static_cast<double>(weights[i]) * static_cast<double>(n) / total;
+        (p[i] < 1.0 ? small : large).push_back(static_cast<std::uint32_t>(i));
+    }
+    while (!small.empty() && !large.empty()) {
+        const std::uint32_t s = small.back(), l = large.back();
+        small.pop_back();
+        m_threshold[s] = static_cast<float>(p[s]);
+        m_alias[s] = l;
+        p[l] -= 1.0 - p[s];
+        if (p[l] < 1.0) {
+            large.pop_back();
+            small.push_back(l);
+        }
+    }
 }
 
 Vec2f Distribution2D::sample(Vec2f rnd, float& pdf) const {
-    // Row by the marginal CDF, then column by that row's conditional CDF; linear inside a cell.
-    const float tv = rnd.y * m_total;
-    int v = static_cast<int>(std::upper_bound(m_marginal_cdf.begin() + 1, m_marginal_cdf.end(), tv) -
-                             (m_marginal_cdf.begin() + 1));
-    v = std::clamp(v, 0, m_nv - 1);
-    while (v < m_nv - 1 && m_row_weight[v] <= 0.0f) ++v;
-    const float* cdf = &m_conditional_cdf[static_cast<std::size_t>(v) * (m_nu + 1)];
-    const float tu = rnd.x * m_row_weight[v];
-    int u = static_cast<int>(std::upper_bound(cdf + 1, cdf + m_nu + 1, tu) - (cdf + 1));
-    u = std::clamp(u, 0, m_nu - 1);
-    while (u < m_nu - 1 && m_cell[static_cast<std::size_t>(v) * m_nu + u] <= 0.0f) ++u;
-    const float w = m_cell[static_cast<std::size_t>(v) * m_nu + u];
-    const float fu = w > 0.0f ? std::clamp((tu - cdf[u]) / w, 0.0f, 0.99999994f) : 0.5f;
-    const float rv = m_row_weight[v] > 0.0f
-                         ? std::clamp((tv - m_marginal_cdf[v]) / m_row_weight[v], 0.0f, 0.99999994f)
-                         : 0.5f;
-    pdf = w * static_cast<float>(m_nu) * static_cast<float>(m_nv) / m_total;
+    // rnd.x picks the table slot and (its fraction) the alias coin; rnd.y places the point
+    // inside the cell, split into two uniform coordinates.
+    const std::size_t n = m_cell.size();
+    const float x = rnd.x * static_cast<float>(n);
+    std::size_t i = std::min(static_cast<std::size_t>(x), n - 1);
+    const float coin = x - static_cast<float>(i);
+    if (coin >= m_threshold[i]) i = m_alias[i];
+    const float w = m_cell[i];
+    pdf = w * static_cast<float>(n) / m_total;
+    const int u = static_cast<int>(i % static_cast<std::size_t>(m_nu));
+    const int v = static_cast<int>(i / static_cast<std::size_t>(m_nu));
+    const float y = rnd.y * 4096.0f;
+    const float fu = std::floor(y) / 4096.0f, fv = y - std::floor(y);
     return {(static_cast<float>(u) + fu) / static_cast<float>(m_nu),
-            (static_cast<float>(v) + rv) / static_cast<float>(m_nv)};
+            (static_cast<float>(v) + fv) / static_cast<float>(m_nv)};
 }
 
 float Distribution2D::pdf(Vec2f uv) const {
@@ -106,7 +112,7 @@ float Distribution2D::pdf(Vec2f uv) const {
            static_cast<float>(m_nv) / m_total;
 }
 
-Sky::Sky(const scene::Sky& desc) {
+Sky::Sky(const scene::Sky& desc, bool ground_below) {
     if (!std::isfinite(desc.intensity) || desc.intensity < 0.0)
         throw_input_error(SourceLoc{}, "sky.intensity must be finite and >= 0");
     const float k = static_cast<float>(desc.intensity);
@@ -160,7 +166,11 @@ Sky::Sky(const scene::Sky& desc) {
         const float floor_w = static_cast<float>(0.01 * sum / static_cast<double>(weights.size()));
         for (int v = 0; v < nv; ++v) {
             const float s = std::sin((static_cast<float>(v) + 0.5f) / static_cast<float>(nv) * kPiF);
-            for (int u = 0; u < nu; ++u) weights[static_cast<std::size_t>(v) * nu + u] += floor_w * s;
+            const bool below = static_cast<float>(v) / static_cast<float>(nv) >= 0.5f;  // whole cell under the horizon
+            for (int u = 0; u < nu; ++u) {
+                float& w = weights[static_cast<std::size_t>(v) * nu + u];
+                w = ground_below && below ? 0.0f : w + floor_w * s;
+            }
         }
         m_distribution = Distribution2D(weights, nu, nv);
     }

@@ -2,6 +2,7 @@
 // Distant lights: the sun (a disc of given angular diameter) and the sky (constant, gradient
 // or an equirectangular environment). Both are sampled for next-event estimation and both can
 // be hit by BSDF-sampled rays that escape; the integrator weights the two with MIS.
+#include <cstdint>
 #include <vector>
 
 #include "core/math.h"
@@ -35,7 +36,8 @@ private:
     Vec3f m_radiance{0.0f};  // L = E / (π sin²θmax): a plane facing the sun receives exactly E
 };
 
-// Piecewise-constant 2D distribution over a grid (rows = θ bands, columns = φ bands).
+// Piecewise-constant 2D distribution over a grid (rows = θ bands, columns = φ bands), sampled
+// in O(1) with an alias table (Vose) over the cells, then uniformly inside the chosen cell.
 class Distribution2D {
 public:
     Distribution2D() = default;
@@ -47,16 +49,17 @@ public:
 
 private:
     int m_nu = 0, m_nv = 0;
-    std::vector<float> m_conditional_cdf;  // m_nv rows × (m_nu + 1)
-    std::vector<float> m_row_weight;       // m_nv
-    std::vector<float> m_marginal_cdf;     // m_nv + 1
-    std::vector<float> m_cell;             // m_nv × m_nu weights
+    std::vector<float> m_cell;        // m_nv × m_nu weights
+    std::vector<float> m_threshold;   // alias table: keep cell i if fraction < threshold[i]
+    std::vector<std::uint32_t> m_alias;
     float m_total = 0.0f;
 };
 
 class Sky {
 public:
-    explicit Sky(const scene::Sky& desc);  // reads the environment EXR; throws an input error
+    // Reads the environment EXR; throws an input error. With ground_below, directions under the
+    // horizon are left to BSDF sampling (pdf 0 there): the ground plane hides them anyway.
+    explicit Sky(const scene::Sky& desc, bool ground_below = false);
     Vec3f radiance(const Vec3f& w) const;
     // Importance sampled by luminance·sinθ over an equirectangular grid (the environment's own
     // pixels, or a 64×32 tabulation of the constant/gradient sky).

@@ -18,8 +18,28 @@ namespace iamatree::render {
 namespace {
 bool finite3(const Vec3f& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
 
-void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s, int x, int y,
-                  image::Film& film, TileStats& stats) {
+// The separable filter tabulated over [0, radius] (linear interpolation): the exact filter
+// costs six cosines per sample for Blackman-Harris.
+struct FilterTable {
+    static constexpr int kSize = 256;
+    float radius = 0.5f;
+    float values[kSize + 1];
+    explicit FilterTable(const image::Filter& f) : radius(f.radius) {
+        for (int i = 0; i <= kSize; ++i)
+            values[i] = f.evaluate_1d(radius * static_cast<float>(i) / static_cast<float>(kSize));
+    }
+    float eval_1d(float x) const {
+        const float t = std::fabs(x) / radius * static_cast<float>(kSize);
+        if (!(t < static_cast<float>(kSize))) return values[kSize];
+        const int i = static_cast<int>(t);
+        const float f = t - static_cast<float>(i);
+        return values[i] + (values[i + 1] - values[i]) * f;
+    }
+    float eval(float dx, float dy) const { return eval_1d(dx) * eval_1d(dy); }
+};
+
+void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s,
+                  const FilterTable& filter, int x, int y, image::Film& film, TileStats& stats) {
     const std::size_t index = film.index(x, y);
     double sum_w = 0.0, cover_w = 0.0;
     glm::dvec3 sum(0.0);
@@ -40,7 +60,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             ++stats.nonfinite;
             continue;
         }
-        const double w = s.filter.evaluate(dx, dy);
+        const double w = filter.eval(dx, dy);
         sum += glm::dvec3(res.radiance) * w;
         sum_w += w;
         ++accepted;
@@ -73,6 +93,7 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
     const int tiles_y = (s.height + kTileSize - 1) / kTileSize;
     const int tiles = tiles_x * tiles_y;
     std::vector<TileStats> per_tile(static_cast<std::size_t>(tiles));
+    const FilterTable filter(s.filter);
     std::atomic<int> done{0};
     std::mutex progress_mutex;
     auto body = [&](const tbb::blocked_range<int>& range) {
@@ -81,7 +102,7 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
             TileStats& st = per_tile[static_cast<std::size_t>(t)];
             for (int y = y0; y < std::min(y0 + kTileSize, s.height); ++y)
                 for (int x = x0; x < std::min(x0 + kTileSize, s.width); ++x)
-                    render_pixel(integrator, camera, s, x, y, film, st);
+                    render_pixel(integrator, camera, s, filter, x, y, film, st);
             const int finished = ++done;
             if (progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);  // per tile, never per sample

@@ -31,7 +31,7 @@ struct PathRenderer::Impl {
           device(o.embree_config),
           materials(build_material_table(s)),
           sun(s.sun),
-          sky(s.sky),
+          sky(s.sky, s.ground.enabled),
           frame_scene(device, materials.masks) {
         const auto& r = s.render;
         if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)

@@ -1,0 +1,52 @@
+// Path tracer micro/macro benchmarks (docs/PERFORMANCE.md, "Path tracer"):
+//   BM_LeafBvhBuild/N  per-frame leaf BVH rebuild (static BVH unchanged)
+//   BM_AnchorFrame     the anchor frame, 640×480, 16 spp, 2 threads; counter Mrays/s
+#include <benchmark/benchmark.h>
+
+#include "image/film.h"
+#include "render/path/device.h"
+#include "render/path/frame_scene.h"
+#include "render/path/renderer.h"
+#include "render_anchor_scene.h"
+
+namespace iamatree {
+
+static void BM_LeafBvhBuild(benchmark::State& state) {
+    const scene::Scene s = bench::anchor_scene();
+    scene::FrameGeometry g = bench::anchor_frame(static_cast<int>(state.range(0)));
+    render::Device device;
+    render::FrameScene fs(device, {});
+    render::PartMaterials pm;
+    pm.bark = {0};
+    pm.leaf = {0};
+    pm.leaf_mask = {-1};
+    fs.update(g, s.camera, pm, 0.0f, 20.0f);
+    double leaves_ms = 0.0;
+    int frame = 0;
+    for (auto _ : state) {
+        for (auto& l : g.leaves) l.position.z -= 0.001f;  // leaves move every frame
+        const auto t = fs.update(g, s.camera, pm, 0.0f, 20.0f);
+        leaves_ms += t.leaves_ms;
+        ++frame;
+    }
+    state.counters["leaf_bvh_ms"] = leaves_ms / frame;
+}
+BENCHMARK(BM_LeafBvhBuild)->Arg(5000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+static void BM_AnchorFrame(benchmark::State& state) {
+    const scene::Scene s = bench::anchor_scene();
+    const scene::FrameGeometry g = bench::anchor_frame();
+    render::PathRenderer r(s);
+    image::Film film;
+    double rays = 0.0, secs = 0.0;
+    for (auto _ : state) {
+        const render::RenderStats st = r.render(g, 0, film);
+        rays += static_cast<double>(st.rays);
+        secs += st.render_s;
+    }
+    state.counters["Mrays/s"] = rays / secs * 1e-6;
+    state.counters["render_s"] = secs / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_AnchorFrame)->Unit(benchmark::kSecond)->Iterations(3);
+
+}  // namespace iamatree
