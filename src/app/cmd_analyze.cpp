@@ -1,6 +1,74 @@
-// `iamatree analyze`: not implemented yet; registers nothing so it does not appear in --help.
+// `iamatree analyze MOTION... [-o DIR] [--calibration FILE] [--plot] ...`: per motion
+// DIR/<stem>.descriptors.csv (+ n_* columns with a calibration) and DIR/<stem>.summary.json;
+// --plot adds DIR/plots/<descriptor>.{png,pdf} with every motion overlaid (gnuplot).
+#include <filesystem>
+#include <memory>
+#include <optional>
+
 #include "app/commands.h"
+#include "app/descriptor_cli.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "descriptors/calibration.h"
+#include "descriptors/descriptor_csv.h"
+#include "descriptors/plot.h"
+#include "descriptors/summary.h"
 
 namespace iamatree::app {
-void add_analyze_command(CLI::App&, int&) {}
+namespace {
+
+struct AnalyzeOptions {
+    DescriptorCliOptions common;
+    std::string out_dir = "output";
+    std::string calibration;
+    bool plot = false;
+};
+
+int run_analyze(const AnalyzeOptions& o) {
+    namespace fs = std::filesystem;
+    using namespace descriptors;
+    const std::vector<std::string> stems = unique_stems(o.common.motions);
+    // Fail before any work: a bad calibration or a missing gnuplot should not cost an analysis.
+    std::optional<Calibration> cal;
+    if (!o.calibration.empty()) cal = load_calibration(o.calibration);
+    if (o.plot && !gnuplot_available())
+        throw_input_error("", 0, "--plot needs gnuplot on PATH (Debian package gnuplot-nox); not found");
+    std::vector<PlotSeries> series;
+    for (std::size_t i = 0; i < o.common.motions.size(); ++i) {
+        const std::string& path = o.common.motions[i];
+        const DescriptorTable t = load_and_analyze(path, o.common);
+        if (cal) check_compatible(*cal, t, o.calibration);
+        const fs::path csv = fs::path(o.out_dir) / (stems[i] + ".descriptors.csv");
+        const fs::path summary = fs::path(o.out_dir) / (stems[i] + ".summary.json");
+        write_descriptor_csv(t, cal ? &*cal : nullptr, csv.string());
+        AnalysisOptions used = o.common.analysis;
+        used.lowpass = o.common.lowpass_hz > 0.0;
+        if (used.lowpass) used.lowpass_hz = o.common.lowpass_hz;
+        write_file_atomically(summary, summary_json(t, path, used));
+        inform("wrote " + csv.string() + " (" + std::to_string(t.frame_count()) + " frames) and " + summary.string());
+        series.push_back({stems[i], csv.string()});
+    }
+    if (o.plot) {
+        write_plots(series, o.out_dir);
+        inform("wrote " + (fs::path(o.out_dir) / "plots").string() + "/<descriptor>.{png,pdf}");
+    }
+    return 0;
+}
+
+}  // namespace
+
+void add_analyze_command(CLI::App& app, int& exit_code) {
+    auto o = std::make_shared<AnalyzeOptions>();
+    auto* sub = app.add_subcommand(
+        "analyze", "Expressive descriptors of motions: per-frame CSV at 200 Hz, JSON summary, optional plots");
+    add_descriptor_cli_options(*sub, o->common);
+    sub->add_option("-o,--output", o->out_dir, "Output directory (default output/)");
+    sub->add_option("--calibration", o->calibration,
+                    "Calibration JSON from `iamatree calibrate`: adds normalised n_* columns in [0, 1]")
+        ->check(CLI::ExistingFile);
+    sub->add_flag("--plot", o->plot, "Also draw one figure per descriptor with every motion overlaid (gnuplot)");
+    sub->callback([&exit_code, o] { exit_code = run_analyze(*o); });
+}
+
 }  // namespace iamatree::app

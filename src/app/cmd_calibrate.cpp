@@ -1,6 +1,44 @@
-// `iamatree calibrate`: not implemented yet; registers nothing so it does not appear in --help.
+// `iamatree calibrate MOTION... -o FILE.json [--mode robust|minmax]`: the scaling range of every
+// descriptor over a motion set (the paper scales all five motions by the same factors).
+#include <memory>
+
 #include "app/commands.h"
+#include "app/descriptor_cli.h"
+#include "core/log.h"
+#include "descriptors/calibration.h"
 
 namespace iamatree::app {
-void add_calibrate_command(CLI::App&, int&) {}
+namespace {
+
+struct CalibrateOptions {
+    DescriptorCliOptions common;
+    std::string output;
+    std::string mode = "robust";
+};
+
+int run_calibrate(const CalibrateOptions& o) {
+    using namespace descriptors;
+    std::vector<DescriptorTable> tables;
+    for (const std::string& path : o.common.motions) tables.push_back(load_and_analyze(path, o.common));
+    std::vector<const DescriptorTable*> ptrs;
+    for (const auto& t : tables) ptrs.push_back(&t);
+    Calibration c = calibrate(ptrs, o.mode);
+    c.motions = o.common.motions;
+    save_calibration(c, o.output);
+    inform("wrote " + o.output + " (" + c.mode + ", " + std::to_string(tables.size()) + " motions)");
+    return 0;
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app, int& exit_code) {
+    auto o = std::make_shared<CalibrateOptions>();
+    auto* sub = app.add_subcommand("calibrate", "Scaling ranges of every descriptor over a motion set (JSON)");
+    add_descriptor_cli_options(*sub, o->common);
+    sub->add_option("-o,--output", o->output, "Calibration JSON to write")->required();
+    sub->add_option("--mode", o->mode, "robust (p1/p99, default) or minmax (the paper's literal min/max)")
+        ->check(CLI::IsMember({"robust", "minmax"}));
+    sub->callback([&exit_code, o] { exit_code = run_calibrate(*o); });
+}
+
 }  // namespace iamatree::app
