@@ -1,4 +1,5 @@
 #include "motion/c3d_reader.h"
+#include "motion/c3d_motion.h"
 
 #include <gtest/gtest.h>
 
@@ -255,6 +256,13 @@ TEST(C3dReader, TenMegabytesParseInTensOfMilliseconds) {
         ASSERT_EQ(f.frame_count, 6250);
     }
     std::printf("parse_c3d: %.1f MB in %.1f ms (best of 5)\n", bytes.size() / 1e6, best * 1e3);
+    const C3dFile f = parse_c3d(bytes, "big.c3d");
+    LoadOptions o;
+    o.markerset = "none";
+    const auto t1 = std::chrono::steady_clock::now();
+    const Motion m = c3d_to_motion(f, o);
+    std::printf("c3d_to_motion: %d frames x %d points in %.1f ms\n", m.frame_count, m.point_count(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() * 1e3);
     EXPECT_LT(best, 0.5);  // generous for a loaded CI machine; typical figures are ~10x lower
 }
 
