@@ -82,12 +82,21 @@ std::vector<double> column(const std::string& csv_text, const std::string& name)
     return v;
 }
 
+// test::run_cli() empties test::temp_dir() (it puts its stdout/stderr there), so the inputs and
+// outputs of these tests live in a sibling directory.
+fs::path data_dir() {
+    const fs::path p = test::temp_dir().string() + ".data";
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
 struct Files {
     fs::path dir, calm, lively;
 };
 Files make_files() {
     Files f;
-    f.dir = test::temp_dir();
+    f.dir = data_dir();
     f.calm = f.dir / "calm.bvh";
     f.lively = f.dir / "lively.bvh";
     write_file_atomically(f.calm, wave_bvh(0.5, 20));
@@ -207,7 +216,7 @@ TEST(AnalyzeCli, PlotWritesPngAndPdfPerDescriptor) {
 // Effort of angry and happy above sad, on both shared contents.
 TEST(AnalyzeCli, BandaiEmotionOrderings) {
     IAT_REQUIRE_SHARED(bandai, "motions/bandai/dataset-1_bow_sad_001.bvh");
-    const fs::path dir = bandai.parent_path(), out = test::temp_dir();
+    const fs::path dir = bandai.parent_path(), out = data_dir();
     for (const std::string content : {"bow", "bye"}) {
         std::vector<std::string> args = {"analyze", "-o", out.string()};
         for (const char* s : {"happy", "angry", "sad"})
