@@ -67,3 +67,15 @@ void BM_AnalyzeMotion(benchmark::State& state) {
 BENCHMARK(BM_AnalyzeMotion)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+namespace {
+// The CoM model (motion module) on the same capture, to separate its cost from the descriptors'.
+void BM_CenterOfMass(benchmark::State& state) {
+    const iamatree::motion::Motion m = iamatree::test::stick_figure(6000, 200.0);
+    for (auto _ : state) {
+        auto com = iamatree::motion::center_of_mass(m);
+        benchmark::DoNotOptimize(com.data());
+    }
+}
+BENCHMARK(BM_CenterOfMass)->Unit(benchmark::kMillisecond);
+}  // namespace

@@ -73,7 +73,8 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     const WindowAlign align = window_align_from_name(o.window);
     if (input.frame_count < 2 || input.point_count() == 0)
         throw_input_error(input.source, 0, "motion has fewer than 2 frames or no points; nothing to analyse");
-    motion::Motion m = motion::resample(input, o.rate_hz);
+    // Already at the analysis rate: the spline through the samples returns the samples, so skip it.
+    motion::Motion m = input.fps == o.rate_hz ? input : motion::resample(input, o.rate_hz);
     const int n = m.frame_count;
     if (n < kMinAnalysisFrames) {
         std::ostringstream s;
