@@ -41,7 +41,12 @@ CliResult run_cli(const std::vector<std::string>& args) {
     CliResult r;
     const char* bin = std::getenv("IAT_BINARY");
     if (!bin) bin = IAT_DEFAULT_BINARY;
-    fs::path dir = temp_dir() / "cli";
+    // Own scratch directory per call: must not reuse temp_dir(), which empties the test's
+    // directory (and so would delete the inputs a test prepared there).
+    static int call = 0;
+    fs::path dir = fs::path(IAT_TEST_TMP_ROOT) /
+                   ("cli." + std::to_string(::getpid()) + "." + std::to_string(call++));
+    fs::remove_all(dir);
     fs::create_directories(dir);
     fs::path out = dir / "stdout", err = dir / "stderr";
     pid_t pid = fork();

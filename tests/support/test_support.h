@@ -21,7 +21,8 @@ struct CliResult {
     int signal = 0;
     std::string out, err;
 };
-// Runs the iamatree binary (IAT_BINARY) with `args`; stdin is /dev/null.
+// Runs the iamatree binary (IAT_BINARY) with `args`; stdin is /dev/null. Does not touch
+// temp_dir(), so inputs prepared there survive.
 CliResult run_cli(const std::vector<std::string>& args);
 
 }  // namespace iamatree::test
