@@ -8,5 +8,11 @@ mkdir -p "$out"
 "$build/bench/render_anchor" "$out"
 pt=$(command -v pathtracer || echo /usr/bin/embree3/pathtracer)
 cd "$out"
-echo "embree pathtracer ($pt):"
-"$pt" -c anchor.ecs --size 640 480 --spp 16 --threads 2 --benchmark 1 1 --legacy -o anchor_embree.ppm 2>&1 | tail -n 5
+echo "embree pathtracer ($pt), the brief's command:"
+"$pt" -c anchor.ecs --size 640 480 --spp 16 --threads 2 --benchmark 1 1 --legacy -o anchor_embree.ppm 2>&1 |
+  grep -E "BENCHMARK_RENDER_(AVG|MRAYPS_AVG) "
+# CPU seconds per frame: the difference of 1+3 and 1+1 benchmark frames (loading cancels out),
+# because wall times on a shared 2-core machine swing by 2x.
+cpu() { /usr/bin/time -f "%U %S" "$pt" -c anchor.ecs --size 640 480 --spp 16 --threads 2 --benchmark 1 "$1" --legacy 2>&1 >/dev/null | tail -n 1 | awk '{print $1 + $2}'; }
+c1=$(cpu 1); c3=$(cpu 3)
+echo "embree pathtracer CPU per frame: $(echo "$c1 $c3" | awk '{printf "%.3f", ($2 - $1) / 2}') s"
