@@ -1,6 +1,7 @@
 // `iamatree synth`: the demo performer. Writes "The Disappearing Box" mime played in one of five
 // emotions as a BVH file (motions/*.bvh are made with it; see motions/README.md).
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "app/commands.h"
@@ -33,9 +34,10 @@ int run_synth(const SynthArgs& args) {
     validate(options);
     const motion::BvhDocument doc = synthesize_performance(options);
     motion::write_bvh(args.output, doc);
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%g", args.rate_hz);
     inform("wrote " + args.output + ": " + std::string(emotion_name(*emotion)) + ", " +
-           std::to_string(doc.frame_count) + " frames at " + std::to_string(args.rate_hz) + " Hz, seed " +
-           std::to_string(args.seed));
+           std::to_string(doc.frame_count) + " frames at " + rate + " Hz, seed " + std::to_string(args.seed));
     return 0;
 }
 

@@ -2,6 +2,8 @@
 // orderings the descriptors must later find (computed here from the performer's own FK with
 // the formulas of descriptors.md §3.3, §3.5, §3.6 and the de Leva CoM of §5.1).
 #include "motion/synth/performer.h"
+#include "motion/center_of_mass.h"
+#include "motion/load_motion.h"
 
 #include <gtest/gtest.h>
 
@@ -214,6 +216,83 @@ TEST(SynthPerformance, EmotionOrderingsMatchRealCaptures) {
             EXPECT_LT(d[e].time_effort, std::min(d[Emotion::Happy].time_effort, d[Emotion::Stressed].time_effort));
         }
     }
+}
+
+// The BVH read back through the project's reader: rate, frames, stature, roles, and the same
+// positions as the performer's FK (Y-up cm -> Z-up m: (x, y, z) -> (x, -z, y) / 100).
+TEST(SynthReadBack, LoadMotionSeesThePerformerAsWritten) {
+    const SynthOptions o{Emotion::Happy, 3.0, 1, kRate};
+    const auto poses = synthesize_poses(o);
+    const auto path = test::temp_dir() / "happy.bvh";
+    write_bvh(path, to_bvh(poses, kRate));
+    const Motion m = load_motion(path.string());
+    EXPECT_DOUBLE_EQ(m.fps, 200.0);
+    EXPECT_EQ(m.frame_count, 600);
+    EXPECT_GT(m.stature_m, 1.65);  // the reader estimates stature from chain lengths
+    EXPECT_LT(m.stature_m, 1.90);
+    for (Role r : {Role::Pelvis, Role::Neck, Role::Head, Role::HeadTop, Role::LeftShoulder, Role::RightShoulder,
+                   Role::LeftElbow, Role::RightElbow, Role::LeftHand, Role::RightHand, Role::LeftHip,
+                   Role::RightHip, Role::LeftKnee, Role::RightKnee, Role::LeftAnkle, Role::RightAnkle,
+                   Role::LeftToe, Role::RightToe})
+        EXPECT_TRUE(m.has(r)) << role_name(r);
+    EXPECT_EQ(m.point_names[m.role(Role::LeftShoulder)], "LeftArm");
+    const auto& joints = performer_joints();
+    WorldPose w;
+    for (int k : {0, 299, 599}) {
+        forward_kinematics(poses[k], w);
+        for (int j = 0; j < kJointCount; ++j) {
+            const int p = m.find_point(joints[j].name);
+            ASSERT_GE(p, 0) << joints[j].name;
+            const Vec3 expected = Vec3{w.joint[j].x, -w.joint[j].z, w.joint[j].y} * 0.01;
+            EXPECT_LT(glm::length(m.at(k, p) - expected), 2e-4) << joints[j].name << " frame " << k;
+        }
+    }
+}
+
+// The same orderings computed on the Motion the reader returns, with the project's de Leva CoM.
+TEST(SynthReadBack, OrderingsHoldOnTheLoadedFiles) {
+    std::map<Emotion, Descriptors> d;
+    const auto dir = test::temp_dir();
+    for (Emotion e : {Emotion::Happy, Emotion::Sad, Emotion::Stressed}) {
+        const auto path = dir / (std::string(emotion_name(e)) + ".bvh");
+        write_bvh(path, synthesize_performance({e, 24.0, 1, kRate}));
+        const Motion m = load_motion(path.string());
+        std::vector<int> pts;
+        for (const auto& j : performer_joints()) pts.push_back(m.find_point(j.name));
+        const double dt = 1.0 / m.fps;
+        const int n = m.frame_count;
+        Descriptors x;
+        std::vector<double> energy(n, 0.0);
+        for (int k = 1; k + 1 < n; ++k) {
+            double acc = 0.0, en = 0.0;
+            for (int p : pts) {
+                acc += glm::length(m.at(k + 1, p) - 2.0 * m.at(k, p) + m.at(k - 1, p)) / (dt * dt);
+                const double v = glm::length(m.at(k + 1, p) - m.at(k - 1, p)) / (2.0 * dt);
+                en += v * v;
+            }
+            x.time_effort += acc / pts.size() / (n - 2);
+            energy[k] = en / pts.size();
+        }
+        for (int k = 1; k + 1 < n; ++k) {
+            double mx = 0.0;
+            for (int i = std::max(1, k - 19); i <= k; ++i) mx = std::max(mx, energy[i]);
+            x.weight_effort += mx / (n - 2);
+        }
+        const auto com = center_of_mass(m);
+        for (int k = 0; k < n; ++k) {
+            double s = 0.0;
+            for (Role r : {Role::LeftHand, Role::RightHand, Role::LeftAnkle, Role::RightAnkle, Role::LeftShoulder,
+                           Role::RightShoulder, Role::Head})
+                s += glm::length(m.at(k, m.role(r)) - com[k]);
+            x.extensiveness += s / 7.0 / n;
+        }
+        d[e] = x;
+    }
+    for (Emotion e : {Emotion::Happy, Emotion::Stressed}) {
+        EXPECT_GT(d[e].time_effort, 1.5 * d[Emotion::Sad].time_effort) << emotion_name(e);
+        EXPECT_GT(d[e].weight_effort, 1.5 * d[Emotion::Sad].weight_effort) << emotion_name(e);
+    }
+    EXPECT_GT(d[Emotion::Happy].extensiveness, 1.06 * d[Emotion::Sad].extensiveness);
 }
 
 TEST(SynthCli, WritesADeterministicFile) {
