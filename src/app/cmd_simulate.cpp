@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/log.h"
@@ -17,10 +18,11 @@ struct SimulateOptions {
     std::string output;
     double fps = 25.0;
     std::string format = "binary";
+    std::vector<std::string> defines;
 };
 
 int run_simulate(const SimulateOptions& o) {
-    const auto trees = pipeline::load_scene_trees(o.scene);
+    const auto trees = pipeline::load_scene_trees(o.scene, o.defines);
     pipeline::AnimationOptions options;
     options.fps = o.fps;
     const pipeline::SceneAnimation anim = pipeline::SceneAnimation::simulate(trees, options);
@@ -44,6 +46,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
     sub->add_option("--fps", opts->fps, "Output frames per second")->check(CLI::Range(0.001, 1000.0));
     sub->add_option("--format", opts->format, "Cache format: binary (for render) or json (for inspection)")
         ->check(CLI::IsMember({"binary", "json"}));
+    sub->add_option("-D,--define", opts->defines, "Override a scene value, e.g. -D tree[0].seed=7 (repeatable)");
     sub->callback([&exit_code, opts] { exit_code = run_simulate(*opts); });
 }
 

@@ -9,6 +9,8 @@
 
 namespace iamatree::pipeline {
 
-std::vector<scene::TreeSpec> load_scene_trees(const std::string& path);
+// `defines` are "-D key=value" overrides (scene::apply_define), applied before validation.
+std::vector<scene::TreeSpec> load_scene_trees(const std::string& path,
+                                              const std::vector<std::string>& defines = {});
 
 }  // namespace iamatree::pipeline

@@ -7,24 +7,10 @@
 
 namespace iamatree::sim {
 
-LeafSystem::LeafSystem(const LeafParams& params, std::uint64_t seed, int tree_index)
-    : m_params(params), m_seed(seed), m_tree(tree_index) {
-    m_leaves.reserve(1024);
-}
-
-void LeafSystem::advance(double dt) {
-    for (LeafState& l : m_leaves) {
-        l.position += l.velocity * dt;  // x(t+dt) = x(t) + v dt, v constant
-        l.age_s += dt;
-        const double a = std::min(l.age_s / l.lifetime_s, 1.0);
-        l.size = m_params.size * (1.0 - kLeafShrink * a);
-    }
-    const double ground = m_params.ground_z;
-    m_leaves.erase(std::remove_if(m_leaves.begin(), m_leaves.end(),
-                                  [ground](const LeafState& l) {
-                                      return l.position.z <= ground || l.age_s >= l.lifetime_s;
-                                  }),
-                   m_leaves.end());
+LeafSystem::LeafSystem(const LeafParams& params, std::uint64_t seed, int tree_index, double dt)
+    : m_params(params), m_dt(dt), m_seed(seed), m_tree(tree_index) {
+    m_particles.reserve(1024);
+    m_deaths.assign(static_cast<std::size_t>(std::ceil(kMaxLeafLifetimeS / dt)) + 2, 0u);
 }
 
 LeafState LeafSystem::make_leaf(int emitter, std::uint64_t index, const Vec3& tip,
@@ -53,25 +39,71 @@ LeafState LeafSystem::make_leaf(int emitter, std::uint64_t index, const Vec3& ti
         const double height = l.position.z - m_params.ground_z;
         life = l.velocity.z < 0.0 ? height / -l.velocity.z : kMaxLeafLifetimeS;
     }
-    l.lifetime_s = std::clamp(life, 1e-3, kMaxLeafLifetimeS);
+    l.lifetime_s = std::clamp(life, m_dt, kMaxLeafLifetimeS);
     l.size = m_params.size;
     l.hue_control = c.leaf_hue;
     l.value_control = c.leaf_value;
     return l;
 }
 
-void LeafSystem::emit(double dt, const mapping::ControlSample& c, double unit,
+std::int64_t LeafSystem::steps_to_live(const LeafState& b) const {
+    // First n >= 1 with n dt >= lifetime, or with z0 + v.z n dt <= ground.
+    auto n_life = static_cast<std::int64_t>(std::ceil(b.lifetime_s / m_dt - 1e-9));
+    if (b.velocity.z < 0.0) {
+        const double n = (m_params.ground_z - b.position.z) / (b.velocity.z * m_dt);
+        n_life = std::min(n_life, static_cast<std::int64_t>(std::ceil(std::max(n, 0.0))));
+    }
+    return std::clamp<std::int64_t>(n_life, 1, static_cast<std::int64_t>(m_deaths.size()) - 1);
+}
+
+double LeafSystem::leaf_size(double age_s, double lifetime_s) const {
+    // "The older the smaller": linear from size0 to (1 - kLeafShrink) size0 over the lifetime.
+    return m_params.size * (1.0 - kLeafShrink * std::min(age_s / lifetime_s, 1.0));
+}
+
+void LeafSystem::emit(std::int64_t step, const mapping::ControlSample& c, double unit,
                       const std::array<Vec3, kBranchCount>& tips_world) {
+    const std::size_t ring = m_deaths.size();
+    auto slot = [ring](std::int64_t s) { return static_cast<std::size_t>(s % static_cast<std::int64_t>(ring)); };
+    // Leaves whose death step is `step` are gone now.
+    m_live -= m_deaths[slot(step)];
+    m_deaths[slot(step)] = 0;
     const double rate = std::max(0.0, m_params.rate_max * c.leaf_rate);  // particles/s per emitter
     for (int e = 0; e < kBranchCount; ++e) {
         const auto ei = static_cast<std::size_t>(e);
-        m_accumulator[ei] += rate * dt;  // fractional accumulation
+        m_accumulator[ei] += rate * m_dt;  // fractional accumulation
         while (m_accumulator[ei] >= 1.0) {
             m_accumulator[ei] -= 1.0;
-            m_leaves.push_back(make_leaf(e, m_count[ei]++, tips_world[ei], c, unit));
+            Particle p;
+            p.born = make_leaf(e, m_count[ei]++, tips_world[ei], c, unit);
+            p.birth_step = step;
+            p.death_step = step + steps_to_live(p.born);
+            ++m_deaths[slot(p.death_step)];
+            ++m_live;
+            m_particles.push_back(p);
         }
     }
-    m_peak = std::max(m_peak, m_leaves.size());
+    m_peak = std::max(m_peak, m_live);
+    // Amortised compaction of the dead (order kept).
+    if (step % 64 == 0)
+        m_particles.erase(std::remove_if(m_particles.begin(), m_particles.end(),
+                                         [step](const Particle& p) { return p.death_step <= step; }),
+                          m_particles.end());
+}
+
+std::vector<LeafState> LeafSystem::snapshot(std::int64_t step) const {
+    std::vector<LeafState> out;
+    out.reserve(m_live);
+    for (const Particle& p : m_particles) {
+        if (p.death_step <= step || p.birth_step > step) continue;
+        LeafState l = p.born;
+        const double age = static_cast<double>(step - p.birth_step) * m_dt;
+        l.age_s = age;
+        l.position = p.born.position + p.born.velocity * age;  // x0 + v t: x += v dt, exactly
+        l.size = leaf_size(age, l.lifetime_s);
+        out.push_back(l);
+    }
+    return out;
 }
 
 }  // namespace iamatree::sim

@@ -5,9 +5,11 @@
 //   v      = unit * (U(-1,1) spread, U(-1,1) spread, leaf_vz)   fixed at birth
 //            (spread from Space Effort T=10, leaf_vz from Time Effort T=10; unit in m/s)
 //   x0     = tip + birth_radius * (uniform point in the unit ball)
+//   x(n)   = x0 + v (n dt) after n steps: the closed form of x += v dt for a constant v (no
+//            per-step work, no accumulated rounding)
 //   size   = size0 * (1 - 0.5 age / lifetime)   ("the older the smaller")
-//   death  : z <= ground, or age >= lifetime; lifetime = leaves.lifetime_s, or when 0 the time
-//            the leaf needs to reach the ground from its birth height (capped at 60 s)
+//   death  : at the first step n >= 1 with z(n) <= ground or n dt >= lifetime, where lifetime =
+//            leaves.lifetime_s, or when 0 the time to reach the ground (capped at 60 s)
 // Each leaf's draws come from Rng::for_key(seed, LeafBirth, tree, emitter, index): results never
 // depend on threads or on other leaves.
 #include <array>
@@ -39,30 +41,41 @@ constexpr std::uint64_t leaf_id(int tree, int emitter, std::uint64_t index) {
 class LeafSystem {
 public:
     LeafSystem() = default;
-    LeafSystem(const LeafParams& params, std::uint64_t seed, int tree_index);
+    LeafSystem(const LeafParams& params, std::uint64_t seed, int tree_index, double dt);
 
-    // Moves every live leaf by v dt, ages it, removes the dead (order kept).
-    void advance(double dt);
-    // Emits this step's leaves at the tips (world space) under controls c.
-    void emit(double dt, const mapping::ControlSample& c, double velocity_unit_m_s,
+    // Emits the leaves born at `step` at the tips (world space) under controls c (accumulating
+    // rate * dt per emitter), and forgets leaves dead by then (amortised).
+    void emit(std::int64_t step, const mapping::ControlSample& c, double velocity_unit_m_s,
               const std::array<Vec3, kBranchCount>& tips_world);
 
-    const std::vector<LeafState>& leaves() const { return m_leaves; }
+    // The leaves alive at `step` (>= the last emit step), in birth order, with position, age and
+    // size at that step.
+    std::vector<LeafState> snapshot(std::int64_t step) const;
+    std::size_t live() const { return m_live; }  // alive after the last emit
     std::uint64_t emitted(int emitter) const { return m_count[static_cast<std::size_t>(emitter)]; }
     std::size_t peak_live() const { return m_peak; }
 
-    // The leaf born as `index` of `emitter` at `tip` under controls c (pure function of its key).
+    // The leaf born as `index` of `emitter` at `tip` under controls c (pure function of its key),
+    // at age 0; and the number of steps it lives (it is gone at birth step + steps_to_live).
     LeafState make_leaf(int emitter, std::uint64_t index, const Vec3& tip, const mapping::ControlSample& c,
                         double velocity_unit_m_s) const;
+    std::int64_t steps_to_live(const LeafState& born) const;
+    double leaf_size(double age_s, double lifetime_s) const;
 
 private:
+    struct Particle {
+        LeafState born;  // at birth (age 0, position x0)
+        std::int64_t birth_step = 0, death_step = 0;
+    };
     LeafParams m_params;
+    double m_dt = 1.0 / 200.0;
     std::uint64_t m_seed = 1;
     int m_tree = 0;
     std::array<double, kBranchCount> m_accumulator{};
     std::array<std::uint64_t, kBranchCount> m_count{};
-    std::vector<LeafState> m_leaves;
-    std::size_t m_peak = 0;
+    std::vector<Particle> m_particles;      // may still hold dead ones (compacted every 64 steps)
+    std::vector<std::uint32_t> m_deaths;    // ring: number of leaves dying at each future step
+    std::size_t m_live = 0, m_peak = 0;
 };
 
 }  // namespace iamatree::sim

@@ -17,7 +17,7 @@ TreeSim::TreeSim(const TreeParams& params, mapping::Controls controls)
     : m_params(params),
       m_controls(std::move(controls)),
       m_lattice(relative_tips(params)),
-      m_leaves(params.leaves, params.seed, params.tree_index) {}
+      m_leaves(params.leaves, params.seed, params.tree_index, 1.0 / m_controls.rate_hz()) {}
 
 StageInputs TreeSim::inputs_at(std::int64_t k, double frac) const {
     // Controls are linear between samples; the centre's path c(t) = s(t) c0 + d(t) is then linear
@@ -39,13 +39,12 @@ void TreeSim::step() {
     const double h = dt();
     const StageInputs in0 = inputs_at(m_step, 0.0), in_half = inputs_at(m_step, 0.5),
                       in1 = inputs_at(m_step, 1.0);
-    m_leaves.advance(h);
     m_lattice.step_rk4(h, in0, in_half, in1);
     ++m_step;
     check_stable();
     const mapping::ControlSample c = m_controls.at(m_step, 0.0);
     const auto& x = m_lattice.tip_positions();
-    m_leaves.emit(h, c, m_controls.leaf_velocity_unit_m_s(),
+    m_leaves.emit(m_step, c, m_controls.leaf_velocity_unit_m_s(),
                   {m_params.apex + x[0], m_params.apex + x[1], m_params.apex + x[2]});
 }
 
@@ -101,7 +100,7 @@ TreeState TreeSim::state() const {
         sp.p1 = s.particles[static_cast<std::size_t>(kTip0 + b)];  // branch tip from the MSS
         sp.m1 = Vec3(0.0, 0.0, c.m1_z);                          // m1.z <- -scaled ShapeD
     }
-    s.leaves = m_leaves.leaves();
+    s.leaves = m_leaves.snapshot(m_step);
     return s;
 }
 

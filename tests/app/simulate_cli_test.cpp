@@ -28,6 +28,15 @@ TEST(SimulateCli, RealCaptureTwiceGivesIdenticalBytes) {
     EXPECT_EQ(ca, slurp(dir / "b.cache"));
     EXPECT_EQ(ca.substr(0, 8), "IATCACHE");
 
+    // -D overrides a scene value (another seed: other leaves), unknown keys stay errors.
+    const auto d = test::run_cli({"simulate", (dir / "one.toml").string(), "-D", "tree[0].seed=7", "-o",
+                                  (dir / "d.cache").string()});
+    ASSERT_EQ(d.exit_code, 0) << d.err;
+    EXPECT_NE(slurp(dir / "d.cache"), ca);
+    const auto u = test::run_cli({"simulate", (dir / "one.toml").string(), "-D", "tree[0].sede=7"});
+    EXPECT_EQ(u.exit_code, 2);
+    EXPECT_NE(u.err.find("sede"), std::string::npos) << u.err;
+
     const auto j = test::run_cli({"simulate", (dir / "one.toml").string(), "--fps", "10", "--format", "json", "-o",
                                   (dir / "a.json").string()});
     ASSERT_EQ(j.exit_code, 0) << j.err;

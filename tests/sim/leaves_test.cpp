@@ -9,6 +9,7 @@ namespace iamatree::sim {
 namespace {
 
 const std::array<Vec3, 3> kTips = {Vec3(0.5, 0, 1.3), Vec3(-0.25, 0.43, 1.3), Vec3(-0.25, -0.43, 1.3)};
+constexpr double kDt = 1.0 / 200;
 
 mapping::ControlSample controls(double rate, double vz = -1.0, double spread = 0.01) {
     mapping::ControlSample c;
@@ -21,42 +22,43 @@ mapping::ControlSample controls(double rate, double vz = -1.0, double spread = 0
 TEST(Leaves, EmissionCountIsTheIntegralOfTheRate) {
     LeafParams p;
     p.rate_max = 137.0;
-    p.lifetime_s = 0.01;  // keep the live set small; we count births
-    LeafSystem s(p, 7, 0);
-    const double dt = 1.0 / 200;
+    LeafSystem s(p, 7, 0, kDt);
     double integral = 0.0;
-    for (int k = 0; k < 6000; ++k) {
+    for (int k = 1; k <= 6000; ++k) {
         const double r = 0.5 + 0.5 * std::sin(k * 0.01);  // varying Time Effort
-        s.advance(dt);
-        s.emit(dt, controls(r), 0.5, kTips);
-        integral += p.rate_max * r * dt;
+        s.emit(k, controls(r), 0.5, kTips);
+        integral += p.rate_max * r * kDt;
     }
     for (int e = 0; e < 3; ++e) EXPECT_NEAR(static_cast<double>(s.emitted(e)), integral, 1.0);
+    EXPECT_EQ(s.live(), s.snapshot(6000).size());
 }
 
-TEST(Leaves, VelocityIsConstantAfterBirthAndPositionsIntegrate) {
+TEST(Leaves, VelocityIsConstantAfterBirthAndXAdvancesByVdt) {
     LeafParams p;
     p.rate_max = 50.0;
-    LeafSystem s(p, 3, 1);
-    const double dt = 1.0 / 200;
-    std::map<std::uint64_t, LeafState> born;
-    for (int k = 0; k < 2000; ++k) {
+    LeafSystem s(p, 3, 1, kDt);
+    std::map<std::uint64_t, LeafState> prev;
+    std::size_t checked = 0;
+    for (int k = 1; k < 2000; ++k) {
         // Controls change every step: born leaves must not notice.
-        s.advance(dt);
-        for (const LeafState& l : s.leaves()) {
-            auto it = born.find(l.id);
-            if (it == born.end()) continue;
-            EXPECT_EQ(l.velocity, it->second.velocity);
-            EXPECT_LE(l.size, it->second.size);  // the older the smaller
+        s.emit(k, controls(1.0, -0.5 - 1.5 * (k % 7) / 6.0, 0.01 * (k % 3) / 2.0), 0.5, kTips);
+        std::map<std::uint64_t, LeafState> now;
+        for (const LeafState& l : s.snapshot(k)) {
+            auto it = prev.find(l.id);
+            if (it != prev.end()) {
+                EXPECT_EQ(l.velocity, it->second.velocity);
+                const Vec3 expect = it->second.position + l.velocity * kDt;  // x(t+dt) = x(t) + v dt
+                EXPECT_NEAR(glm::length(l.position - expect), 0.0, 1e-12);
+                EXPECT_LT(l.size, it->second.size);  // the older the smaller
+                EXPECT_NEAR(l.age_s, it->second.age_s + kDt, 1e-12);
+                ++checked;
+            }
+            now[l.id] = l;
         }
-        s.emit(dt, controls(1.0, -0.5 - 1.5 * (k % 7) / 6.0, 0.01 * (k % 3) / 2.0), 0.5, kTips);
-        for (const LeafState& l : s.leaves())
-            if (!born.count(l.id)) born[l.id] = l;
+        prev = std::move(now);
     }
-    ASSERT_GT(born.size(), 100u);
-    // x(t+dt) = x(t) + v dt.
-    LeafSystem one(p, 3, 1);
-    LeafState l = one.make_leaf(0, 5, kTips[0], controls(1.0), 0.5);
+    EXPECT_GT(checked, 1000u);
+    LeafState l = s.make_leaf(0, 5, kTips[0], controls(1.0), 0.5);
     EXPECT_LT(l.velocity.z, 0.0);
     EXPECT_LE(std::abs(l.velocity.x), 0.01 * 0.5);
     EXPECT_LE(glm::length(l.position - kTips[0]), p.birth_radius + 1e-12);
@@ -64,7 +66,7 @@ TEST(Leaves, VelocityIsConstantAfterBirthAndPositionsIntegrate) {
 
 TEST(Leaves, DrawsAreKeyedBySeedTreeEmitterAndIndex) {
     LeafParams p;
-    LeafSystem a(p, 11, 2), b(p, 11, 2), c(p, 12, 2);
+    LeafSystem a(p, 11, 2, kDt), b(p, 11, 2, kDt), c(p, 12, 2, kDt);
     const auto la = a.make_leaf(1, 42, kTips[1], controls(1.0), 0.5);
     const auto lb = b.make_leaf(1, 42, kTips[1], controls(1.0), 0.5);
     const auto lc = c.make_leaf(1, 42, kTips[1], controls(1.0), 0.5);
@@ -78,27 +80,27 @@ TEST(Leaves, DieOnTheGroundOrAtTheEndOfTheirLifetime) {
     LeafParams p;
     p.rate_max = 200.0;
     p.ground_z = 0.0;
-    LeafSystem s(p, 1, 0);
-    const double dt = 1.0 / 200;
-    s.emit(dt, controls(1.0, -1.0, 0.0), 0.5, kTips);
-    ASSERT_EQ(s.leaves().size(), 3u);
-    const double life = s.leaves()[0].lifetime_s;  // ~1.3 m at 0.5 m/s
-    EXPECT_NEAR(life, s.leaves()[0].position.z / 0.5, 1e-9);
-    int steps = 0;
-    while (!s.leaves().empty() && steps < 10000) {
-        s.advance(dt);
-        for (const auto& l : s.leaves()) EXPECT_GT(l.position.z, 0.0);
-        ++steps;
+    LeafSystem s(p, 1, 0, kDt);
+    s.emit(0, controls(1.0, -1.0, 0.0), 0.5, kTips);
+    const auto born = s.snapshot(0);
+    ASSERT_EQ(born.size(), 3u);
+    const double life = born[0].lifetime_s;  // ~1.3 m at 0.5 m/s
+    EXPECT_NEAR(life, born[0].position.z / 0.5, 1e-9);
+    int k = 1;
+    for (; k < 10000; ++k) {
+        s.emit(k, controls(0.0), 0.5, kTips);
+        const auto live = s.snapshot(k);
+        if (live.empty()) break;
+        for (const auto& l : live) EXPECT_GT(l.position.z, 0.0);
     }
-    EXPECT_NEAR(steps * dt, life, 0.1);
+    EXPECT_NEAR(k * kDt, life, 0.1);
+    EXPECT_EQ(s.live(), 0u);
     // A fixed lifetime ends earlier.
     p.lifetime_s = 0.5;
-    LeafSystem q(p, 1, 0);
-    q.emit(dt, controls(1.0), 0.5, kTips);
-    for (int k = 0; k < 99; ++k) q.advance(dt);
-    EXPECT_EQ(q.leaves().size(), 3u);
-    q.advance(dt);
-    EXPECT_TRUE(q.leaves().empty());
+    LeafSystem q(p, 1, 0, kDt);
+    q.emit(0, controls(1.0), 0.5, kTips);
+    EXPECT_EQ(q.snapshot(99).size(), 3u);
+    EXPECT_TRUE(q.snapshot(100).empty());
 }
 
 }  // namespace
