@@ -73,8 +73,14 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     const WindowAlign align = window_align_from_name(o.window);
     if (input.frame_count < 2 || input.point_count() == 0)
         throw_input_error(input.source, 0, "motion has fewer than 2 frames or no points; nothing to analyse");
-    // Already at the analysis rate: the spline through the samples returns the samples, so skip it.
-    motion::Motion m = input.fps == o.rate_hz ? input : motion::resample(input, o.rate_hz);
+    // Already at the analysis rate: the spline through the samples returns the samples, so skip it
+    // (and the copy, unless the low-pass needs a private one).
+    motion::Motion owned;
+    const motion::Motion* source = &input;
+    if (input.fps != o.rate_hz) owned = motion::resample(input, o.rate_hz);
+    else if (o.lowpass) owned = input;
+    if (input.fps != o.rate_hz || o.lowpass) source = &owned;
+    const motion::Motion& m = *source;
     const int n = m.frame_count;
     if (n < kMinAnalysisFrames) {
         std::ostringstream s;
@@ -110,7 +116,7 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     if (rhip >= 0) used.push_back(rhip);
     if (o.gaps == "fail") fail_on_gap(m, used, o.rate_hz);
 
-    if (o.lowpass) lowpass_positions(m.positions, n, m.point_count(), o.rate_hz, o.lowpass_hz);
+    if (o.lowpass) lowpass_positions(owned.positions, n, m.point_count(), o.rate_hz, o.lowpass_hz);
 
     // CoM: de Leva segment model; a motion without the roles it needs falls back to the mean of
     // the joints (said on stderr, since that is a cruder estimate).
@@ -129,7 +135,9 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     if (o.weights == "mass") reweight(joints, point_weights);
 
     const SeriesView x{m.positions.data(), n, m.point_count()};
-    Kinematics kin;
+    // Per-thread buffers reused across calls: the v/a/j arrays are ~10 MB for a 30 s capture and
+    // first-touch page faults of fresh ones cost more than the descriptors themselves.
+    thread_local Kinematics kin;
     central_differences(x, 1.0 / o.rate_hz, kin);
 
     DescriptorTable t;
