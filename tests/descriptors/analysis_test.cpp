@@ -53,10 +53,12 @@ TEST(Analysis, MoreEnergeticFigureHasHigherEfforts) {
 // 200 Hz by the natural spline. Stated tolerances on the mean over frames 0.5 s .. end − 0.5 s:
 // positions-based (CoM, offsets, BV, Extensiveness, Space) 1 %, Weight (v²) 2 %, Time (a) 5 %,
 // Shape 5 %, Flow (jerk of a piecewise cubic: its C² interpolant has piecewise-constant jerk) 25 %.
-TEST(Analysis, RateConsistency200HzVs30HzResampled) {
-    const double duration = 6.0;
-    const DescriptorTable hi = analyze_motion(test::stick_figure(static_cast<int>(duration * 200) + 1, 200.0));
-    const DescriptorTable lo = analyze_motion(test::stick_figure(static_cast<int>(duration * 30) + 1, 30.0));
+class RateConsistency : public ::testing::TestWithParam<double> {};
+
+TEST_P(RateConsistency, At200HzVs30HzResampled) {
+    const double duration = 6.0, energy = GetParam();
+    const DescriptorTable hi = analyze_motion(test::stick_figure(static_cast<int>(duration * 200) + 1, 200.0, energy));
+    const DescriptorTable lo = analyze_motion(test::stick_figure(static_cast<int>(duration * 30) + 1, 30.0, energy));
     ASSERT_EQ(lo.frame_count(), hi.frame_count());
     auto interior_mean = [](const DescriptorTable& t, const std::string& c) {
         double s = 0.0;
@@ -71,11 +73,14 @@ TEST(Analysis, RateConsistency200HzVs30HzResampled) {
     for (const auto& [name, rel] : tol) {
         const double a = interior_mean(hi, name), b = interior_mean(lo, name);
         EXPECT_NEAR(b, a, rel * std::abs(a)) << name;
-        std::printf("rate consistency %-18s 30 Hz/200 Hz = %.4f\n", name.c_str(), b / a);
+        std::printf("rate consistency (energy %.1f) %-18s 30 Hz/200 Hz = %.4f\n", energy, name.c_str(), b / a);
     }
     for (const char* c : {"com_x", "com_y", "com_z", "com_offset_x", "com_offset_y", "com_offset_z"})
         EXPECT_NEAR(interior_mean(lo, c), interior_mean(hi, c), 2e-3) << c;  // metres
 }
+
+// energy 1: arms at 0.7 Hz; energy 3: 2.1 Hz with 3× the amplitude (fast waving).
+INSTANTIATE_TEST_SUITE_P(Analysis, RateConsistency, ::testing::Values(1.0, 3.0));
 
 TEST(Analysis, GapsFailByDefaultAndSkipGivesNanRows) {
     motion::Motion m = test::stick_figure(400, 200.0);
