@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -56,6 +57,7 @@ struct Descriptors {
     double time_effort = 0.0;    // mean over frames of (1/N) Σ ‖a_i‖        [m/s²]
     double weight_effort = 0.0;  // mean over frames of max over 20 frames of (1/N) Σ ‖v_i‖²
     double extensiveness = 0.0;  // mean over frames of (1/7) Σ ‖x_e − CoM‖ [m]
+    double shape_directional = 0.0;  // mean over 10-frame blocks of Σ_hands ½ Σ‖v×a‖ / Σ‖v‖³ [1/m]
 };
 
 Descriptors descriptors_of(Emotion e, std::uint64_t seed, double seconds = 24.0) {
@@ -92,6 +94,24 @@ Descriptors descriptors_of(Emotion e, std::uint64_t seed, double seconds = 24.0)
         d.extensiveness += s / 7.0;
     }
     d.extensiveness /= n;
+    // Shape Directional (descriptors.md §3.1): blocks whose hand barely moves reuse the previous value.
+    std::array<double, 2> previous{0.0, 0.0};
+    int blocks = 0;
+    for (int b = 0; 10 * b + 10 < n - 1; ++b, ++blocks) {
+        for (int s = 0; s < 2; ++s) {
+            const int j = idx(s == 0 ? Joint::LeftHand : Joint::RightHand);
+            double num = 0.0, den = 0.0;
+            for (int k = std::max(1, 10 * b); k < 10 * b + 10; ++k) {
+                const Vec3 v = (world[k + 1].joint[j] - world[k - 1].joint[j]) * 0.01 / (2.0 * dt);
+                const Vec3 a = (world[k + 1].joint[j] - 2.0 * world[k].joint[j] + world[k - 1].joint[j]) * 0.01 / (dt * dt);
+                num += glm::length(glm::cross(v, a));
+                den += std::pow(glm::length(v), 3.0);
+            }
+            if (den >= std::pow(0.05, 3.0) * 10) previous[s] = num / den;
+            d.shape_directional += 0.5 * previous[s];
+        }
+    }
+    d.shape_directional /= blocks;
     return d;
 }
 
@@ -202,14 +222,17 @@ TEST(SynthPerformance, EmotionOrderingsMatchRealCaptures) {
         const auto& sad = d[Emotion::Sad];
         if (seed == 1)
             for (const auto& [e, x] : d)
-                std::printf("  %-8s time_effort %.3f  weight_effort %.4f  extensiveness %.4f\n",
-                            std::string(emotion_name(e)).c_str(), x.time_effort, x.weight_effort, x.extensiveness);
+                std::printf("  %-8s time_effort %.3f  weight_effort %.4f  extensiveness %.4f  shape_d %.2f\n",
+                            std::string(emotion_name(e)).c_str(), x.time_effort, x.weight_effort, x.extensiveness,
+                            x.shape_directional);
         // Robust margins: at least ×1.5 on the efforts, +6 % on extensiveness.
         for (Emotion e : {Emotion::Happy, Emotion::Stressed}) {
             EXPECT_GT(d[e].time_effort, 1.5 * sad.time_effort) << emotion_name(e) << " seed " << seed;
             EXPECT_GT(d[e].weight_effort, 1.5 * sad.weight_effort) << emotion_name(e) << " seed " << seed;
         }
         EXPECT_GT(d[Emotion::Happy].extensiveness, 1.06 * sad.extensiveness) << "seed " << seed;
+        // descriptors.md §6.4: slower, smaller sad paths are more curved than happy ones.
+        EXPECT_GT(sad.shape_directional, d[Emotion::Happy].shape_directional) << "seed " << seed;
         // Arousal order of descriptors.md §6.7: cool and neutral between happy/stressed and sad.
         for (Emotion e : {Emotion::Cool, Emotion::Neutral}) {
             EXPECT_GT(d[e].time_effort, sad.time_effort) << emotion_name(e);

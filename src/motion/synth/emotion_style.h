@@ -41,6 +41,7 @@ struct EmotionStyle {
     double twitch_rate_hz;       // sudden short jerks per second
     double twitch_deg;
     double breath_deg;           // chest breathing amplitude
+    double hand_circle_deg;      // slow small circles of the hands (sad: curved, hesitant paths)
 };
 
 const EmotionStyle& emotion_style(Emotion e);

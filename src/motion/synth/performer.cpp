@@ -265,8 +265,10 @@ private:
             at(clav).y = -m * s.protraction_deg;
             // Arms never go through the thighs: at least 3° of abduction at rest.
             const double base_abd = std::max(3.0, 6.0 + 0.8 * s.openness_deg);
-            at(arm).x = -flex + tr;
-            at(arm).z = m * (base_abd + abd + 0.6 * tr);
+            // Slow small hand circles (sad): curved, hesitant paths (higher Shape Directional).
+            const double circle = kTwoPi * 0.4 * s.tempo * t + side * 0.5 * kPi;
+            at(arm).x = -flex + tr + s.hand_circle_deg * std::sin(circle);
+            at(arm).z = m * (base_abd + abd + 0.6 * tr + s.hand_circle_deg * std::cos(circle));
             at(arm).y = -m * g[LTwist + o];
             at(fore).x = -(s.elbow_flex_deg + g[LElbow + o]) + 1.5 * tr;
             at(hand).x = -g[LWristFlex + o] + 2.0 * tr;
