@@ -15,7 +15,7 @@ namespace {
 // albedo has kinks where the gamut mapping engages and along the renotation grid lines).
 // tests/color/leaf_palette_test.cpp asserts < 1e-3 against the exact conversion.
 constexpr int kDefaultLutSize = 65;
-constexpr double kLutTolerance = 1e-4;
+constexpr double kLutTolerance = 3e-4;
 
 double control01(double x) {
     if (!(x >= 0.0)) return 0.0;  // also NaN -> 0
