@@ -54,7 +54,9 @@ bool analytic_leaf_inside(float x, float y) {
     return std::fabs(x) <= 3.4f * s * (1.0f - s) * (1.2f - 0.4f * s);
 }
 
-FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage>& masks) : m_device(device) {
+FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage>& masks,
+                       RTCBuildQuality leaf_quality)
+    : m_device(device), m_leaf_quality(leaf_quality) {
     // Masks as one byte per texel (opacity >= 0.5; alpha channel if there is one): 64 KiB for
     // a 256² mask, so the filter's lookups stay in cache.
     for (const auto& img : masks) {
@@ -70,7 +72,7 @@ FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage
         m_masks.push_back(std::move(m));
     }
     m_leaves = rtcNewScene(m_device.handle());
-    rtcSetSceneBuildQuality(m_leaves, kLeafBuildQuality);
+    rtcSetSceneBuildQuality(m_leaves, m_leaf_quality);
     m_filter_data.masks = m_masks.data();
     m_device.check("creating the leaf scene");
 }
@@ -191,7 +193,7 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
     if (n == 0) return;
     if (!m_leaf_geom) {
         m_leaf_geom = rtcNewGeometry(m_device.handle(), RTC_GEOMETRY_TYPE_QUAD);
-        rtcSetGeometryBuildQuality(m_leaf_geom, kLeafBuildQuality);
+        rtcSetGeometryBuildQuality(m_leaf_geom, m_leaf_quality);
         rtcSetGeometryIntersectFilterFunction(m_leaf_geom, &leaf_filter);
         rtcSetGeometryOccludedFilterFunction(m_leaf_geom, &leaf_filter);
         rtcSetGeometryUserData(m_leaf_geom, &m_filter_data);

@@ -51,7 +51,8 @@ public:
         int width = 0, height = 0;
         std::vector<std::uint8_t> inside;  // row 0 = leaf tip
     };
-    FrameScene(const Device& device, const std::vector<image::FloatImage>& masks);
+    FrameScene(const Device& device, const std::vector<image::FloatImage>& masks,
+               RTCBuildQuality leaf_quality = kLeafBuildQuality);
     ~FrameScene();
     FrameScene(const FrameScene&) = delete;
     FrameScene& operator=(const FrameScene&) = delete;
@@ -94,6 +95,7 @@ private:
     std::vector<float> m_leaf_vertices;
     std::vector<unsigned> m_leaf_indices;
     std::vector<LeafMask> m_masks;
+    RTCBuildQuality m_leaf_quality;
     FilterData m_filter_data;
 };
 
