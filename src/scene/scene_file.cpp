@@ -202,6 +202,7 @@ RenderSettings parse_render_settings(const TomlTable& t) {
     r.threads = static_cast<int>(t.integer("threads", r.threads, 0, 4096));
     r.exposure_ev = t.number("exposure_ev", r.exposure_ev, -20.0, 20.0);
     r.view = t.choice("view", r.view, {"filmic", "srgb"});
+    t.accept("frames");  // listed among the known keys in messages even when absent
     if (t.has("frames")) {
         const toml::node* n = t.raw().get("frames");
         if (auto i = n->as_integer()) {

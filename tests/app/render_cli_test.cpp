@@ -93,7 +93,7 @@ TEST(RenderCli, BadInputExitsTwoWithFileAndLine) {
     const fs::path bad = write(dir / "bad.toml", "[render]\nwidth = 32\nsamples = 4\n");
     auto r = test::run_cli({"render", bad.string()});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("bad.toml:3: 'render.samples'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bad.toml:3: unknown key 'render.samples'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("unknown key"), std::string::npos) << r.err;
 
     const fs::path scene = write(dir / "tiny.toml", kEmptyScene);
