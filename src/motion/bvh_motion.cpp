@@ -100,6 +100,7 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
     m.source = bvh.source;
     m.format = "bvh";
     m.fps = 1.0 / snap_frame_time(bvh.frame_time_s);
+    if (std::abs(m.fps - std::round(m.fps)) <= 1e-9 * m.fps) m.fps = std::round(m.fps);  // 30, not 30.000000000000004
     m.frame_count = bvh.frame_count;
     m.up_axis_in = options.up_axis.empty() ? "y" : lower(options.up_axis);
 

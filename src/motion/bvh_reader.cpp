@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <unordered_set>
 
@@ -108,6 +109,14 @@ public:
             if (*b == '+') ++b;
             double v = 0.0;
             auto [ptr, ec] = std::from_chars(b, e, v);
+            if (ec == std::errc::result_out_of_range && ptr > b) {
+                // Underflow (1e-320) reads as 0; overflow stays an error below.
+                const std::string tok(b, ptr);
+                if (std::abs(std::strtod(tok.c_str(), nullptr)) < 1.0) {
+                    v = 0.0;
+                    ec = std::errc();
+                }
+            }
             const std::size_t end = static_cast<std::size_t>(ptr - m_text.data());
             if (ec != std::errc() || (end < m_text.size() && !is_space(m_text[end]))) {
                 std::size_t tend = m_pos;

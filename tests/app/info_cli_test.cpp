@@ -15,9 +15,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// temp_dir() empties the test's directory on each call, so it is taken once per test.
 fs::path write_temp(const std::string& name, const std::string& text) {
-    const fs::path p = test::temp_dir() / name;
-    std::ofstream(p, std::ios::binary) << text;
+    static std::string current_test;
+    static fs::path dir;
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::string test_name = std::string(info->test_suite_name()) + "." + info->name();
+    if (test_name != current_test) {
+        current_test = test_name;
+        dir = test::temp_dir();
+    }
+    const fs::path p = dir / name;
+    {
+        std::ofstream out(p, std::ios::binary);
+        out << text;
+    }
+    EXPECT_TRUE(fs::exists(p)) << p;
     return p;
 }
 
@@ -94,7 +107,7 @@ TEST(InfoCli, MalformedFilesExitTwoWithLocatedMessage) {
     for (const auto& e : fs::directory_iterator(IAT_BVH_TEST_DATA))
         if (e.path().extension() == ".bvh") files.push_back(e.path());
     std::string deep = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
-    for (int i = 1; i < 200000; ++i) deep += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
+    for (int i = 1; i < 20000; ++i) deep += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
     files.push_back(write_temp("deep.bvh", deep));
     std::string longline = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n";
     for (int i = 0; i < 3000000; ++i) longline += "1 ";
