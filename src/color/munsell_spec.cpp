@@ -134,7 +134,7 @@ MunsellColor parse_munsell(std::string_view spec) {
         if (*hue_number > 10.0) bad_spec(spec, "hue number " + fmt(*hue_number) + " is outside [0, 10]");
         hue100 = 10.0 * index + *hue_number;
     }
-    if (hue100 >= 100.0) hue100 -= 100.0;  // 10RP = 0R
+    // Kept as written, like munsell.js: 10RP = 100 and 0R = 0 name the same hue.
 
     cur.skip_spaces();
     const auto value = cur.number();
@@ -208,7 +208,7 @@ double parse_munsell_hue(std::string_view hue) {
         if (h > 10.0) bad("hue number outside [0, 10]");
         h += 10.0 * index;
     }
-    return h >= 100.0 ? h - 100.0 : h;
+    return h;  // in [0, 100]; 100 (10RP) and 0 (0R) are the same hue
 }
 
 }  // namespace iamatree::color

@@ -106,7 +106,8 @@ TEST(MunsellConvert, HueWrapsAt100) {
     const Vec3 c = munsell_to_linear_srgb(-2.5, 5.0, 8.0), d = munsell_to_linear_srgb(97.5, 5.0, 8.0);
     EXPECT_NEAR(glm::length(c - d), 0.0, 1e-12);
     const MunsellColor rp = parse_munsell("10RP 5/8"), r0 = parse_munsell("0R 5/8");
-    EXPECT_EQ(rp.hue100, r0.hue100);
+    EXPECT_EQ(munsell_to_linear_srgb(rp.hue100, rp.value, rp.chroma),
+              munsell_to_linear_srgb(r0.hue100, r0.value, r0.chroma));
 }
 
 TEST(MunsellConvert, ContinuousAcrossHueAndChroma) {

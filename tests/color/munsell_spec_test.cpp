@@ -19,7 +19,8 @@ TEST(MunsellSpec, ParsesChromatic) {
     EXPECT_EQ(b.value, 4.5);
     EXPECT_EQ(b.chroma, 10.2);
     EXPECT_EQ(parse_munsell("2.5YR 3/4").hue100, 12.5);
-    EXPECT_EQ(parse_munsell("  10rp  2 / 6 ").hue100, 0.0);  // 10RP = 0R, case and spaces free
+    EXPECT_EQ(parse_munsell("  10rp  2 / 6 ").hue100, 100.0);  // as munsell.js; case, spaces free
+    EXPECT_EQ(parse_munsell("0R 2/6").hue100, 0.0);
     EXPECT_EQ(parse_munsell("5 PB 3/12").hue100, 75.0);
     EXPECT_EQ(parse_munsell("5Y8/9.25").chroma, 9.25);
 }
@@ -35,7 +36,7 @@ TEST(MunsellSpec, ParsesNeutralAndHue100) {
     EXPECT_EQ(h.hue100, 37.5);
     EXPECT_EQ(h.value, 6.0);
     EXPECT_EQ(h.chroma, 8.0);
-    EXPECT_EQ(parse_munsell("100 5/2").hue100, 0.0);
+    EXPECT_EQ(parse_munsell("100 5/2").hue100, 100.0);
     EXPECT_EQ(parse_munsell("5R 5/0").chroma, 0.0);  // zero chroma keeps its hue (munsell.js)
     EXPECT_EQ(parse_munsell("6.5YR 6.5/0").hue100, 16.5);
 }
@@ -72,7 +73,8 @@ TEST(MunsellSpec, RoundTripsExactly) {
     for (int i = 0; i < 1000; ++i) {
         const MunsellColor c{i * 0.1 + (i % 7) * 1e-3, (i % 101) * 0.1, (i % 53) * 0.37};
         const MunsellColor back = parse_munsell(format_munsell(c));
-        EXPECT_EQ(back.hue100, c.hue100) << format_munsell(c);
+        // hue100 0 is written 10RP, which reads back as 100: the same hue.
+        EXPECT_EQ(back.hue100, c.hue100 == 0.0 && c.chroma != 0.0 ? 100.0 : c.hue100) << format_munsell(c);
         EXPECT_EQ(back.value, c.value) << format_munsell(c);
         EXPECT_EQ(back.chroma, c.chroma) << format_munsell(c);
     }
@@ -82,7 +84,7 @@ TEST(MunsellSpec, RoundTripsExactly) {
 
 TEST(MunsellSpec, ParsesHueAlone) {
     EXPECT_EQ(parse_munsell_hue("5R"), 5.0);
-    EXPECT_EQ(parse_munsell_hue("10RP"), 0.0);
+    EXPECT_EQ(parse_munsell_hue("10RP"), 100.0);
     EXPECT_EQ(parse_munsell_hue("37.5"), 37.5);
     EXPECT_THROW(parse_munsell_hue("5Q"), Error);
     EXPECT_THROW(parse_munsell_hue("5R 5/4"), Error);
