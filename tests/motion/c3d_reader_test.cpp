@@ -259,10 +259,14 @@ TEST(C3dReader, TenMegabytesParseInTensOfMilliseconds) {
     const C3dFile f = parse_c3d(bytes, "big.c3d");
     LoadOptions o;
     o.markerset = "none";
-    const auto t1 = std::chrono::steady_clock::now();
-    const Motion m = c3d_to_motion(f, o);
-    std::printf("c3d_to_motion: %d frames x %d points in %.1f ms\n", m.frame_count, m.point_count(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count() * 1e3);
+    double best_motion = 1e9;
+    for (int rep = 0; rep < 3; ++rep) {
+        const auto t1 = std::chrono::steady_clock::now();
+        const Motion m = c3d_to_motion(f, o);
+        best_motion = std::min(best_motion, std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+        ASSERT_EQ(m.point_count(), 100);
+    }
+    std::printf("c3d_to_motion: 6250 frames x 100 points in %.1f ms (best of 3)\n", best_motion * 1e3);
     EXPECT_LT(best, 0.5);  // generous for a loaded CI machine; typical figures are ~10x lower
 }
 
