@@ -76,10 +76,10 @@ Vec3 leaf_albedo_exact(const LeafPalette& p, double hue_control, double value_co
 }
 
 Vec3 leaf_albedo(const LeafPalette& p, double hue_control, double value_control) {
-    if (!p.lut || p.lut_size < 2) return leaf_albedo_exact(p, hue_control, value_control);
+    if (!p.lut || p.lut->size < 2) return leaf_albedo_exact(p, hue_control, value_control);
     // Bilinear interpolation over the node grid: node (i, j) holds the exact albedo at
     // (u, w) = (i, j) / (n - 1). Corners lie in [0, 1]^3, so the blend does too.
-    const int n = p.lut_size;
+    const int n = p.lut->size;
     const double x = control01(hue_control) * (n - 1), y = control01(value_control) * (n - 1);
     const int i = std::min(static_cast<int>(x), n - 2), j = std::min(static_cast<int>(y), n - 2);
     if (p.lut->exact[static_cast<std::size_t>(j) * (n - 1) + i])
@@ -96,6 +96,7 @@ Vec3 leaf_albedo(const LeafPalette& p, double hue_control, double value_control)
 void build_leaf_lut(LeafPalette& p) {
     const int n = p.lut_size >= 2 ? p.lut_size : kDefaultLutSize;
     auto lut = std::make_shared<LeafPalette::Lut>();
+    lut->size = n;
     lut->nodes.resize(static_cast<std::size_t>(n) * n);
     lut->exact.assign(static_cast<std::size_t>(n - 1) * (n - 1), 0);
     const double step = 1.0 / (n - 1);

@@ -27,7 +27,7 @@ enum class ValueDirection { Result, Text };
 enum class ChromaMode { Fixed, Ellipse };
 
 struct LeafPalette {
-    std::string name = "default";
+    std::string name = "autumn-to-spring";
     double hue_start = 5.0;   // Munsell hue100 at u = 0 (5R)
     double hue_span = 40.0;   // hue100 steps from u = 0 to u = 1 (may be negative)
     double value_lo = 3.0;    // Munsell Value range
@@ -49,6 +49,7 @@ struct LeafPalette {
     // build_leaf_lut; if empty, leaf_albedo always computes exactly (slower, allocation-free).
     int lut_size = 0;
     struct Lut {
+        int size = 0;                      // nodes per control (the lut_size it was built with)
         std::vector<Vec3> nodes;           // (lut_size)^2, row j = value control, column i = hue
         std::vector<unsigned char> exact;  // (lut_size - 1)^2 cell flags
     };

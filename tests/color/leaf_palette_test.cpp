@@ -35,6 +35,7 @@ TEST(LeafPalette, DefaultFollowsThePaper) {
 TEST(LeafPalette, MaterialsFileEqualsBuiltInDefault) {
     const LeafPalette file = load_leaf_palette(std::string(IAT_MATERIALS_DIR) + "/leaves.toml");
     const LeafPalette def = default_leaf_palette();
+    EXPECT_EQ(file.name, def.name);
     EXPECT_EQ(file.hue_start, def.hue_start);
     EXPECT_EQ(file.hue_span, def.hue_span);
     EXPECT_EQ(file.value_lo, def.value_lo);
