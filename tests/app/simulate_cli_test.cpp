@@ -78,7 +78,7 @@ TEST(SimulateCli, DemoScene) {
     if (!std::filesystem::exists(test::source_dir() / "motions/happy.bvh"))
         GTEST_SKIP() << "motions/happy.bvh not generated yet";
     const auto dir = test::temp_dir();
-    const auto r = test::run_cli({"simulate", demo.string(), "-o", (dir / "demo.cache").string()});
+    const auto r = test::run_cli({"simulate", demo.string(), "-o", (dir / "demo.cache").string(), "--fps", "5"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_GT(std::filesystem::file_size(dir / "demo.cache"), 1000u);
 }
