@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -45,9 +46,16 @@ TEST(C3dCli, MalformedFilesExit2WithOffset) {
     s.used = 30000;
     s.frames = 1;
     cases.emplace_back("absurd_points.c3d", test::write_c3d(s).substr(0, 4096));
-    for (const auto& [name, bytes] : cases) {
+    std::vector<std::string> paths;
+    for (const auto& [name, bytes] : cases) paths.push_back(write_fixture(name, bytes));
+    // The committed fixtures too (tests/data/c3d/bad_*.c3d, made by the same writer).
+    for (const auto& e : std::filesystem::directory_iterator(test::source_dir() / "tests/data/c3d"))
+        if (e.path().filename().string().rfind("bad_", 0) == 0) paths.push_back(e.path().string());
+    EXPECT_GE(paths.size(), 15u);
+    for (const auto& path : paths) {
+        const std::string& name = path;
         const auto t0 = std::chrono::steady_clock::now();
-        const auto r = test::run_cli({"info", write_fixture(name, bytes)});
+        const auto r = test::run_cli({"info", path});
         const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         EXPECT_EQ(r.exit_code, 2) << name << ": " << r.err;
         EXPECT_EQ(r.signal, 0) << name;
@@ -55,6 +63,9 @@ TEST(C3dCli, MalformedFilesExit2WithOffset) {
         EXPECT_NE(r.err.find("iamatree: error: "), std::string::npos) << name << ": " << r.err;
         EXPECT_LT(secs, 5.0) << name;
     }
+    const auto ok = test::run_cli({"info", (test::source_dir() / "tests/data/c3d/good_intel_int.c3d").string()});
+    EXPECT_EQ(ok.exit_code, 0) << ok.err;
+    EXPECT_NE(ok.out.find("\"format\": \"c3d\""), std::string::npos) << ok.out;
 }
 
 TEST(C3dCli, InfoReportsTheC3dFields) {
