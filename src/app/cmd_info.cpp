@@ -39,7 +39,7 @@ std::string lower_extension(const std::string& path) {
 nlohmann::json vec_json(const Vec3& v) {
     auto r = [](double x) -> nlohmann::json {
         if (!std::isfinite(x)) return nullptr;
-        return std::round(x * 1e6) / 1e6;
+        return std::round(x * 1e6) / 1e6 + 0.0;  // + 0.0: no "-0.0"
     };
     return nlohmann::json::array({r(v.x), r(v.y), r(v.z)});
 }
@@ -115,7 +115,7 @@ void add_info_command(CLI::App& app, int& exit_code) {
     args->pose_option = sub->add_option("--pose", args->pose,
                     "Also print the world positions (metres, Z up) and CoM of this frame (0-based)");
     sub->add_option("--units", args->load.units,
-                    "Length unit of the file: m, cm, mm or in (default: inferred from the stature for BVH, "
+                    "Length unit of the file: m, cm, mm, in or cmu (default: inferred from the stature for BVH, "
                     "from the file for C3D)");
     sub->add_option("--up-axis", args->load.up_axis, "Up axis of the file: x, y or z (default: BVH y, C3D as stored)");
     sub->add_option("--roles", args->load.roles_file, "TOML file overriding joint -> role (see docs/MOTION.md)");

@@ -7,11 +7,12 @@
 
 namespace iamatree::motion {
 
-// Metres per unit for "m", "cm", "mm", "in"; any other name is an input error naming `context`.
+// Metres per unit for "m", "cm", "mm", "in", "cmu" (CMU mocap: inches / 0.45 = 5.644 cm); any
+// other name is an input error naming `context`.
 double metres_per_unit(const std::string& unit, const std::string& context);
 
 // The unit that makes a raw standing height most human (closest to 1.7 m in log scale):
-// "m", "cm", "mm" or "in". Raw heights <= 0 give "cm".
+// "m", "cm", "mm", "in" or "cmu". Raw heights <= 0 give "cm".
 std::string infer_units_from_stature(double raw_stature);
 
 // Rotation from a file frame with the given up axis to Z up (all proper rotations):

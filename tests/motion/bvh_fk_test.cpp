@@ -8,6 +8,7 @@
 #include "motion/bvh_motion.h"
 #include "motion/forward_kinematics.h"
 #include "motion/load_motion.h"
+#include "motion/units.h"
 #include "support/test_support.h"
 
 namespace iamatree::motion {
@@ -74,6 +75,15 @@ TEST(BvhFk, UnitsAndUpAxisOptions) {
     EXPECT_EQ(m.units_in, "mm");
     EXPECT_EQ(m.up_axis_in, "z");
     expect_near(m.at(0, m.role(Role::Head)), Vec3(0, 0.155, 0), 1e-12);
+}
+
+TEST(BvhFk, UnitInferenceFromStature) {
+    EXPECT_EQ(infer_units_from_stature(1.75), "m");
+    EXPECT_EQ(infer_units_from_stature(150.0), "cm");
+    EXPECT_EQ(infer_units_from_stature(1800.0), "mm");
+    EXPECT_EQ(infer_units_from_stature(68.0), "in");
+    EXPECT_EQ(infer_units_from_stature(30.0), "cmu");  // CMU mocap conversions
+    EXPECT_NEAR(metres_per_unit("cmu", "x") * 30.0, 1.69, 0.01);
 }
 
 TEST(BvhFk, BandaiBowNormalFrame0MatchesReadme) {
