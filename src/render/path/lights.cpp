@@ -216,7 +216,10 @@ LightSample Sky::sample(Vec2f u) const {
     const float sin_t = std::sin(uv.y * kPiF);
     if (pdf_uv <= 0.0f || sin_t <= 0.0f) return s;
     s.wi = uv_to_direction(uv);
-    s.pdf = pdf_uv / (2.0f * kPiF * kPiF * sin_t);  // dω = 2π² sinθ du dv
+    // dω = 2π² sinθ du dv, so pdf_ω = pdf_uv / (2π² sinθ). Evaluated through pdf(wi), the same
+    // path MIS uses for BSDF-sampled rays, so both strategies always agree on the density
+    // (they could differ by a cell at float-rounded cell borders and near the poles).
+    s.pdf = pdf(s.wi);
     s.radiance = radiance(s.wi);
     return s;
 }
