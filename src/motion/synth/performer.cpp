@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/error.h"
@@ -316,10 +317,15 @@ Vec3 contact_centre(const std::array<Vec3, 6>& contacts) {
 }  // namespace
 
 void validate(const SynthOptions& o) {
+    auto text = [](double x) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", x);
+        return std::string(buf);
+    };
     if (!(o.seconds > 0.0 && o.seconds <= 600.0))
-        throw_input_error("", 0, "--seconds " + std::to_string(o.seconds) + " is out of range (expected 0 < seconds <= 600)");
+        throw_input_error("", 0, "--seconds " + text(o.seconds) + " is out of range (expected 0 < seconds <= 600)");
     if (!(o.rate_hz >= 10.0 && o.rate_hz <= 1000.0))
-        throw_input_error("", 0, "--rate " + std::to_string(o.rate_hz) + " is out of range (expected 10 to 1000 Hz)");
+        throw_input_error("", 0, "--rate " + text(o.rate_hz) + " is out of range (expected 10 to 1000 Hz)");
 }
 
 std::vector<Pose> synthesize_poses(const SynthOptions& o) {
