@@ -109,6 +109,28 @@ TEST(SceneAnimation, DeterministicAndTheCacheRoundTrips) {
     EXPECT_THROW(r.state(r.frame_count()), Error);
 }
 
+TEST(SceneAnimation, AnExplodingMappingIsReportedNotCached) {
+    IAT_REQUIRE_SHARED(happy, "motions/bandai/dataset-1_bow_happy_001.bvh");
+    const auto dir = test::temp_dir();
+    // Springs 1e5 times stiffer than the paper's: RK4 at 200 Hz cannot follow them.
+    std::ofstream(dir / "stiff.toml") << "[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\n"
+                                         "parameter = \"spring_factor\"\nscaling = \"raw\"\nscale = 1e5\n"
+                                         "range = [1e4, 1e9]\n"
+                                         "[[row]]\ndescriptor = \"com_offset\"\nparameter = \"center_offset\"\n"
+                                         "range = [-0.1, 0.1]\n";
+    std::ofstream(dir / "s.toml") << "[[tree]]\nname = \"wild\"\nmotion = \"" << happy.string()
+                                  << "\"\nmapping = \"stiff.toml\"\n";
+    try {
+        SceneAnimation::simulate(load_scene_trees((dir / "s.toml").string()), {});
+        FAIL() << "expected the stability guard";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("output frame"), std::string::npos) << m;
+        EXPECT_NE(m.find("tree 'wild'"), std::string::npos) << m;
+        EXPECT_NE(m.find("spring "), std::string::npos) << m;
+    }
+}
+
 TEST(SceneAnimation, UnknownTopLevelKeysAreErrors) {
     IAT_REQUIRE_SHARED(happy, "motions/bandai/dataset-1_bow_happy_001.bvh");
     const auto dir = test::temp_dir();
