@@ -74,9 +74,9 @@ void TreeSim::check_stable() const {
     std::ostringstream msg;
     msg << "tree '" << m_params.name << "': the simulation became unstable at step " << m_step
         << " (t = " << time_s() << " s): spring " << (worst >= 0 ? spring_name(worst) : std::string("?"))
-        << (finite ? " stretched to " + std::to_string(worst_stretch) + " x its rest length"
-                   : std::string(" has a non-finite length"))
-        << " (spring_factor " << c.spring_factor
+        << (finite ? " is stretched to " : " has a non-finite length");
+    if (finite) msg << worst_stretch << " x its rest length";
+    msg << " (spring_factor " << c.spring_factor
         << "); lower the spring_factor range of the mapping (docs/MAPPING.md)";
     throw_input_error(SourceLoc{}, msg.str());
 }
