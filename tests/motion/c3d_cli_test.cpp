@@ -18,8 +18,8 @@ bool info_available() {
     return ok;
 }
 
-std::string write_fixture(const std::string& name, const std::string& bytes) {
-    const auto path = (test::temp_dir() / name).string();
+std::string write_fixture(const std::filesystem::path& dir, const std::string& name, const std::string& bytes) {
+    const auto path = (dir / name).string();
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
 }
@@ -47,7 +47,8 @@ TEST(C3dCli, MalformedFilesExit2WithOffset) {
     s.frames = 1;
     cases.emplace_back("absurd_points.c3d", test::write_c3d(s).substr(0, 4096));
     std::vector<std::string> paths;
-    for (const auto& [name, bytes] : cases) paths.push_back(write_fixture(name, bytes));
+    const auto dir = test::temp_dir();  // one directory: temp_dir() makes a fresh one per call
+    for (const auto& [name, bytes] : cases) paths.push_back(write_fixture(dir, name, bytes));
     // The committed fixtures too (tests/data/c3d/bad_*.c3d, made by the same writer).
     for (const auto& e : std::filesystem::directory_iterator(test::source_dir() / "tests/data/c3d"))
         if (e.path().filename().string().rfind("bad_", 0) == 0) paths.push_back(e.path().string());
