@@ -1,22 +1,11 @@
 #include "render/path/bsdf.h"
+#include "render/path/shading_math.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace iamatree::render {
 namespace {
-constexpr float kPiF = static_cast<float>(kPi);
-constexpr float kInvPi = 1.0f / kPiF;
-
-float luminance(const Vec3f& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-
-void orthonormal_basis(const Vec3f& n, Vec3f& t, Vec3f& b) {  // Duff et al. 2017
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1.0f / (sign + n.z);
-    const float bb = n.x * n.y * a;
-    t = Vec3f(1.0f + sign * n.x * n.x * a, sign * bb, -sign * n.x);
-    b = Vec3f(bb, sign + n.y * n.y * a, -n.y);
-}
 
 // Cosine-weighted hemisphere (Malley): concentric disc mapped up; pdf = cosθ/π.
 Vec3f cosine_hemisphere(Vec2f u) {

@@ -1,4 +1,5 @@
 #include "render/path/lights.h"
+#include "render/path/shading_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,17 +9,6 @@
 
 namespace iamatree::render {
 namespace {
-constexpr float kPiF = static_cast<float>(kPi);
-
-float luminance(const Vec3f& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-
-void orthonormal_basis(const Vec3f& n, Vec3f& t, Vec3f& b) {  // Duff et al. 2017
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1.0f / (sign + n.z);
-    const float bb = n.x * n.y * a;
-    t = Vec3f(1.0f + sign * n.x * n.x * a, sign * bb, -sign * n.x);
-    b = Vec3f(bb, sign + n.y * n.y * a, -n.y);
-}
 
 Vec3f finite_nonneg(const Vec3& v, const char* what) {
     for (int i = 0; i < 3; ++i)
