@@ -12,10 +12,8 @@
 #include "scene/frame_range.h"
 #include "scene/scene.h"
 #include "scene/tessellate.h"
-#if IAT_RENDER_READY
 #include "app/exporters.h"
 #include "pipeline/scene_animation.h"
-#endif
 
 namespace fs = std::filesystem;
 
@@ -29,7 +27,6 @@ struct ExportOptions {
     std::vector<std::string> defines;
 };
 
-#if IAT_RENDER_READY
 int run_export(const ExportOptions& o) {
     const std::string scene_path = o.scene.empty() ? default_scene_path() : o.scene;
     const scene::Scene scene = scene::load_scene(scene_path, o.defines);
@@ -63,11 +60,6 @@ int run_export(const ExportOptions& o) {
                     fs::absolute(fs::path(o.output) / (std::string(stem) + ".ecs")).string().c_str());
     return 0;
 }
-#else
-int run_export(const ExportOptions&) {
-    throw_internal_error("export: this build has no simulation pipeline yet");
-}
-#endif
 
 }  // namespace
 

@@ -44,7 +44,6 @@ struct RenderOptions {
     std::vector<std::string> defines;
 };
 
-#if IAT_RENDER_READY
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -234,12 +233,6 @@ int run_render(const RenderOptions& o) {
            (skipped ? ", skipped " + std::to_string(skipped) : "") + " in " + format_hms(seconds_since(t_start)));
     return 0;
 }
-#else
-// Built before the path tracer / simulation pipeline implementations were in the tree.
-int run_render(const RenderOptions&) {
-    throw_internal_error("render: this build has no path tracer / simulation pipeline yet");
-}
-#endif
 
 }  // namespace
 
