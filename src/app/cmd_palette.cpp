@@ -3,9 +3,8 @@
 // n(Weight Effort) 0 -> 1 bottom to top), with a thin grid every 0.1 of each control. The image is
 // 8-bit sRGB of the gamut-mapped albedo (the colours the renderer uses). A JSON summary goes to
 // stdout. See docs/COLOR.md.
-#include <OpenImageIO/imageio.h>
-
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -19,8 +18,8 @@
 #include "color/gamut.h"
 #include "color/leaf_palette.h"
 #include "color/munsell_convert.h"
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "image/image_output.h"
 
 namespace iamatree::app {
 namespace {
@@ -60,7 +59,7 @@ int run_palette(const PaletteArgs& args) {
         const double a = static_cast<double>(px) / n * 10.0, b = static_cast<double>(px + 1) / n * 10.0;
         return std::floor(a) != std::floor(b) || px == 0;
     };
-    std::vector<unsigned char> pixels(static_cast<std::size_t>(width) * height * 3);
+    std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * height * 3);
     long in_gamut = 0;
     for (int y = 0; y < height; ++y) {
         const double w = 1.0 - (y + 0.5) / height;  // top row = value control 1
@@ -72,26 +71,14 @@ int run_palette(const PaletteArgs& args) {
             if (color::in_unit_cube(color::munsell_to_linear_srgb(m.hue100, m.value, m.chroma))) ++in_gamut;
             if (grid_row || on_grid(x, width)) albedo *= 0.55;  // grid: darker line, same hue
             const auto s8 = color::linear_to_srgb8(albedo);
-            unsigned char* px = &pixels[(static_cast<std::size_t>(y) * width + x) * 3];
-            for (int k = 0; k < 3; ++k) px[k] = static_cast<unsigned char>(s8[k]);
+            std::uint8_t* px = &pixels[(static_cast<std::size_t>(y) * width + x) * 3];
+            for (int k = 0; k < 3; ++k) px[k] = static_cast<std::uint8_t>(s8[k]);
         }
     }
 
-    std::string ext = target.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".png" && ext != ".tif" && ext != ".tiff" && ext != ".jpg" && ext != ".jpeg")
-        throw_input_error(target.string(), 0, "unsupported swatch format (expected .png, .tif or .jpg)");
-    write_atomically(target, [&](const std::filesystem::path& tmp) {
-        // The format comes from the target's extension; the temporary name has none.
-        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(ext.substr(1));
-        if (!out) throw_internal_error("OpenImageIO cannot write " + ext + ": " + OIIO::geterror());
-        OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-        spec.attribute("oiio:ColorSpace", "sRGB");
-        spec.attribute("ImageDescription", "iamatree leaf palette swatch: " + p.name);
-        if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) ||
-            !out->close())
-            throw_input_error(target.string(), 0, "cannot write swatch: " + out->geterror());
-    });
+    // PNG, TIFF or JPEG by extension (anything else is an input error), written atomically.
+    image::write_srgb8_image(target, width, height, pixels,
+                             {{"ImageDescription", "iamatree leaf palette swatch: " + p.name}});
 
     nlohmann::ordered_json j;
     j["palette"] = p.name;

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "core/atomic_file.h"
+#include "image/image_output_oiio.h"
 #include "core/error.h"
 
 namespace iamatree::image {
@@ -51,14 +51,7 @@ void write_exr(const Film& film, const std::filesystem::path& path, const ExrMet
         p[10] = film.depth[i];
         p[11] = film.sample_count[i];
     }
-    write_atomically(path, [&](const std::filesystem::path& tmp) {
-        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("openexr");
-        if (!out) throw_internal_error("OpenImageIO has no OpenEXR writer: " + OIIO::geterror());
-        if (!out->open(tmp.string(), spec))
-            throw_input_error(SourceLoc{path.string()}, "cannot open for writing: " + out->geterror());
-        if (!out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
-            throw_input_error(SourceLoc{path.string()}, "EXR write failed: " + out->geterror());
-    });
+    detail::write_oiio_atomically(path, "openexr", spec, OIIO::TypeDesc::FLOAT, pixels.data());
 }
 
 }  // namespace iamatree::image

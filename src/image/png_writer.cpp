@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/atomic_file.h"
+#include "image/image_output_oiio.h"
 #include "core/error.h"
 
 namespace iamatree::image {
@@ -26,14 +26,7 @@ void write_png(const Film& film, const std::filesystem::path& path, const ViewTr
     spec.attribute("Software", software);
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("viewTransform", view.describe());
-    write_atomically(path, [&](const std::filesystem::path& tmp) {
-        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create("png");
-        if (!out) throw_internal_error("OpenImageIO has no PNG writer: " + OIIO::geterror());
-        if (!out->open(tmp.string(), spec))
-            throw_input_error(SourceLoc{path.string()}, "cannot open for writing: " + out->geterror());
-        if (!out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
-            throw_input_error(SourceLoc{path.string()}, "PNG write failed: " + out->geterror());
-    });
+    detail::write_oiio_atomically(path, "png", spec, OIIO::TypeDesc::UINT8, pixels.data());
 }
 
 }  // namespace iamatree::image
