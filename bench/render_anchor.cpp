@@ -2,10 +2,14 @@
 // Embree XML + .ecs (app/exporters.cpp, the `iamatree export` code) into DIR, renders the same
 // frame with our path tracer (2 threads) and prints the stats; bench/render_anchor.sh then runs
 // Embree's pathtracer tutorial on the .ecs in the same run.
-//   usage: render_anchor DIR
+//   usage: render_anchor DIR [--spp N] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]
+//   (--spp: e.g. a high-spp reference for noise measurements; --frames: timed frames after the
+//   warm-up; --sky: the renderer's sky sampling strategy; --stem: output image names)
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "app/exporters.h"
@@ -25,38 +29,55 @@ double cpu_seconds() {  // user + system time of the whole process (all threads)
 
 int main(int argc, char** argv) {
     using namespace iamatree;
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: render_anchor DIR\n");
+    auto usage = [] {
+        std::fprintf(stderr, "usage: render_anchor DIR [--spp N] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]\n");
         return 2;
-    }
+    };
+    if (argc < 2) return usage();
     const std::string dir = argv[1];
+    int spp = 0, frames = 3;
+    std::string stem = "anchor_iamatree";
+    render::RendererOptions options;
+    for (int i = 2; i < argc; i += 2) {
+        if (i + 1 >= argc) return usage();
+        const std::string key = argv[i], value = argv[i + 1];
+        if (key == "--spp") spp = std::atoi(value.c_str());
+        else if (key == "--frames") frames = std::atoi(value.c_str());
+        else if (key == "--stem") stem = value;
+        else if (key == "--sky" && value == "auto") options.sky_sampling = render::SkySampling::Auto;
+        else if (key == "--sky" && value == "nee") options.sky_sampling = render::SkySampling::Nee;
+        else if (key == "--sky" && value == "bsdf") options.sky_sampling = render::SkySampling::Bsdf;
+        else return usage();
+    }
+    if (frames < 1) return usage();
     try {
-        const scene::Scene s = bench::anchor_scene();
+        scene::Scene s = bench::anchor_scene();
+        if (spp > 0) s.render.spp = spp;
         const scene::FrameGeometry g = bench::anchor_frame();
         app::export_embree_xml(s, g, scene::TessellationOptions{}, dir, "anchor");
-        render::PathRenderer r(s);
+        render::PathRenderer r(s, options);
         image::Film film;
         r.render(g, 0, film);  // warm-up (first-touch allocations, TBB start-up)
         double best = 1e30;
         render::RenderStats best_stats;
         const double cpu0 = cpu_seconds();
-        for (int i = 0; i < 3; ++i) {
+        for (int i = 0; i < frames; ++i) {
             const render::RenderStats st = r.render(g, 0, film);
             if (st.render_s < best) {
                 best = st.render_s;
                 best_stats = st;
             }
         }
-        const double cpu_per_frame = (cpu_seconds() - cpu0) / 3.0;
-        std::printf("iamatree: %dx%d %d spp, %zu leaves, 2 threads: render %.3f s (best of 3), CPU %.3f s/frame, "
+        const double cpu_per_frame = (cpu_seconds() - cpu0) / frames;
+        std::printf("iamatree: %dx%d %d spp, %zu leaves, 2 threads: render %.3f s (best of %d), CPU %.3f s/frame, "
                     "%.2f Mrays/s, %llu rays, BVH %.2f ms, non-finite %llu\n",
-                    s.render.width, s.render.height, s.render.spp, g.leaves.size(), best_stats.render_s, cpu_per_frame,
+                    s.render.width, s.render.height, s.render.spp, g.leaves.size(), best_stats.render_s, frames, cpu_per_frame,
                     best_stats.mrays_per_s, static_cast<unsigned long long>(best_stats.rays), best_stats.bvh_build_ms,
                     static_cast<unsigned long long>(best_stats.nonfinite_samples));
         image::ExrMetadata md = r.metadata(0, best_stats);
         md.software = "iamatree bench render_anchor";
-        image::write_exr(film, dir + "/anchor_iamatree.exr", md);
-        image::write_png(film, dir + "/anchor_iamatree.png", image::ViewTransform{});
+        image::write_exr(film, dir + "/" + stem + ".exr", md);
+        image::write_png(film, dir + "/" + stem + ".png", image::ViewTransform{});
     } catch (const std::exception& e) {
         std::fprintf(stderr, "render_anchor: error: %s\n", e.what());
         return 2;
