@@ -1,7 +1,8 @@
 #pragma once
-// Pixel reconstruction filters. The renderer draws each pixel's samples uniformly over the
-// filter's support [-radius, radius]² around the pixel centre and stores the weighted mean
-// sum(w·L) / sum(w) in that pixel only (no splatting into neighbours, so tiles never race).
+// Pixel reconstruction filters. The renderer draws each pixel's sample offsets from the pixel
+// centre with density ∝ the filter over its support [-radius, radius]² (filter importance
+// sampling), so the pixel is the plain mean of its samples, stored in that pixel only (no
+// splatting into neighbours, so tiles never race). All filters here are non-negative.
 #include <string>
 
 namespace iamatree::image {

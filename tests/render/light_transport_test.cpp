@@ -106,11 +106,15 @@ TEST(LightTransport, MisAndNonMisAgreeInTheMean) {
     s.render.height = 18;
     s.render.spp = 128;
     s.sun.angular_diameter_deg = 20.0;
-    double mean[3][3];
-    const LightSampling modes[3] = {LightSampling::Mis, LightSampling::NeeOnly, LightSampling::BsdfOnly};
-    for (int m = 0; m < 3; ++m) {
+    // The fourth: MIS with the sky also sampled by NEE (the default leaves a gradient sky to
+    // BSDF sampling alone; SkySampling::Auto).
+    double mean[4][3];
+    const LightSampling modes[4] = {LightSampling::Mis, LightSampling::NeeOnly, LightSampling::BsdfOnly,
+                                    LightSampling::Mis};
+    for (int m = 0; m < 4; ++m) {
         RendererOptions o;
         o.light_sampling = modes[m];
+        if (m == 3) o.sky_sampling = SkySampling::Nee;
         image::Film f;
         PathRenderer(s, o).render(g, 0, f);
         for (int c = 0; c < 3; ++c) mean[m][c] = test::mean_channel(f, c);
@@ -118,6 +122,7 @@ TEST(LightTransport, MisAndNonMisAgreeInTheMean) {
     for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(mean[1][c], mean[0][c], 0.02 * mean[0][c]) << "NEE-only, channel " << c;
         EXPECT_NEAR(mean[2][c], mean[0][c], 0.03 * mean[0][c]) << "BSDF-only, channel " << c;
+        EXPECT_NEAR(mean[3][c], mean[0][c], 0.02 * mean[0][c]) << "MIS with sky NEE, channel " << c;
     }
 }
 

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
+#include "render/path/fast_trig.h"
 
 namespace iamatree::render {
 
@@ -46,8 +47,9 @@ CameraRay Camera::generate(Vec2f film_xy, Vec2f lens_uv) const {
     // the view axis = focus distance), from a uniformly sampled point on the lens disc.
     const Vec3f focus = m_position + dir * m_focus_distance;  // dir has unit forward component
     const float r = m_lens_radius * std::sqrt(lens_uv.x);
-    const float phi = 2.0f * static_cast<float>(kPi) * lens_uv.y;
-    const Vec3f origin = m_position + r * std::cos(phi) * m_right + r * std::sin(phi) * m_up;
+    float sin_p, cos_p;
+    sincos_turns(lens_uv.y, sin_p, cos_p);
+    const Vec3f origin = m_position + r * cos_p * m_right + r * sin_p * m_up;
     return {origin, glm::normalize(focus - origin)};
 }
 

@@ -33,6 +33,8 @@ PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, cons
     PathResult out;
     const LightSampling mode = m_settings.light_sampling;
     const bool use_nee = mode != LightSampling::BsdfOnly;
+    // The sky's strategies: NEE (shadow ray towards a sampled sky direction) and/or BSDF rays.
+    const bool sky_nee = !m_sky.black() && (mode == LightSampling::NeeOnly || (mode == LightSampling::Mis && m_settings.sky_nee));
     Vec3f beta(1.0f);
     Vec3f org = camera_ray.origin, dir = camera_ray.direction;
     float prev_bsdf_pdf = 0.0f;
@@ -49,7 +51,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, cons
             if (depth == 0 || mode == LightSampling::BsdfOnly) {
                 add = sky + sun;
             } else if (mode == LightSampling::Mis) {
-                add = sky * power_heuristic(prev_bsdf_pdf, m_sky.pdf(dir));
+                add = sky_nee ? sky * power_heuristic(prev_bsdf_pdf, m_sky.pdf(dir)) : sky;
                 if (m_sun.contains(dir)) add += sun * power_heuristic(prev_bsdf_pdf, m_sun.pdf());
             }
             Vec3f c = beta * add;
@@ -92,7 +94,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, cons
                 nee += f * ls.radiance * (w / ls.pdf);
             };
             if (m_sun.enabled()) add_light(m_sun.sample(u_sun), true);
-            if (!m_sky.black()) add_light(m_sky.sample(u_sky), false);
+            if (sky_nee) add_light(m_sky.sample(u_sky), false);
             Vec3f c = beta * nee;
             if (depth > 0) c = clamp_max(c, m_settings.indirect_clamp);
             out.radiance += c;

@@ -29,6 +29,9 @@ struct IntegratorSettings {
     int max_depth = 8;         // surface vertices after the camera
     LightSampling light_sampling = LightSampling::Mis;
     float indirect_clamp = 0.0f;  // 0 = off
+    // With Mis: does the sky get a NEE shadow ray at each vertex (else BSDF-sampled rays alone
+    // find it, at full weight)? NeeOnly always samples it, BsdfOnly never.
+    bool sky_nee = true;
 };
 
 class Integrator {

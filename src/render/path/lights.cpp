@@ -1,4 +1,5 @@
 #include "render/path/lights.h"
+#include "render/path/fast_trig.h"
 #include "render/path/shading_math.h"
 
 #include <algorithm>
@@ -39,8 +40,9 @@ LightSample Sun::sample(Vec2f u) const {
     if (!m_enabled) return s;
     const float cos_t = 1.0f - u.x * (1.0f - m_cos_max);
     const float sin_t = std::sqrt(std::max(0.0f, 1.0f - cos_t * cos_t));
-    const float phi = 2.0f * kPiF * u.y;
-    s.wi = glm::normalize(m_direction * cos_t + (m_tangent * std::cos(phi) + m_bitangent * std::sin(phi)) * sin_t);
+    float sin_p, cos_p;
+    sincos_turns(u.y, sin_p, cos_p);
+    s.wi = glm::normalize(m_direction * cos_t + (m_tangent * cos_p + m_bitangent * sin_p) * sin_t);
     s.radiance = m_radiance;
     s.pdf = m_pdf;
     return s;
@@ -176,10 +178,10 @@ Vec2f Sky::direction_to_uv(const Vec3f& w) const {
 }
 
 Vec3f Sky::uv_to_direction(Vec2f uv) const {
-    const float phi = uv.x * 2.0f * kPiF + m_rotation;
-    const float theta = uv.y * kPiF;
-    const float st = std::sin(theta);
-    return {st * std::cos(phi), st * std::sin(phi), std::cos(theta)};
+    float sin_p, cos_p, sin_t, cos_t;
+    sincos_turns(uv.x + m_rotation * (0.5f / kPiF), sin_p, cos_p);
+    sincos_turns(0.5f * uv.y, sin_t, cos_t);  // θ = π v
+    return {sin_t * cos_p, sin_t * sin_p, cos_t};
 }
 
 Vec3f Sky::radiance(const Vec3f& w) const {

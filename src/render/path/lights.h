@@ -66,6 +66,7 @@ public:
     LightSample sample(Vec2f u) const;
     float pdf(const Vec3f& w) const;
     bool black() const { return !m_distribution.valid(); }
+    bool is_environment() const { return m_kind == Kind::Environment; }
 
 private:
     Vec2f direction_to_uv(const Vec3f& w) const;

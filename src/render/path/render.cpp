@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/path/camera.h"
+#include "render/path/filter_sampler.h"
 #include "render/path/integrator.h"
 #include "render/path/sampler.h"
 
@@ -18,40 +19,17 @@ namespace iamatree::render {
 namespace {
 bool finite3(const Vec3f& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
 
-// The separable filter tabulated over [0, radius] (linear interpolation): the exact filter
-// costs six cosines per sample for Blackman-Harris.
-struct FilterTable {
-    static constexpr int kSize = 256;
-    float radius = 0.5f;
-    float values[kSize + 1];
-    explicit FilterTable(const image::Filter& f) : radius(f.radius) {
-        for (int i = 0; i <= kSize; ++i)
-            values[i] = f.evaluate_1d(radius * static_cast<float>(i) / static_cast<float>(kSize));
-    }
-    float eval_1d(float x) const {
-        const float t = std::fabs(x) / radius * static_cast<float>(kSize);
-        if (!(t < static_cast<float>(kSize))) return values[kSize];
-        const int i = static_cast<int>(t);
-        const float f = t - static_cast<float>(i);
-        return values[i] + (values[i + 1] - values[i]) * f;
-    }
-    float eval(float dx, float dy) const { return eval_1d(dx) * eval_1d(dy); }
-};
-
 void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s,
-                  const FilterTable& filter, int x, int y, image::Film& film, TileStats& stats) {
+                  const FilterSampler& filter, int x, int y, image::Film& film, TileStats& stats) {
     const std::size_t index = film.index(x, y);
-    double sum_w = 0.0, cover_w = 0.0;
     glm::dvec3 sum(0.0);
     Vec3f albedo(0.0f), normal(0.0f);
     double depth_sum = 0.0;
     int accepted = 0, hits = 0;
-    const float r = s.filter.radius;
     for (int k = 0; k < s.spp; ++k) {
         Sampler sampler(s.seed, s.frame_key, index, static_cast<std::uint64_t>(k));
-        // Sample offsets uniform over the filter support, weighted by the filter (filter.h).
         const Vec2f u = sampler.next2();
-        const float dx = (2.0f * u.x - 1.0f) * r, dy = (2.0f * u.y - 1.0f) * r;
+        const float dx = filter.sample(u.x), dy = filter.sample(u.y);
         const Vec2f lens = sampler.next2();
         const CameraRay ray = camera.generate({static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
         const PathResult res = integrator.trace(ray, sampler, camera.forward());
@@ -60,22 +38,19 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             ++stats.nonfinite;
             continue;
         }
-        const double w = filter.eval(dx, dy);
-        sum += glm::dvec3(res.radiance) * w;
-        sum_w += w;
+        sum += glm::dvec3(res.radiance);
         ++accepted;
         if (res.hit) {
-            cover_w += w;
             ++hits;
             albedo += res.albedo;
             normal += res.normal;
             depth_sum += res.depth;
         }
     }
-    if (sum_w > 0.0) {
-        const glm::dvec3 c = sum / sum_w;
+    if (accepted > 0) {
+        const glm::dvec3 c = sum / static_cast<double>(accepted);
         film.beauty[index] = Vec4f(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
-                                   static_cast<float>(cover_w / sum_w));
+                                   static_cast<float>(hits) / static_cast<float>(accepted));
     }
     if (hits > 0) {
         film.albedo[index] = albedo / static_cast<float>(hits);
@@ -93,7 +68,7 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
     const int tiles_y = (s.height + kTileSize - 1) / kTileSize;
     const int tiles = tiles_x * tiles_y;
     std::vector<TileStats> per_tile(static_cast<std::size_t>(tiles));
-    const FilterTable filter(s.filter);
+    const FilterSampler filter(s.filter);
     std::atomic<int> done{0};
     std::mutex progress_mutex;
     auto body = [&](const tbb::blocked_range<int>& range) {

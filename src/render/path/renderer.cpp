@@ -73,6 +73,8 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     is.max_depth = r.max_depth;
     is.light_sampling = im.options.light_sampling;
     is.indirect_clamp = static_cast<float>(im.options.indirect_clamp);
+    is.sky_nee = im.options.sky_sampling == SkySampling::Nee ||
+                 (im.options.sky_sampling == SkySampling::Auto && im.sky.is_environment());
     const Integrator integrator(im.frame_scene, im.sun, im.sky, im.materials.params, is);
     TileSettings ts;
     ts.width = r.width;

@@ -25,9 +25,17 @@ struct RenderStats {
 // How light sources are sampled; Mis is the default, the others exist for tests and studies.
 enum class LightSampling { Mis, NeeOnly, BsdfOnly };
 
+// Does the sky get its own next-event shadow ray at every vertex (combined with BSDF sampling by
+// MIS), or do BSDF-sampled rays alone find it? Auto: NEE for environment maps, which can hold
+// small bright sources (a window, a low sun); BSDF sampling for the constant and gradient skies,
+// where cosine-weighted BSDF sampling is already near the ideal density, so the extra shadow
+// ray costs more time than it removes noise (docs/PERFORMANCE.md, "Path tracer").
+enum class SkySampling { Auto, Nee, Bsdf };
+
 // Knobs that are not part of the scene file (tests and benchmarks set them).
 struct RendererOptions {
     LightSampling light_sampling = LightSampling::Mis;
+    SkySampling sky_sampling = SkySampling::Auto;
     double indirect_clamp = 0.0;    // max radiance of a path's contribution after its first bounce; 0 = off
     std::string embree_config = "max_isa=avx2";  // extra tokens are appended, never replace the pin
 };
