@@ -19,10 +19,10 @@ Vec3f cosine_hemisphere(Vec2f u) {
     return {x, y, std::sqrt(std::max(0.0f, 1.0f - x * x - y * y))};
 }
 
+float pow5(float m) { const float m2 = m * m; return m2 * m2 * m; }
+
 float schlick(float f0, float cos_t) {  // F = F0 + (1-F0)(1-cosθ)^5
-    const float m = std::clamp(1.0f - cos_t, 0.0f, 1.0f);
-    const float m2 = m * m;
-    return f0 + (1.0f - f0) * m2 * m2 * m;
+    return f0 + (1.0f - f0) * pow5(std::clamp(1.0f - cos_t, 0.0f, 1.0f));
 }
 
 float ggx_d(float cos_h, float a2) {  // D = α² / (π (cos²θh (α²-1) + 1)²)
@@ -30,74 +30,153 @@ float ggx_d(float cos_h, float a2) {  // D = α² / (π (cos²θh (α²-1) + 1)�
     return a2 / (kPiF * d * d);
 }
 
-float smith_g1(float cos_t, float a2) {  // G1 = 2cosθ / (cosθ + sqrt(α² + (1-α²)cos²θ))
+float smith_g1(float cos_t, float a2) {  // G1 = 1 / (1 + Λ) = 2cosθ / (cosθ + sqrt(α² + (1-α²)cos²θ))
     return 2.0f * cos_t / (cos_t + std::sqrt(a2 + (1.0f - a2) * cos_t * cos_t));
 }
+
+float smith_lambda(float cos_t, float a2) {  // Λ = (sqrt(α² + (1-α²)cos²θ) / cosθ - 1) / 2
+    return 0.5f * (std::sqrt(a2 + (1.0f - a2) * cos_t * cos_t) / cos_t - 1.0f);
+}
+
+// Visible GGX normal for view v (v.z > 0), isotropic α: spherical caps (Dupuy & Benyoub 2023).
+// Density D_v(h) = G1(v) max(0, v·h) D(h) / v.z.
+Vec3f sample_vndf(const Vec3f& v, float alpha, Vec2f u) {
+    const Vec3f vs = glm::normalize(Vec3f(alpha * v.x, alpha * v.y, v.z));
+    const float phi = 2.0f * kPiF * u.x;
+    const float z = (1.0f - u.y) * (1.0f + vs.z) - vs.z;
+    const float s = std::sqrt(std::clamp(1.0f - z * z, 0.0f, 1.0f));
+    const Vec3f hs = Vec3f(s * std::cos(phi), s * std::sin(phi), z) + vs;
+    return glm::normalize(Vec3f(alpha * hs.x, alpha * hs.y, std::max(hs.z, 0.0f)));
+}
+
+// EON (Portsmouth, Kutz, Hill 2024, "EON: A practical energy-preserving rough diffuse BRDF"),
+// the OpenPBR diffuse: Fujii's Oren–Nayar single scattering plus an analytic multiple-scattering
+// lobe that restores the energy it loses (a white EON surface reflects 1).
+constexpr float kFon1 = 0.5f - 2.0f / (3.0f * kPiF);
+constexpr float kFon2 = 2.0f / 3.0f - 28.0f / (15.0f * kPiF);
+float eon_albedo(float mu, float sigma) {  // directional albedo of the FON lobe at ρ = 1 (fit)
+    const float m = 1.0f - mu;
+    const float g = m * (0.0571085289f + m * (0.491881867f + m * (-0.332181442f + m * 0.0714429953f)));
+    return (1.0f + sigma * g) / (1.0f + kFon1 * sigma);
+}
+
+// 1/7: where OpenPBR's F82-tint pins F to specular_color·F_Schlick.
+constexpr float kMuBar = 1.0f / 7.0f;
 }  // namespace
 
 Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kind(m.kind), m_n(n) {
     orthonormal_basis(n, m_t, m_b);
-    const Vec3f base = glm::clamp(albedo * m.base_weight, Vec3f(0.0f), Vec3f(1.0f));
-    switch (m_kind) {
-        case BsdfKind::Diffuse:
-            m_diffuse = base;
-            break;
-        case BsdfKind::Layered:
-            m_diffuse = base;
-            m_spec_weight = std::clamp(m.specular_weight, 0.0f, 1.0f);
-            m_spec_color = m.specular_color;
-            m_alpha = std::max(m.alpha, 1e-3f);
-            m_f0 = m.f0;
-            break;
-        case BsdfKind::Leaf: {
-            const float t = std::clamp(m.transmission, 0.0f, 1.0f);
-            m_diffuse = base * (1.0f - t);
-            m_transmit = base * t * m.transmission_color;
-            const float lr = luminance(m_diffuse), lt = luminance(m_transmit);
-            m_p_transmit = lr + lt > 0.0f ? lt / (lr + lt) : 0.0f;
-            break;
+    Vec3f base = glm::clamp(albedo * m.base_weight, Vec3f(0.0f), Vec3f(1.0f));
+    const float ss = std::clamp(m.subsurface, 0.0f, 1.0f);
+    if (m_kind == BsdfKind::Leaf) {
+        const float t = std::clamp(m.transmission, 0.0f, 1.0f);
+        m_diffuse = base * (1.0f - t);
+        m_transmit = base * t * m.transmission_color;
+        if (ss > 0.0f) {  // thin-walled subsurface = diffuse transmission with subsurface_color
+            m_diffuse *= 1.0f - ss;
+            m_transmit = m_transmit * (1.0f - ss) + ss * m.subsurface_color;
         }
+    } else {
+        // Solid subsurface: no volume transport; its albedo is subsurface_color, so the diffuse
+        // limit (zero radius) is a Lambertian lobe of that colour.
+        m_diffuse = ss > 0.0f ? base * (1.0f - ss) + ss * m.subsurface_color : base;
+    }
+    const float metal = std::clamp(m.metalness, 0.0f, 1.0f);
+    if (metal > 0.0f) {
+        m_metal = metal;
+        m_metal_f0 = base;  // F0 = base_weight·base_color
+        const Vec3f fs_bar = base + (Vec3f(1.0f) - base) * pow5(1.0f - kMuBar);
+        m_metal_b = fs_bar * (Vec3f(1.0f) - glm::clamp(m.specular_color, Vec3f(0.0f), Vec3f(1.0f))) /
+                    (kMuBar * pow5(1.0f - kMuBar) * (1.0f - kMuBar));
+        m_diffuse *= 1.0f - metal;
+        m_transmit *= 1.0f - metal;
+        m_has_spec = true;
+    }
+    if (m.specular_weight > 0.0f && m_kind != BsdfKind::Diffuse) {
+        m_spec_weight = std::min(m.specular_weight, 1.0f);
+        m_spec_color = m.specular_color * (m_spec_weight * (1.0f - metal));
+        m_f0 = m.f0;
+        m_has_spec = true;
+    }
+    if (m_has_spec) m_alpha = std::max(m.alpha, 1e-3f);
+    if (m.diffuse_roughness > 0.0f) {
+        m_rough = true;
+        m_sigma = std::min(m.diffuse_roughness, 1.0f);
+        m_on_a = 1.0f / (1.0f + kFon1 * m_sigma);
+        const float avg = m_on_a * (1.0f + kFon2 * m_sigma);
+        // ρ_ms = ρ² Ē / (1 - ρ(1 - Ē)), on the reflectance before the (1 - M) metal split.
+        const Vec3f rho = metal < 1.0f ? m_diffuse / (1.0f - metal) : Vec3f(0.0f);
+        m_ms = rho * rho * avg / (Vec3f(1.0f) - rho * (1.0f - avg)) * ((1.0f - metal) / (1.0f - avg));
+    }
+    if (m_kind == BsdfKind::Leaf) {
+        const float lr = luminance(m_diffuse), lt = luminance(m_transmit);
+        m_p_transmit = lr + lt > 0.0f ? lt / (lr + lt) : 0.0f;
     }
 }
 
 float Bsdf::spec_probability(float cos_o) const {
-    if (m_spec_weight <= 0.0f) return 0.0f;
-    const float s = m_spec_weight * schlick(m_f0, cos_o);
-    const float d = luminance(m_diffuse) * (1.0f - s);
+    if (!m_has_spec) return 0.0f;
+    const float fd = m_spec_weight > 0.0f ? schlick(m_f0, cos_o) : 0.0f;
+    float s = luminance(m_spec_color) * fd;
+    if (m_metal > 0.0f) {
+        const float f0 = luminance(m_metal_f0);
+        s += m_metal * (f0 + (1.0f - f0) * pow5(std::clamp(1.0f - cos_o, 0.0f, 1.0f)));
+    }
+    const float d = luminance(m_diffuse + m_transmit) * (1.0f - m_spec_weight * fd);
+    if (!(d > 0.0f)) return s > 0.0f ? 1.0f : 0.0f;
     return std::clamp(s / std::max(s + d, 1e-6f), 0.1f, 0.9f);
+}
+
+Vec3f Bsdf::diffuse_f(const Vec3f& wo, const Vec3f& wi) const {
+    if (!m_rough) return m_diffuse * kInvPi;
+    const float s = glm::dot(wi, wo) - wi.z * wo.z;
+    const float s_over_t = s > 0.0f ? s / std::max(wi.z, wo.z) : s;
+    const float eo = eon_albedo(wo.z, m_sigma), ei = eon_albedo(wi.z, m_sigma);
+    return m_diffuse * (kInvPi * m_on_a * (1.0f + m_sigma * s_over_t)) +
+           m_ms * (kInvPi * std::max(1e-7f, 1.0f - eo) * std::max(1e-7f, 1.0f - ei));
+}
+
+Vec3f Bsdf::spec_f(const Vec3f& wo, const Vec3f& wi) const {
+    const Vec3f h = glm::normalize(wo + wi);
+    const float a2 = m_alpha * m_alpha;
+    const float cos_oh = glm::dot(wo, h);
+    // Height-correlated Smith G2 = 1 / (1 + Λ(wo) + Λ(wi)) (Heitz 2014).
+    const float g2 = 1.0f / (1.0f + smith_lambda(wo.z, a2) + smith_lambda(wi.z, a2));
+    const float dg = ggx_d(h.z, a2) * g2 / (4.0f * wo.z * wi.z);
+    Vec3f F = m_spec_color * schlick(m_f0, cos_oh);
+    if (m_metal > 0.0f) {  // F82-tint Schlick, clamped to [0, 1]
+        const float mc = std::clamp(1.0f - cos_oh, 0.0f, 1.0f);
+        const Vec3f fs = m_metal_f0 + (Vec3f(1.0f) - m_metal_f0) * pow5(mc);
+        F += m_metal * glm::clamp(fs - m_metal_b * (cos_oh * pow5(mc) * mc), Vec3f(0.0f), Vec3f(1.0f));
+    }
+    return F * dg;
 }
 
 Vec3f Bsdf::eval(const Vec3f& wo_w, const Vec3f& wi_w) const {
     const Vec3f wo = to_local(wo_w), wi = to_local(wi_w);
     if (wo.z <= 0.0f) return Vec3f(0.0f);
-    if (m_kind == BsdfKind::Leaf)
-        return (wi.z > 0.0f ? m_diffuse : m_transmit) * (std::fabs(wi.z) * kInvPi);
-    if (wi.z <= 0.0f) return Vec3f(0.0f);
-    Vec3f f = m_diffuse * kInvPi;
-    if (m_kind == BsdfKind::Layered && m_spec_weight > 0.0f) {
-        f *= 1.0f - m_spec_weight * schlick(m_f0, wo.z);
-        const Vec3f h = glm::normalize(wo + wi);
-        const float a2 = m_alpha * m_alpha;
-        const float F = schlick(m_f0, glm::dot(wo, h));
-        const float spec = ggx_d(h.z, a2) * smith_g1(wo.z, a2) * smith_g1(wi.z, a2) * F / (4.0f * wo.z * wi.z);
-        f += m_spec_color * (m_spec_weight * spec);
-    }
+    const float layer = m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, wo.z) : 1.0f;
+    if (wi.z < 0.0f)
+        return m_kind == BsdfKind::Leaf ? m_transmit * (layer * -wi.z * kInvPi) : Vec3f(0.0f);
+    if (wi.z == 0.0f) return Vec3f(0.0f);
+    Vec3f f = diffuse_f(wo, wi) * layer;
+    if (m_has_spec) f += spec_f(wo, wi);
     return f * wi.z;
 }
 
 float Bsdf::pdf(const Vec3f& wo_w, const Vec3f& wi_w) const {
     const Vec3f wo = to_local(wo_w), wi = to_local(wi_w);
     if (wo.z <= 0.0f) return 0.0f;
-    if (m_kind == BsdfKind::Leaf)
-        return (wi.z > 0.0f ? 1.0f - m_p_transmit : m_p_transmit) * std::fabs(wi.z) * kInvPi;
-    if (wi.z <= 0.0f) return 0.0f;
     const float p_spec = spec_probability(wo.z);
-    float p = (1.0f - p_spec) * wi.z * kInvPi;
+    if (wi.z < 0.0f)
+        return m_kind == BsdfKind::Leaf ? (1.0f - p_spec) * m_p_transmit * -wi.z * kInvPi : 0.0f;
+    if (wi.z == 0.0f) return 0.0f;
+    float p = (1.0f - p_spec) * (1.0f - m_p_transmit) * wi.z * kInvPi;
     if (p_spec > 0.0f) {
-        // pdf(wi) = D(h) cosθh / (4 |wo·h|)
+        // Visible normals: pdf(wi) = D_wo(h) / (4 wo·h) = G1(wo) D(h) / (4 cosθo)
         const Vec3f h = glm::normalize(wo + wi);
         const float a2 = m_alpha * m_alpha;
-        p += p_spec * ggx_d(h.z, a2) * h.z / (4.0f * std::max(glm::dot(wo, h), 1e-6f));
+        p += p_spec * smith_g1(wo.z, a2) * ggx_d(h.z, a2) / (4.0f * wo.z);
     }
     return p;
 }
@@ -106,23 +185,16 @@ bool Bsdf::sample(const Vec3f& wo_w, float u0, Vec2f u, BsdfSample& out) const {
     const Vec3f wo = to_local(wo_w);
     if (wo.z <= 0.0f) return false;
     Vec3f wi;
-    if (m_kind == BsdfKind::Leaf) {
-        wi = cosine_hemisphere(u);
-        if (u0 < m_p_transmit) wi.z = -wi.z;
+    const float p_spec = spec_probability(wo.z);
+    if (u0 < p_spec) {
+        const Vec3f h = sample_vndf(wo, m_alpha, u);
+        wi = 2.0f * glm::dot(wo, h) * h - wo;
+        if (wi.z <= 0.0f) return false;
     } else {
-        const float p_spec = spec_probability(wo.z);
-        if (u0 < p_spec) {
-            // GGX half vector: cos²θh = (1-u) / (1 + (α²-1)u), φ = 2πu'
-            const float a2 = m_alpha * m_alpha;
-            const float cos2 = (1.0f - u.x) / (1.0f + (a2 - 1.0f) * u.x);
-            const float cos_h = std::sqrt(std::max(0.0f, cos2));
-            const float sin_h = std::sqrt(std::max(0.0f, 1.0f - cos2));
-            const float phi = 2.0f * kPiF * u.y;
-            const Vec3f h(sin_h * std::cos(phi), sin_h * std::sin(phi), cos_h);
-            wi = 2.0f * glm::dot(wo, h) * h - wo;
-            if (wi.z <= 0.0f) return false;
-        } else {
-            wi = cosine_hemisphere(u);
+        wi = cosine_hemisphere(u);
+        if (m_kind == BsdfKind::Leaf) {
+            const float u_t = p_spec > 0.0f ? (u0 - p_spec) / (1.0f - p_spec) : u0;
+            if (u_t < m_p_transmit) wi.z = -wi.z;
         }
     }
     if (wi.z == 0.0f) return false;

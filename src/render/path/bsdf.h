@@ -1,28 +1,45 @@
 #pragma once
-// BSDFs in a local shading frame (z = shading normal, on the side the ray came from):
-//   Diffuse:  f = ρ/π
-//   Layered (bark): GGX microfacet dielectric specular over diffuse,
-//             f = w_s c_s D G F(wo·h) / (4 cosθo cosθi) + (1 - w_s F(cosθo)) ρ/π
-//             (Schlick F with F0 = ((ior-1)/(ior+1))², Smith G, α = roughness²)
-//   Leaf (thin translucent sheet): f = ρ_r/π on the viewer's side, ρ_t/π on the other side,
-//             ρ_r = albedo·(1 - t), ρ_t = albedo·t·transmission_color, t = transmission_weight.
+// BSDFs in a local shading frame (z = shading normal, on the side the ray came from). One class,
+// the OpenPBR base substrate reduced to what the trees need (docs/RENDERING.md, "Materials"):
+//
+//   f = M f_metal + (1 - M) f_dielectric,                      M = base_metalness
+//   f_metal      = F82(wo·h) D G / (4 cosθo cosθi)           GGX conductor; Schlick F with
+//                  F0 = base_weight·base_color, tinted towards specular_color near grazing
+//                  (OpenPBR's F82-tint: F(1/7) = specular_color·F_Schlick(1/7))
+//   f_dielectric = w_s c_s F(wo·h) D G / (4 cosθo cosθi)     GGX dielectric layer (w_s, c_s =
+//                  specular_weight, specular_color; Schlick F, F0 = ((ior-1)/(ior+1))²)
+//                + (1 - w_s F(cosθo)) (f_r + f_t)           the sheet/base under it
+//   f_r: diffuse reflection, Lambert ρ_r/π, or EON (energy-preserving Oren–Nayar, Portsmouth
+//        et al. 2024, the OpenPBR diffuse) with σ = base_diffuse_roughness
+//   f_t: thin-walled only (Leaf): Lambertian transmission ρ_t/π to the other side
+//   Solid:       ρ_r = mix(albedo, subsurface_color, S)             S = subsurface_weight
+//   Thin-walled: ρ_r = albedo (1-t)(1-S),  ρ_t = albedo t c_t (1-S) + S subsurface_color
+//                t, c_t = transmission_weight, transmission_color; albedo = per-leaf Munsell
+//                albedo (or base_color) times base_weight.
+// Height-correlated Smith G2, α = specular_roughness² shared by both GGX lobes, visible-normal sampling
+// (Dupuy & Benyoub 2023). Single scattering: a rough GGX lobe loses energy (≈ 1 - E_ss(α)).
+// Lobe flags are precomputed, so Lambert and plain Leaf evaluate as cheaply as before.
 #include "core/math.h"
 
 namespace iamatree::render {
 
-enum class BsdfKind { Diffuse, Layered, Leaf };
+enum class BsdfKind { Diffuse, Layered, Leaf };  // Leaf = thin-walled (two-sided); others one-sided
 
 // A resolved material (scene::Material mapped to what the BSDFs need).
 struct MaterialParams {
     BsdfKind kind = BsdfKind::Diffuse;
     Vec3f base_color{0.8f};          // leaves: replaced by the per-leaf albedo
     float base_weight = 1.0f;
+    float metalness = 0.0f;          // base_metalness
+    float diffuse_roughness = 0.0f;  // base_diffuse_roughness (EON σ)
     float specular_weight = 0.0f;
     Vec3f specular_color{1.0f};
     float alpha = 0.25f;             // GGX α = specular_roughness²
     float f0 = 0.04f;
     float transmission = 0.0f;       // leaves: fraction of the albedo transmitted
     Vec3f transmission_color{1.0f};
+    float subsurface = 0.0f;         // subsurface_weight
+    Vec3f subsurface_color{0.8f};
     int mask = -1;                   // leaf opacity mask index, -1 = analytic leaf outline
     float opacity = 1.0f;
 };
@@ -42,16 +59,26 @@ public:
     float pdf(const Vec3f& wo, const Vec3f& wi) const;
     // u0 picks the lobe, (u1, u2) the direction. Returns false if no direction was produced.
     bool sample(const Vec3f& wo, float u0, Vec2f u, BsdfSample& out) const;
-    Vec3f albedo() const { return m_diffuse + m_transmit; }
+    // Albedo AOV: diffuse reflection + transmission + metal F0.
+    Vec3f albedo() const { return m_diffuse + m_transmit + m_metal_f0 * m_metal; }
 
 private:
     Vec3f to_local(const Vec3f& v) const { return {glm::dot(v, m_t), glm::dot(v, m_b), glm::dot(v, m_n)}; }
     Vec3f to_world(const Vec3f& v) const { return m_t * v.x + m_b * v.y + m_n * v.z; }
     float spec_probability(float cos_o) const;
+    Vec3f spec_f(const Vec3f& wo, const Vec3f& wi) const;     // both GGX lobes, without cosθi
+    Vec3f diffuse_f(const Vec3f& wo, const Vec3f& wi) const;  // f_r (Lambert or EON), wi.z > 0
     BsdfKind m_kind;
+    bool m_has_spec = false;  // a GGX lobe (dielectric layer or metal) is present
+    bool m_rough = false;     // EON instead of Lambert
     Vec3f m_n, m_t, m_b;
-    Vec3f m_diffuse{0.0f}, m_transmit{0.0f}, m_spec_color{0.0f};
+    Vec3f m_diffuse{0.0f}, m_transmit{0.0f};   // ρ_r, ρ_t, already times (1 - M)
+    Vec3f m_spec_color{0.0f};                   // (1 - M) w_s c_s
+    Vec3f m_metal_f0{0.0f}, m_metal_b{0.0f};    // F82-tint Schlick: F = F_s(μ) - b μ (1-μ)^6
+    Vec3f m_ms{0.0f};                           // EON multiple-scattering albedo, (1 - M) ρ_ms / (1 - Ē)
+    float m_metal = 0.0f;
     float m_spec_weight = 0.0f, m_alpha = 0.25f, m_f0 = 0.04f, m_p_transmit = 0.0f;
+    float m_sigma = 0.0f, m_on_a = 1.0f;
 };
 
 }  // namespace iamatree::render

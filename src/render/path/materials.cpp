@@ -27,9 +27,12 @@ scene::Material builtin(const std::string& name) {
 
 MaterialParams material_params(const scene::Material& m) {
     MaterialParams p;
-    p.kind = m.geometry_thin_walled ? BsdfKind::Leaf : (m.specular_weight > 0.0 ? BsdfKind::Layered : BsdfKind::Diffuse);
+    const bool layered = m.specular_weight > 0.0 || m.base_metalness > 0.0;
+    p.kind = m.geometry_thin_walled ? BsdfKind::Leaf : (layered ? BsdfKind::Layered : BsdfKind::Diffuse);
     p.base_color = Vec3f(m.base_color);
     p.base_weight = static_cast<float>(m.base_weight);
+    p.metalness = static_cast<float>(m.base_metalness);
+    p.diffuse_roughness = static_cast<float>(m.base_diffuse_roughness);
     p.specular_weight = static_cast<float>(m.specular_weight);
     p.specular_color = Vec3f(m.specular_color);
     p.alpha = static_cast<float>(m.specular_roughness * m.specular_roughness);
@@ -37,6 +40,8 @@ MaterialParams material_params(const scene::Material& m) {
     p.f0 = static_cast<float>(r * r);
     p.transmission = static_cast<float>(m.transmission_weight);
     p.transmission_color = Vec3f(m.transmission_color);
+    p.subsurface = static_cast<float>(m.subsurface_weight);
+    p.subsurface_color = Vec3f(m.subsurface_color);
     p.opacity = static_cast<float>(m.geometry_opacity);
     return p;
 }
