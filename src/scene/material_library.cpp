@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/log.h"
 #include "scene/embedded_materials.h"
 
 namespace fs = std::filesystem;
@@ -17,6 +18,27 @@ Vec3 color3(const TomlTable& t, const std::string& key, const Vec3& def, double 
             t.fail(key, "each channel must be in [0, " + std::to_string(static_cast<int>(hi)) +
                             "] (linear Rec.709)");
     return c;
+}
+
+// OpenPBR parameters the path tracer does not render as OpenPBR means them: a located warning
+// (once per material table read) instead of silence. Only for keys this table sets, so a
+// material derived with `from` does not repeat its base's warnings.
+void warn_unrendered(const TomlTable& t, const Material& m) {
+    auto at = [&](const char* key, const char* alt) {
+        return format_located(SourceLoc{t.file(), t.line_of(t.has(key) ? key : alt)}, "");
+    };
+    const bool solid_keys = t.has("geometry_thin_walled");
+    if (!m.geometry_thin_walled && m.subsurface_weight > 0.0 && (t.has("subsurface_weight") || solid_keys))
+        warn(at("subsurface_weight", "geometry_thin_walled") +
+             "subsurface_weight on a solid (not thin-walled) material is approximated by diffuse "
+             "reflection in subsurface_color (no volumetric scattering; subsurface_radius is ignored)");
+    if (!m.geometry_thin_walled && m.transmission_weight > 0.0 && (t.has("transmission_weight") || solid_keys))
+        warn(at("transmission_weight", "geometry_thin_walled") +
+             "transmission_weight on a solid (not thin-walled) material is not rendered (no refraction); "
+             "set geometry_thin_walled = true for diffuse translucency");
+    if (m.geometry_opacity < 1.0 && t.has("geometry_opacity"))
+        warn(at("geometry_opacity", "geometry_opacity") +
+             "geometry_opacity < 1 is not rendered yet (only opacity_mask cuts leaves); surfaces stay opaque");
 }
 
 }  // namespace
@@ -52,6 +74,7 @@ Material parse_material(const TomlTable& t, Material m, const std::string& dir, 
         }
     }
     t.reject_unknown();
+    warn_unrendered(t, m);
     return m;
 }
 

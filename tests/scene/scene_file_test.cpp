@@ -133,6 +133,35 @@ TEST(SceneFile, MaterialsFromTheSceneDirectoryAndInline) {
     expect_error(write(dir, "scenes/c.toml", "[ground]\nmaterial = \"typo\"\n"), {"typo.toml:1:", "base_colour"});
 }
 
+TEST(SceneFile, UnrenderedOpenPbrParametersWarnWithFileAndLine) {
+    const fs::path dir = test::temp_dir();
+    write(dir, "materials/wax.toml", "base_color = [0.5, 0.5, 0.5]\nsubsurface_weight = 0.5\n");
+    write(dir, "materials/glass.toml", "description = \"x\"\ntransmission_weight = 1\n");
+    write(dir, "materials/veil.toml", "geometry_thin_walled = true\n\ngeometry_opacity = 0.5\n");
+    write(dir, "materials/sheet.toml", "geometry_thin_walled = true\nsubsurface_weight = 1\ntransmission_weight = 0.5\n");
+    auto warnings = [&](const std::string& material) {
+        testing::internal::CaptureStderr();
+        load_scene(write(dir, "scenes/use_" + material + ".toml", "[ground]\nmaterial = \"" + material + "\"\n").string());
+        return testing::internal::GetCapturedStderr();
+    };
+    const std::string wax = warnings("wax");
+    EXPECT_NE(wax.find("warning: "), std::string::npos) << wax;
+    EXPECT_NE(wax.find("wax.toml:2: subsurface_weight on a solid"), std::string::npos) << wax;
+    EXPECT_NE(warnings("glass").find("glass.toml:2: transmission_weight on a solid"), std::string::npos);
+    EXPECT_NE(warnings("veil").find("veil.toml:3: geometry_opacity < 1"), std::string::npos);
+    EXPECT_EQ(warnings("sheet"), "");  // thin-walled subsurface and transmission are rendered
+    // Inline materials: located in the scene file; `from` does not repeat the base's warning.
+    testing::internal::CaptureStderr();
+    load_scene(write(dir, "scenes/inline.toml",
+                     "[ground]\nmaterial = \"w2\"\n[[material]]\nname = \"w2\"\nfrom = \"wax\"\n"
+                     "[[material]]\nname = \"w3\"\nsubsurface_weight = 0.2\n")
+                   .string());
+    const std::string inl = testing::internal::GetCapturedStderr();
+    EXPECT_NE(inl.find("wax.toml:2:"), std::string::npos) << inl;     // the library file, read once
+    EXPECT_NE(inl.find("inline.toml:8:"), std::string::npos) << inl;  // w3's own key
+    EXPECT_EQ(inl.find("inline.toml:5:"), std::string::npos) << inl;
+}
+
 TEST(SceneFile, EmbeddedMaterialsExist) {
     const auto names = embedded_material_names();
     for (const char* n : {"bark", "leaf", "ground"})
