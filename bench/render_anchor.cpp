@@ -2,8 +2,9 @@
 // Embree XML + .ecs (app/exporters.cpp, the `iamatree export` code) into DIR, renders the same
 // frame with our path tracer (2 threads) and prints the stats; bench/render_anchor.sh then runs
 // Embree's pathtracer tutorial on the .ecs in the same run.
-//   usage: render_anchor DIR [--spp N] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]
-//   (--spp: e.g. a high-spp reference for noise measurements; --frames: timed frames after the
+//   usage: render_anchor DIR [--spp N] [--res WxH] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]
+//   (--spp: e.g. a high-spp reference for noise measurements; --res: e.g. a small frame for
+//   callgrind instruction counts, which do not depend on the machine's load; --frames: timed frames after the
 //   warm-up; --sky: the renderer's sky sampling strategy; --stem: output image names)
 #include <sys/resource.h>
 
@@ -30,12 +31,12 @@ double cpu_seconds() {  // user + system time of the whole process (all threads)
 int main(int argc, char** argv) {
     using namespace iamatree;
     auto usage = [] {
-        std::fprintf(stderr, "usage: render_anchor DIR [--spp N] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]\n");
+        std::fprintf(stderr, "usage: render_anchor DIR [--spp N] [--res WxH] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]\n");
         return 2;
     };
     if (argc < 2) return usage();
     const std::string dir = argv[1];
-    int spp = 0, frames = 3;
+    int spp = 0, frames = 3, width = 0, height = 0;
     std::string stem = "anchor_iamatree";
     render::RendererOptions options;
     for (int i = 2; i < argc; i += 2) {
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
         const std::string key = argv[i], value = argv[i + 1];
         if (key == "--spp") spp = std::atoi(value.c_str());
         else if (key == "--frames") frames = std::atoi(value.c_str());
+        else if (key == "--res" && std::sscanf(value.c_str(), "%dx%d", &width, &height) == 2 && width > 0 && height > 0) {}
         else if (key == "--stem") stem = value;
         else if (key == "--sky" && value == "auto") options.sky_sampling = render::SkySampling::Auto;
         else if (key == "--sky" && value == "nee") options.sky_sampling = render::SkySampling::Nee;
@@ -53,8 +55,13 @@ int main(int argc, char** argv) {
     try {
         scene::Scene s = bench::anchor_scene();
         if (spp > 0) s.render.spp = spp;
+        if (width > 0) {
+            s.render.width = width;
+            s.render.height = height;
+        }
         const scene::FrameGeometry g = bench::anchor_frame();
         app::export_embree_xml(s, g, scene::TessellationOptions{}, dir, "anchor");
+        app::export_obj(s, g, scene::TessellationOptions{}, dir, "anchor");  // for bench/cycles_anchor.sh
         render::PathRenderer r(s, options);
         image::Film film;
         r.render(g, 0, film);  // warm-up (first-touch allocations, TBB start-up)

@@ -64,6 +64,25 @@ std::array<Vec3, 4> ground_corners(const scene::Ground& g) {
     return {Vec3(-h, -h, g.height), Vec3(h, -h, g.height), Vec3(h, h, g.height), Vec3(-h, h, g.height)};
 }
 
+// The OpenPBR parameters the .mtl cannot hold (bark's GGX layer, the leaves' thin-walled
+// transmission), so another renderer can rebuild the same materials (bench/cycles_anchor.py).
+nlohmann::json materials_json(const scene::Scene& s) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& m : s.materials) {
+        out[m.name] = {{"base_weight", m.base_weight},
+                       {"base_color", {m.base_color.x, m.base_color.y, m.base_color.z}},
+                       {"specular_weight", m.specular_weight},
+                       {"specular_color", {m.specular_color.x, m.specular_color.y, m.specular_color.z}},
+                       {"specular_roughness", m.specular_roughness},
+                       {"specular_ior", m.specular_ior},
+                       {"transmission_weight", m.transmission_weight},
+                       {"transmission_color", {m.transmission_color.x, m.transmission_color.y, m.transmission_color.z}},
+                       {"geometry_thin_walled", m.geometry_thin_walled},
+                       {"geometry_opacity", m.geometry_opacity}};
+    }
+    return out;
+}
+
 nlohmann::json camera_lights_json(const scene::Scene& s) {
     const auto& c = s.camera;
     return {
@@ -89,6 +108,13 @@ nlohmann::json camera_lights_json(const scene::Scene& s) {
           {"constant", {s.sky.constant.x, s.sky.constant.y, s.sky.constant.z}},
           {"environment", s.sky.environment},
           {"intensity", s.sky.intensity}}},
+        {"render",
+         {{"spp", s.render.spp},
+          {"max_depth", s.render.max_depth},
+          {"filter", s.render.filter},
+          {"filter_radius_px", s.render.filter_radius_px}}},
+        {"materials", materials_json(s)},
+        {"leaf_material", s.trees.empty() ? std::string("leaf") : s.trees[0].leaf_material},  // of every leaf_* group
     };
 }
 
