@@ -1,5 +1,6 @@
 #include "render/path/filter_sampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -7,19 +8,24 @@
 
 namespace iamatree::render {
 
-FilterSampler::FilterSampler(const image::Filter& f) : m_radius(f.radius) {
-    double sum = 0.0;
-    m_cdf[0] = 0.0f;
-    std::vector<double> acc(kBins + 1, 0.0);
+FilterSampler::FilterSampler(const image::Filter& f) {
+    const float radius = f.radius;
+    std::vector<double> cdf(kBins + 1, 0.0);  // cdf[i] = ∫_0^{x_i} w, x_i = radius·i/kBins
     for (int i = 0; i < kBins; ++i) {
-        const float w = f.evaluate_1d(m_radius * (static_cast<float>(i) + 0.5f) / static_cast<float>(kBins));
+        const float w = f.evaluate_1d(radius * (static_cast<float>(i) + 0.5f) / static_cast<float>(kBins));
         IAT_CHECK(w >= 0.0f && std::isfinite(w));  // all our filters are non-negative
-        sum += w;
-        acc[static_cast<std::size_t>(i) + 1] = sum;
+        cdf[static_cast<std::size_t>(i) + 1] = cdf[static_cast<std::size_t>(i)] + w;
     }
-    IAT_CHECK(sum > 0.0);
-    for (int i = 1; i <= kBins; ++i) m_cdf[i] = static_cast<float>(acc[static_cast<std::size_t>(i)] / sum);
-    m_cdf[kBins] = 1.0f;
+    const double total = cdf[kBins];
+    IAT_CHECK(total > 0.0);
+    std::size_t b = 0;
+    for (int j = 0; j <= kInverse; ++j) {
+        const double target = total * static_cast<double>(j) / kInverse;
+        while (b + 1 < static_cast<std::size_t>(kBins) && cdf[b + 1] <= target) ++b;  // cdf[b] <= target < cdf[b+1]
+        const double width = cdf[b + 1] - cdf[b];
+        const double frac = width > 0.0 ? std::min(1.0, (target - cdf[b]) / width) : 0.0;
+        m_inverse[j] = static_cast<float>(radius * (static_cast<double>(b) + frac) / kBins);
+    }
 }
 
 }  // namespace iamatree::render

@@ -5,7 +5,7 @@
 // and weighting them instead wastes ~3/4 of the samples for Blackman-Harris at 1.5 px (effective
 // sample size (∫w)² / (A ∫w²) ≈ 0.25): 2× the noise at equal spp. The density is w tabulated in
 // kBins steps over [0, radius] (mirrored for negative offsets), i.e. the filter as a histogram
-// of radius/1024 px bins, sampled by inverting its tabulated CDF.
+// of radius/1024 px bins; its inverse CDF is tabulated at 4096 points.
 #include <algorithm>
 
 #include "image/filter.h"
@@ -17,21 +17,20 @@ public:
     static constexpr int kBins = 1024;
     explicit FilterSampler(const image::Filter& f);  // throws an internal error for a negative filter
     // u in [0,1) -> offset in [-radius, radius], monotone in u (so stratified u stay stratified):
-    // u < 1/2 covers [-radius, 0], u >= 1/2 covers [0, radius).
+    // u < 1/2 covers [-radius, 0], u >= 1/2 covers [0, radius). A lookup and a lerp in the
+    // tabulated inverse CDF: a binary search here cost ~15 % of a frame (branch misses).
     float sample(float u) const {
         const bool negative = u < 0.5f;
         const float v = negative ? 1.0f - 2.0f * u : 2.0f * u - 1.0f;  // mass from the centre outwards
-        const int i = static_cast<int>(std::upper_bound(m_cdf, m_cdf + kBins + 1, v) - m_cdf) - 1;
-        const int b = std::clamp(i, 0, kBins - 1);  // m_cdf[b] <= v < m_cdf[b + 1]
-        const float width = m_cdf[b + 1] - m_cdf[b];
-        const float frac = width > 0.0f ? std::min((v - m_cdf[b]) / width, 1.0f) : 0.5f;
-        const float x = m_radius * (static_cast<float>(b) + frac) / static_cast<float>(kBins);
+        const float t = v * static_cast<float>(kInverse);
+        const int j = std::min(static_cast<int>(t), kInverse - 1);
+        const float x = m_inverse[j] + (m_inverse[j + 1] - m_inverse[j]) * (t - static_cast<float>(j));
         return negative ? -x : x;
     }
 
 private:
-    float m_radius = 0.5f;
-    float m_cdf[kBins + 1];  // m_cdf[i] = ∫_0^{x_i} w / ∫_0^r w, x_i = radius·i/kBins
+    static constexpr int kInverse = 4096;
+    float m_inverse[kInverse + 1];  // offset x where ∫_0^x w / ∫_0^r w = j / kInverse
 };
 
 

@@ -14,6 +14,7 @@
 
 namespace iamatree::render {
 namespace {
+constexpr unsigned kLeafGeometryId = 0, kCurveGeometryId = 1;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -71,16 +72,15 @@ FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage
                     img.at(x, y, c) >= 0.5f ? 1 : 0;
         m_masks.push_back(std::move(m));
     }
-    m_leaves = rtcNewScene(m_device.handle());
-    rtcSetSceneBuildQuality(m_leaves, m_leaf_quality);
+    m_scene = rtcNewScene(m_device.handle());
+    rtcSetSceneBuildQuality(m_scene, m_leaf_quality);  // applies to the scene-level BVHs
     m_filter_data.masks = m_masks.data();
-    m_device.check("creating the leaf scene");
+    m_device.check("creating the Embree scene");
 }
 
 FrameScene::~FrameScene() {
     if (m_leaf_geom) rtcReleaseGeometry(m_leaf_geom);
-    if (m_leaves) rtcReleaseScene(m_leaves);
-    if (m_static) rtcReleaseScene(m_static);
+    if (m_scene) rtcReleaseScene(m_scene);
 }
 
 FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, const scene::Camera& camera,
@@ -98,42 +98,27 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, 
         }
         h = hash_words({h, static_cast<std::uint64_t>(i < materials.bark.size() ? materials.bark[i] : 0)});
     }
+    m_ground_height = gh;
+    m_ground_half = gs > 0.0f ? gs : 0.0f;
+    m_ground_material = materials.ground;
+    const auto t0 = std::chrono::steady_clock::now();
     if (!m_has_static || h != m_static_hash) {
-        const auto t0 = std::chrono::steady_clock::now();
-        build_static(geometry, materials, gh, gs);
-        times.static_ms = ms_since(t0);
+        build_static(geometry, materials);
         times.static_rebuilt = true;
         m_static_hash = h;
         m_has_static = true;
     }
-    const auto t1 = std::chrono::steady_clock::now();
     build_leaves(geometry, camera, materials);
-    times.leaves_ms = ms_since(t1);
+    rtcCommitScene(m_scene);  // Embree keeps one BVH per primitive type and rebuilds both
+    m_device.check("building the BVH");
+    times.leaves_ms = ms_since(t0);
     return times;
 }
 
-void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials, float gh,
-                              float gs) {
-    if (m_static) rtcReleaseScene(m_static);
+void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials) {
     RTCDevice dev = m_device.handle();
-    m_static = rtcNewScene(dev);
-    rtcSetSceneBuildQuality(m_static, RTC_BUILD_QUALITY_MEDIUM);
-    m_ground_id = m_curve_id = RTC_INVALID_GEOMETRY_ID;
-    m_ground_material = materials.ground;
-
-    if (gs > 0.0f) {
-        RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_QUAD);
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                              3 * sizeof(float), 4));
-        const float c[4][2] = {{-gs, -gs}, {gs, -gs}, {gs, gs}, {-gs, gs}};
-        for (int i = 0; i < 4; ++i) { v[3 * i] = c[i][0]; v[3 * i + 1] = c[i][1]; v[3 * i + 2] = gh; }
-        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
-                                                                   4 * sizeof(unsigned), 1));
-        for (unsigned i = 0; i < 4; ++i) idx[i] = i;
-        rtcCommitGeometry(g);
-        m_ground_id = rtcAttachGeometry(m_static, g);
-        rtcReleaseGeometry(g);
-    }
+    if (m_curve_attached) rtcDetachGeometry(m_scene, kCurveGeometryId);
+    m_curve_attached = false;
 
     // Trunks and branches as round cubic Bézier curves (x, y, z, radius per control point).
     // A Hermite piece on [ta, tb] is exactly the Bézier with b0 = p(ta), b1 = p(ta) + p'(ta)Δ/3,
@@ -179,25 +164,28 @@ void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMa
                                                                    sizeof(unsigned), seg_index.size()));
         std::copy(seg_index.begin(), seg_index.end(), idx);
         rtcCommitGeometry(g);
-        m_curve_id = rtcAttachGeometry(m_static, g);
-        rtcReleaseGeometry(g);
+        rtcAttachGeometryByID(m_scene, g, kCurveGeometryId);
+        rtcReleaseGeometry(g);  // the scene holds it
+        m_curve_attached = true;
     }
-    rtcCommitScene(m_static);
-    m_device.check("building the static BVH");
+    m_device.check("creating the branch curves");
 }
 
 void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                               const PartMaterials& materials) {
     const std::size_t n = geometry.leaves.size();
     m_leaf_count = n;
-    if (n == 0) return;
+    if (n == 0) {
+        if (m_leaf_attached) rtcDetachGeometry(m_scene, kLeafGeometryId);
+        m_leaf_attached = false;
+        return;
+    }
     if (!m_leaf_geom) {
         m_leaf_geom = rtcNewGeometry(m_device.handle(), RTC_GEOMETRY_TYPE_QUAD);
         rtcSetGeometryBuildQuality(m_leaf_geom, m_leaf_quality);
         rtcSetGeometryIntersectFilterFunction(m_leaf_geom, &leaf_filter);
         rtcSetGeometryOccludedFilterFunction(m_leaf_geom, &leaf_filter);
         rtcSetGeometryUserData(m_leaf_geom, &m_filter_data);
-        rtcAttachGeometryByID(m_leaves, m_leaf_geom, 0);
     }
     if (n > m_leaf_capacity) {  // grow only; the buffers are ours and shared with Embree
         m_leaf_capacity = std::max<std::size_t>(n, m_leaf_capacity * 3 / 2);
@@ -227,11 +215,31 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
     rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, m_leaf_indices.data(), 0,
                                4 * sizeof(unsigned), n);
     rtcCommitGeometry(m_leaf_geom);
-    rtcCommitScene(m_leaves);
-    m_device.check("building the leaf BVH");
+    if (!m_leaf_attached) rtcAttachGeometryByID(m_scene, m_leaf_geom, kLeafGeometryId);
+    m_leaf_attached = true;
+}
+
+// The ground square |x|, |y| <= half in z = height, hit from either side.
+bool FrameScene::ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, float& t) const {
+    if (m_ground_half <= 0.0f || dir.z == 0.0f) return false;
+    t = (m_ground_height - org.z) / dir.z;
+    if (!(t > 0.0f && t < tfar)) return false;
+    const float x = org.x + t * dir.x, y = org.y + t * dir.y;
+    return std::fabs(x) <= m_ground_half && std::fabs(y) <= m_ground_half;
 }
 
 bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const {
+    hit.part = HitPart::None;
+    float t_ground = 0.0f;
+    const bool ground = ground_hit(org, dir, tfar, t_ground);
+    if (ground) {
+        hit.part = HitPart::Ground;
+        hit.t = t_ground;
+        hit.ng = Vec3f(0.0f, 0.0f, 1.0f);
+        hit.material = m_ground_material;
+        tfar = t_ground;
+    }
+    if (!m_leaf_attached && !m_curve_attached) return ground;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh;
@@ -245,35 +253,26 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    hit.part = HitPart::None;
-    if (m_static) rtcIntersect1(m_static, &ctx, &rh);
-    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-        hit.t = rh.ray.tfar;
-        hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-        if (rh.hit.geomID == m_ground_id) {
-            hit.part = HitPart::Ground;
-            hit.material = m_ground_material;
-        } else {
-            hit.part = HitPart::Bark;
-            hit.material = m_segment_material[rh.hit.primID];
-        }
+    rtcIntersect1(m_scene, &ctx, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return ground;
+    hit.t = rh.ray.tfar;
+    hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
+    if (rh.hit.geomID == kLeafGeometryId) {
+        const LeafRecord& rec = m_leaf_records[rh.hit.primID];
+        hit.part = HitPart::Leaf;
+        hit.material = rec.material;
+        hit.albedo = rec.albedo;
+    } else {
+        hit.part = HitPart::Bark;
+        hit.material = m_segment_material[rh.hit.primID];
     }
-    if (m_leaf_count > 0) {
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;  // tfar stays clipped at the static hit
-        rtcIntersect1(m_leaves, &ctx, &rh);
-        if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-            const LeafRecord& rec = m_leaf_records[rh.hit.primID];
-            hit.part = HitPart::Leaf;
-            hit.t = rh.ray.tfar;
-            hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-            hit.material = rec.material;
-            hit.albedo = rec.albedo;
-        }
-    }
-    return hit.part != HitPart::None && std::isfinite(hit.ng.x);
+    return std::isfinite(hit.ng.x);
 }
 
 bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const {
+    float t_ground = 0.0f;
+    if (ground_hit(org, dir, tfar, t_ground)) return true;
+    if (!m_leaf_attached && !m_curve_attached) return false;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;
@@ -285,15 +284,8 @@ bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const 
     ray.mask = 0xFFFFFFFFu;
     ray.id = 0;
     ray.flags = 0;
-    if (m_static) {
-        rtcOccluded1(m_static, &ctx, &ray);
-        if (ray.tfar < 0.0f) return true;  // Embree sets tfar = -inf when occluded
-    }
-    if (m_leaf_count > 0) {
-        rtcOccluded1(m_leaves, &ctx, &ray);
-        if (ray.tfar < 0.0f) return true;
-    }
-    return false;
+    rtcOccluded1(m_scene, &ctx, &ray);
+    return ray.tfar < 0.0f;  // Embree sets tfar = -inf when occluded
 }
 
 }  // namespace iamatree::render

@@ -1,8 +1,15 @@
 #pragma once
-// One frame's Embree scenes: a "static" BVH (ground, trunks, branches) rebuilt only when its
-// content hash changes, and a leaf BVH rebuilt every frame (RTC_BUILD_QUALITY_LOW) from
-// eye-facing quads (scene::leaf_quad) whose leaf outline is cut out by an intersection/occlusion filter.
-// Rays query both BVHs (the leaf query is clipped at the static hit).
+// One frame's ray-traceable world, queried with ONE Embree call per ray (two queries — a static
+// scene then a leaf scene — cost ~20 % more per frame):
+//  - trunks and branches: one round-Bézier curve geometry, re-created only when its content
+//    hash changes;
+//  - leaves: one quad geometry re-filled every frame from eye-facing quads (scene::leaf_quad),
+//    the leaf outline cut out by an intersection/occlusion filter;
+//  - the ground: an analytic square in z = height, tested before Embree and clipping its ray
+//    (as a quad in the BVH its huge box overlapped every other primitive).
+// Embree keeps the curves and the quads in separate BVHs inside the scene but rebuilds both on
+// every commit; for our trees that is ~0.1 ms of curves against ~20 % faster tracing than two
+// scenes (docs/PERFORMANCE.md). RTC_SCENE_FLAG_DYNAMIC (per-geometry BVHs) measured the same.
 #include <embree3/rtcore.h>
 
 #include <cstdint>
@@ -77,18 +84,20 @@ public:
     };
 
 private:
-    void build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials, float gh, float gs);
+    void build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials);
     void build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera, const PartMaterials& materials);
 
+    bool ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, float& t) const;
+
     const Device& m_device;
-    RTCScene m_static = nullptr;
-    RTCScene m_leaves = nullptr;
+    RTCScene m_scene = nullptr;
     RTCGeometry m_leaf_geom = nullptr;
+    bool m_leaf_attached = false, m_curve_attached = false;
     std::size_t m_leaf_capacity = 0;
     std::size_t m_leaf_count = 0;
     std::uint64_t m_static_hash = 0;
     bool m_has_static = false;
-    unsigned m_ground_id = RTC_INVALID_GEOMETRY_ID, m_curve_id = RTC_INVALID_GEOMETRY_ID;
+    float m_ground_height = 0.0f, m_ground_half = 0.0f;  // half-extent 0 = no ground
     int m_ground_material = 0;
     std::vector<int> m_segment_material;  // curve primID -> material
     std::vector<LeafRecord> m_leaf_records;
