@@ -153,11 +153,24 @@ Vec3f Bsdf::spec_f(const Vec3f& wo, const Vec3f& wi) const {
 }
 
 Vec3f Bsdf::eval(const Vec3f& wo_w, const Vec3f& wi_w) const {
-    const Vec3f wo = to_local(wo_w), wi = to_local(wi_w);
-    if (wo.z <= 0.0f) return Vec3f(0.0f);
+    const float cos_o = glm::dot(wo_w, m_n), cos_i = glm::dot(wi_w, m_n);
+    if (cos_o <= 0.0f) return Vec3f(0.0f);
+    if (!m_has_spec && !m_rough) {  // Lambert / plain sheet, the common case: no local frame needed
+        if (cos_i < 0.0f) return m_kind == BsdfKind::Leaf ? m_transmit * (-cos_i * kInvPi) : Vec3f(0.0f);
+        return m_diffuse * (cos_i * kInvPi);
+    }
+    if (cos_i < 0.0f) {
+        if (m_kind != BsdfKind::Leaf) return Vec3f(0.0f);
+        const float layer = m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, cos_o) : 1.0f;
+        return m_transmit * (layer * -cos_i * kInvPi);
+    }
+    if (cos_i == 0.0f) return Vec3f(0.0f);
+    return eval_local(to_local(wo_w), to_local(wi_w));
+}
+
+Vec3f Bsdf::eval_local(const Vec3f& wo, const Vec3f& wi) const {
     const float layer = m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, wo.z) : 1.0f;
-    if (wi.z < 0.0f)
-        return m_kind == BsdfKind::Leaf ? m_transmit * (layer * -wi.z * kInvPi) : Vec3f(0.0f);
+    if (wi.z < 0.0f) return m_kind == BsdfKind::Leaf ? m_transmit * (layer * -wi.z * kInvPi) : Vec3f(0.0f);
     if (wi.z == 0.0f) return Vec3f(0.0f);
     Vec3f f = diffuse_f(wo, wi) * layer;
     if (m_has_spec) f += spec_f(wo, wi);
@@ -165,23 +178,43 @@ Vec3f Bsdf::eval(const Vec3f& wo_w, const Vec3f& wi_w) const {
 }
 
 float Bsdf::pdf(const Vec3f& wo_w, const Vec3f& wi_w) const {
-    const Vec3f wo = to_local(wo_w), wi = to_local(wi_w);
-    if (wo.z <= 0.0f) return 0.0f;
-    const float p_spec = spec_probability(wo.z);
-    if (wi.z < 0.0f)
-        return m_kind == BsdfKind::Leaf ? (1.0f - p_spec) * m_p_transmit * -wi.z * kInvPi : 0.0f;
-    if (wi.z == 0.0f) return 0.0f;
-    float p = (1.0f - p_spec) * (1.0f - m_p_transmit) * wi.z * kInvPi;
+    const float cos_o = glm::dot(wo_w, m_n), cos_i = glm::dot(wi_w, m_n);
+    if (cos_o <= 0.0f) return 0.0f;
+    const float p_spec = spec_probability(cos_o);
+    if (cos_i < 0.0f)
+        return m_kind == BsdfKind::Leaf ? (1.0f - p_spec) * m_p_transmit * -cos_i * kInvPi : 0.0f;
+    if (cos_i == 0.0f) return 0.0f;
+    return pdf_reflect(cos_o, cos_i, glm::dot(glm::normalize(wo_w + wi_w), m_n), p_spec);
+}
+
+float Bsdf::pdf_reflect(float cos_o, float cos_i, float cos_h, float p_spec) const {
+    float p = (1.0f - p_spec) * (1.0f - m_p_transmit) * cos_i * kInvPi;
     if (p_spec > 0.0f) {
         // Visible normals: pdf(wi) = D_wo(h) / (4 wo·h) = G1(wo) D(h) / (4 cosθo)
-        const Vec3f h = glm::normalize(wo + wi);
         const float a2 = m_alpha * m_alpha;
-        p += p_spec * smith_g1(wo.z, a2) * ggx_d(h.z, a2) / (4.0f * wo.z);
+        p += p_spec * smith_g1(cos_o, a2) * ggx_d(cos_h, a2) / (4.0f * cos_o);
     }
     return p;
 }
 
 bool Bsdf::sample(const Vec3f& wo_w, float u0, Vec2f u, BsdfSample& out) const {
+    if (!m_has_spec && !m_rough) {  // Lambert / plain sheet: weight = ρ/(lobe probability), no eval/pdf
+        if (!(glm::dot(wo_w, m_n) > 0.0f)) return false;
+        Vec3f wi = cosine_hemisphere(u);
+        if (wi.z == 0.0f) return false;
+        float p_lobe = 1.0f - m_p_transmit;
+        Vec3f rho = m_diffuse;
+        if (m_kind == BsdfKind::Leaf && u0 < m_p_transmit) {
+            wi.z = -wi.z;
+            p_lobe = m_p_transmit;
+            rho = m_transmit;
+        }
+        if (!(p_lobe > 0.0f)) return false;
+        out.wi = to_world(wi);
+        out.pdf = p_lobe * std::fabs(wi.z) * kInvPi;
+        out.weight = rho / p_lobe;
+        return true;
+    }
     const Vec3f wo = to_local(wo_w);
     if (wo.z <= 0.0f) return false;
     Vec3f wi;
@@ -198,10 +231,12 @@ bool Bsdf::sample(const Vec3f& wo_w, float u0, Vec2f u, BsdfSample& out) const {
         }
     }
     if (wi.z == 0.0f) return false;
-    out.wi = to_world(wi);
-    out.pdf = pdf(wo_w, out.wi);
+    // pdf and f from the local directions, with the lobe probability already at hand.
+    out.pdf = wi.z < 0.0f ? (1.0f - p_spec) * m_p_transmit * -wi.z * kInvPi
+                          : pdf_reflect(wo.z, wi.z, glm::normalize(wo + wi).z, p_spec);
     if (!(out.pdf > 0.0f)) return false;
-    out.weight = eval(wo_w, out.wi) / out.pdf;
+    out.wi = to_world(wi);
+    out.weight = eval_local(wo, wi) / out.pdf;
     return true;
 }
 

@@ -66,6 +66,8 @@ private:
     Vec3f to_local(const Vec3f& v) const { return {glm::dot(v, m_t), glm::dot(v, m_b), glm::dot(v, m_n)}; }
     Vec3f to_world(const Vec3f& v) const { return m_t * v.x + m_b * v.y + m_n * v.z; }
     float spec_probability(float cos_o) const;
+    Vec3f eval_local(const Vec3f& wo, const Vec3f& wi) const;  // general path, wo.z > 0
+    float pdf_reflect(float cos_o, float cos_i, float cos_h, float p_spec) const;  // cos_i > 0
     Vec3f spec_f(const Vec3f& wo, const Vec3f& wi) const;     // both GGX lobes, without cosθi
     Vec3f diffuse_f(const Vec3f& wo, const Vec3f& wi) const;  // f_r (Lambert or EON), wi.z > 0
     BsdfKind m_kind;
