@@ -52,6 +52,47 @@ TEST(FrameScene, RaysThroughTheCutPartOfALeafHitWhatIsBehind) {
     EXPECT_GE(agree, n - n / 200);  // only rays within float error of the outline may differ
 }
 
+TEST(FrameScene, MaskedLeafIsCutExactlyToItsMaskWhateverTheCrop) {
+    // A 16×16 mask whose inside is columns 4..7, rows 2..9 (row 0 = tip): the Embree quad is
+    // cropped to that box, and rays must still hit exactly the inside texels.
+    image::FloatImage mask;
+    mask.width = mask.height = 16;
+    mask.channels = 1;
+    mask.pixels.assign(256, 0.0f);
+    for (int y = 2; y <= 9; ++y)
+        for (int x = 4; x <= 7; ++x) mask.pixels[static_cast<std::size_t>(y * 16 + x)] = 1.0f;
+    mask.pixels[static_cast<std::size_t>(5 * 16 + 5)] = 0.0f;  // a hole inside the box
+    Device device;
+    FrameScene fs(device, {mask});
+    scene::Scene s = test::base_scene();
+    const Camera cam(s.camera, 40, 30);
+    scene::FrameGeometry g;
+    scene::LeafGeometry leaf;
+    leaf.position = {0.0f, 0.0f, 1.0f};
+    leaf.size = 0.4f;
+    g.leaves.push_back(leaf);
+    PartMaterials pm;
+    pm.leaf = {0};
+    pm.leaf_mask = {0};
+    fs.update(g, s.camera, pm, -1.0f, 0.0f);
+    const scene::LeafQuad q = scene::leaf_quad(leaf, s.camera);
+    const Vec3f eu = q.corners[1] - q.corners[0], ev = q.corners[3] - q.corners[0];
+    int hits = 0, wrong = 0;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {  // one ray through each texel centre
+            const float u = (static_cast<float>(x) + 0.5f) / 16.0f, v = 1.0f - (static_cast<float>(y) + 0.5f) / 16.0f;
+            const Vec3f dir = glm::normalize(q.corners[0] + eu * u + ev * v - cam.position());
+            Hit h;
+            const bool hit = fs.intersect(cam.position(), dir, 1e30f, h);
+            const bool inside = mask.pixels[static_cast<std::size_t>(y * 16 + x)] >= 0.5f;
+            hits += hit;
+            wrong += hit != inside;
+            EXPECT_EQ(fs.occluded(cam.position(), dir, 1e30f), hit) << x << "," << y;
+        }
+    EXPECT_EQ(hits, 31);
+    EXPECT_EQ(wrong, 0);
+}
+
 TEST(FrameScene, StaticBvhRebuiltOnlyWhenTheTreeChanges) {
     Device device;
     FrameScene fs(device, {});

@@ -39,20 +39,49 @@ void leaf_filter(const RTCFilterFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-        const float u = RTCHitN_u(args->hit, args->N, i);
-        const float v = RTCHitN_v(args->hit, args->N, i);
         const int mask = data->leaves[prim].mask;
+        // Embree's uv on the cropped quad -> uv on the leaf's full square.
+        const FrameScene::UvRect& r = data->crops[mask + 1];
+        const float u = r.u0 + RTCHitN_u(args->hit, args->N, i) * (r.u1 - r.u0);
+        const float v = r.v0 + RTCHitN_v(args->hit, args->N, i) * (r.v1 - r.v0);
         const bool inside = mask < 0 ? analytic_leaf_inside(2.0f * u - 1.0f, 2.0f * v - 1.0f)
                                      : mask_inside(data->masks[mask], u, v);
         if (!inside) args->valid[i] = 0;
     }
 }
+
+float analytic_half_width(float s) { return 3.4f * s * (1.0f - s) * (1.2f - 0.4f * s); }
+
+// The analytic outline spans x in [-w, w], w = max half-width (0.857 at s ≈ 0.47), and all of y.
+FrameScene::UvRect analytic_leaf_bounds() {
+    float w = 0.0f;
+    for (int i = 0; i <= 10000; ++i) w = std::max(w, analytic_half_width(static_cast<float>(i) / 10000.0f));
+    w = std::min(1.0f, w + 1e-3f);  // margin over the sampled maximum
+    return {0.5f * (1.0f - w), 0.5f * (1.0f + w), 0.0f, 1.0f};
+}
+
+// Bounds of the inside texels (texel x spans u in [x/w, (x+1)/w), row y spans
+// v in (1 - (y+1)/h, 1 - y/h]); the full square if nothing is inside.
+FrameScene::UvRect mask_bounds(const FrameScene::LeafMask& m) {
+    int x0 = m.width, x1 = -1, y0 = m.height, y1 = -1;
+    for (int y = 0; y < m.height; ++y)
+        for (int x = 0; x < m.width; ++x)
+            if (m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) + static_cast<std::size_t>(x)]) {
+                x0 = std::min(x0, x);
+                x1 = std::max(x1, x);
+                y0 = std::min(y0, y);
+                y1 = std::max(y1, y);
+            }
+    if (x1 < 0) return {};
+    const float w = static_cast<float>(m.width), h = static_cast<float>(m.height);
+    return {static_cast<float>(x0) / w, static_cast<float>(x1 + 1) / w, 1.0f - static_cast<float>(y1 + 1) / h,
+            1.0f - static_cast<float>(y0) / h};
+}
 }  // namespace
 
 bool analytic_leaf_inside(float x, float y) {
     if (y < -1.0f || y > 1.0f) return false;
-    const float s = 0.5f * (y + 1.0f);
-    return std::fabs(x) <= 3.4f * s * (1.0f - s) * (1.2f - 0.4f * s);
+    return std::fabs(x) <= analytic_half_width(0.5f * (y + 1.0f));
 }
 
 FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage>& masks,
@@ -70,8 +99,12 @@ FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage
             for (int x = 0; x < img.width; ++x)
                 m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)] =
                     img.at(x, y, c) >= 0.5f ? 1 : 0;
+        m.bounds = mask_bounds(m);
         m_masks.push_back(std::move(m));
     }
+    m_crops.push_back(analytic_leaf_bounds());
+    for (const auto& m : m_masks) m_crops.push_back(m.bounds);
+    m_filter_data.crops = m_crops.data();
     m_scene = rtcNewScene(m_device.handle());
     rtcSetSceneBuildQuality(m_scene, m_leaf_quality);  // applies to the scene-level BVHs
     m_filter_data.masks = m_masks.data();
@@ -200,14 +233,19 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
         // Facing the eye, rotated about the view axis by angle = dot(camera up, velocity) [rad]
         // (the paper's rule) — the same quad the exporters write (scene/tessellate.h).
         const scene::LeafQuad quad = scene::leaf_quad(leaf, camera);
-        for (int k = 0; k < 4; ++k) {
-            v[12 * i + 3 * k] = quad.corners[k].x;
-            v[12 * i + 3 * k + 1] = quad.corners[k].y;
-            v[12 * i + 3 * k + 2] = quad.corners[k].z;
-        }
         const std::size_t t = static_cast<std::size_t>(leaf.tree);
-        m_leaf_records[i] = {leaf.albedo, t < materials.leaf.size() ? materials.leaf[t] : 0,
-                             t < materials.leaf_mask.size() ? materials.leaf_mask[t] : -1};
+        const int mask = t < materials.leaf_mask.size() ? materials.leaf_mask[t] : -1;
+        m_leaf_records[i] = {leaf.albedo, t < materials.leaf.size() ? materials.leaf[t] : 0, mask};
+        // Cropped to the outline's uv bounds: corner(u, v) = c0 + (c1 - c0) u + (c3 - c0) v.
+        const UvRect& r = m_crops[static_cast<std::size_t>(mask + 1)];
+        const Vec3f c0 = quad.corners[0], eu = quad.corners[1] - c0, ev = quad.corners[3] - c0;
+        const Vec3f cropped[4] = {c0 + eu * r.u0 + ev * r.v0, c0 + eu * r.u1 + ev * r.v0, c0 + eu * r.u1 + ev * r.v1,
+                                  c0 + eu * r.u0 + ev * r.v1};
+        for (int k = 0; k < 4; ++k) {
+            v[12 * i + 3 * k] = cropped[k].x;
+            v[12 * i + 3 * k + 1] = cropped[k].y;
+            v[12 * i + 3 * k + 2] = cropped[k].z;
+        }
     }
     m_filter_data.leaves = m_leaf_records.data();
     rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_leaf_vertices.data(), 0,

@@ -54,9 +54,16 @@ inline constexpr RTCBuildQuality kLeafBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
 
 class FrameScene {
 public:
+    // The part of a leaf quad's uv square [0,1]² that the outline can cover: the Embree quad is
+    // cropped to it, so fewer rays hit a leaf's quad only to be rejected by the filter (a mask
+    // covering 35 % of its square had 65 % of its hits rejected).
+    struct UvRect {
+        float u0 = 0.0f, u1 = 1.0f, v0 = 0.0f, v1 = 1.0f;
+    };
     struct LeafMask {
         int width = 0, height = 0;
         std::vector<std::uint8_t> inside;  // row 0 = leaf tip
+        UvRect bounds;                     // of the inside texels
     };
     FrameScene(const Device& device, const std::vector<image::FloatImage>& masks,
                RTCBuildQuality leaf_quality = kLeafBuildQuality);
@@ -81,6 +88,7 @@ public:
     struct FilterData {
         const LeafRecord* leaves = nullptr;
         const LeafMask* masks = nullptr;
+        const UvRect* crops = nullptr;  // [0]: analytic outline, [1 + i]: masks[i]
     };
 
 private:
@@ -104,6 +112,7 @@ private:
     std::vector<float> m_leaf_vertices;
     std::vector<unsigned> m_leaf_indices;
     std::vector<LeafMask> m_masks;
+    std::vector<UvRect> m_crops;
     RTCBuildQuality m_leaf_quality;
     FilterData m_filter_data;
 };
