@@ -8,6 +8,8 @@
 #include "core/rng.h"
 #include "render/path/bsdf.h"
 #include "render/path/materials.h"
+#include "scene/material_library.h"
+#include "support/test_support.h"
 
 namespace iamatree::render {
 namespace {
@@ -347,6 +349,23 @@ TEST(MaterialParams, OpenPbrParametersReachTheBsdf) {
     leaf.specular_weight = 0.25;
     EXPECT_EQ(material_params(leaf).kind, BsdfKind::Leaf);
     EXPECT_FLOAT_EQ(material_params(leaf).specular_weight, 0.25f);
+}
+
+TEST(MaterialParams, RepositoryMaterialsConserveEnergyAndLeavesHaveTheirCuticle) {
+    for (const char* name : {"bark", "leaf", "ground"}) {
+        const scene::Material mat =
+            scene::load_material_file((test::source_dir() / "materials" / (std::string(name) + ".toml")).string());
+        MaterialParams p = material_params(mat);
+        p.base_color = Vec3f(1.0f);  // the brightest per-leaf albedo a palette could give
+        for (float z : {0.9f, 0.4f, 0.1f}) {
+            const Vec3 a = albedo3(p, dir(z), 20000);
+            for (int c = 0; c < 3; ++c) EXPECT_LT(a[c], 1.01) << name << " " << z;
+        }
+        if (std::string(name) == "leaf") {
+            EXPECT_EQ(p.kind, BsdfKind::Leaf);
+            EXPECT_GT(p.specular_weight, 0.0f);  // leaf.toml's waxy layer is rendered
+        }
+    }
 }
 
 }  // namespace
