@@ -178,6 +178,33 @@ TEST(Bsdf, EverySampledWeightIsEvalOverPdf) {
     }
 }
 
+TEST(Bsdf, FiniteAtTheHorizonAndForSharpLobes) {
+    std::vector<MaterialParams> ms = all_materials();
+    for (MaterialParams m : all_materials()) {
+        m.alpha = 0.0f;  // specular_roughness 0 (clamped to α = 1e-3)
+        ms.push_back(m);
+    }
+    const float zs[] = {1.0f, 0.5f, 1e-3f, 1e-6f, 1e-9f, 0.0f, -1e-6f};
+    for (const auto& m : ms) {
+        const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
+        for (float zo : zs)
+            for (float zi : zs)
+                for (float sign : {1.0f, -1.0f}) {
+                    const Vec3f wo = dir(zo, 0.2f), wi = dir(zi * sign, 3.3f);
+                    const Vec3f e = b.eval(wo, wi);
+                    const float p = b.pdf(wo, wi);
+                    for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(e[c]) && e[c] >= 0.0f) << zo << " " << zi;
+                    ASSERT_TRUE(std::isfinite(p) && p >= 0.0f) << zo << " " << zi;
+                    const Vec3f mirror(-wo.x, -wo.y, wo.z);
+                    for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(b.eval(wo, mirror)[c]));
+                    BsdfSample s;
+                    for (float u0 : {0.0f, 0.05f, 0.5f, 0.999f})
+                        if (b.sample(wo, u0, Vec2f(0.3f, 0.999f), s))
+                            for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(s.weight[c]) && s.pdf > 0.0f);
+                }
+    }
+}
+
 TEST(Bsdf, PdfIntegratesToAtMostOne) {
     int k = 0;
     for (const auto& m : all_materials()) {

@@ -137,6 +137,7 @@ Vec3f Bsdf::diffuse_f(const Vec3f& wo, const Vec3f& wi) const {
 }
 
 Vec3f Bsdf::spec_f(const Vec3f& wo, const Vec3f& wi) const {
+    if (wi.z < 1e-7f || wo.z < 1e-7f) return Vec3f(0.0f);  // G2 → 0; avoids 0/0 at the horizon
     const Vec3f h = glm::normalize(wo + wi);
     const float a2 = m_alpha * m_alpha;
     const float cos_oh = glm::dot(wo, h);
