@@ -71,9 +71,9 @@ PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, cons
             out.depth = hit.t * glm::dot(dir, view_axis);
         }
         sampler.set_dimension(kCameraDims + kVertexDims * static_cast<std::uint32_t>(depth));
-        const Vec2f u_sun = sampler.next2(), u_sky = sampler.next2();
-        const float u_lobe = sampler.next();
+        const Vec2f u_sun = sampler.next2(), u_sky = sampler.next2();  // the pairs of sampler.h
         const Vec2f u_bsdf = sampler.next2();
+        const float u_lobe = sampler.next();
         const float u_rr = sampler.next();
         const bool last = depth + 1 >= m_settings.max_depth;
 

@@ -1,8 +1,15 @@
 #pragma once
-// Counter-based sampler: sample value = hash(key, dimension), key = hash(seed, Render, frame,
-// pixel, sample). No state is shared, so any thread or tile order gives the same numbers, and
-// each path vertex uses fixed dimensions (camera 0-3, vertex k at 4 + 8k) so light-enabled and
-// light-disabled renders trace exactly the same paths.
+// Counter-based sampler: every value is a pure function of (seed, frame, pixel, sample index,
+// dimension), so any thread count or tile order gives the same numbers, and each path vertex
+// uses fixed dimensions (camera 0-3, vertex k at 4 + 8k) so light-enabled and light-disabled
+// renders trace exactly the same paths.
+//
+// The first kSobolDims dimensions (the camera and the first two path vertices — where
+// stratification pays) come in pairs from the shuffled, Owen-scrambled 2D Sobol sequence of
+// Burley, "Practical Hash-based Owen Scrambling" (JCGT 2020), also the basis of Cycles'
+// Sobol-Burley sampler: each pair of a pixel's first 2^m samples forms a (0,m,2)-net (one point in
+// every elementary interval), independent scrambles per (pixel, pair) decorrelate the pairs.
+// Deeper dimensions are plain hashes (white noise), where stratification gains little.
 #include <cstdint>
 
 #include "core/math.h"
@@ -10,30 +17,105 @@
 
 namespace iamatree::render {
 
+// Dimension layout (documented in docs/RENDERING.md). Each vertex's dimensions form 4 pairs:
+// sun NEE (2), sky NEE (2), BSDF direction (2), BSDF lobe + Russian roulette (2).
+inline constexpr std::uint32_t kCameraDims = 4;   // film xy, lens uv
+inline constexpr std::uint32_t kVertexDims = 8;
+inline constexpr std::uint32_t kSobolDims = kCameraDims + 2 * kVertexDims;
+
+namespace sobol {
+inline constexpr std::uint32_t reverse_bits(std::uint32_t x) {
+    x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
+    x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+    x = ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
+    x = ((x >> 8) & 0x00FF00FFu) | ((x & 0x00FF00FFu) << 8);
+    return (x >> 16) | (x << 16);
+}
+// Laine-Karras style hash in which every output bit depends only on the same or lower input
+// bits: applied to bit-reversed values it is a nested uniform (Owen) scramble.
+inline constexpr std::uint32_t laine_karras(std::uint32_t x, std::uint32_t seed) {
+    x += seed;
+    x ^= x * 0x6c50b47cu;
+    x ^= x * 0xb82f1e52u;
+    x ^= x * 0xc7afe638u;
+    x ^= x * 0x8d22f6e6u;
+    return x;
+}
+inline constexpr std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
+    return reverse_bits(laine_karras(reverse_bits(x), seed));
+}
+// Second Sobol dimension (the first is the bit-reversed index): x = Σ bit_k(i) v_k with
+// v_0 = 2^31, v_{k+1} = v_k ^ (v_k >> 1).
+inline constexpr std::uint32_t second_dimension(std::uint32_t i) {
+    std::uint32_t r = 0;
+    for (std::uint32_t v = 1u << 31; i != 0; i >>= 1, v ^= v >> 1)
+        if (i & 1u) r ^= v;
+    return r;
+}
+// reverse_bits(second_dimension(i)) by bytes of i (the map is linear over GF(2)): four lookups
+// instead of a 32-step loop, already bit-reversed for the Owen scramble that follows.
+struct SecondDimensionTables {
+    std::uint32_t byte[4][256];
+};
+inline constexpr SecondDimensionTables make_second_dimension_tables() {
+    SecondDimensionTables t{};
+    for (int k = 0; k < 4; ++k)
+        for (std::uint32_t b = 0; b < 256; ++b) t.byte[k][b] = reverse_bits(second_dimension(b << (8 * k)));
+    return t;
+}
+inline constexpr SecondDimensionTables kSecondDimension = make_second_dimension_tables();
+inline std::uint32_t reversed_second_dimension(std::uint32_t i) {
+    return kSecondDimension.byte[0][i & 255u] ^ kSecondDimension.byte[1][(i >> 8) & 255u] ^
+           kSecondDimension.byte[2][(i >> 16) & 255u] ^ kSecondDimension.byte[3][i >> 24];
+}
+inline constexpr float to_unit(std::uint32_t x) { return static_cast<float>(x >> 8) * 0x1p-24f; }  // [0,1), 24 bits
+}  // namespace sobol
+
 class Sampler {
 public:
     // frame_key: the frame number, or 0 with --lock-seed (same noise pattern every frame).
     Sampler(std::uint64_t seed, std::uint64_t frame_key, std::uint64_t pixel, std::uint64_t sample)
-        : m_key(hash_words({seed, static_cast<std::uint64_t>(RngPurpose::Render), frame_key, pixel, sample})) {}
+        : m_pixel_key(hash_words({seed, static_cast<std::uint64_t>(RngPurpose::Render), frame_key, pixel})),
+          m_sample(sample),
+          m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
 
     void set_dimension(std::uint32_t d) { m_dim = d; }
     // Uniform in [0,1) with 24 bits (exactly representable floats, never 1).
-    float next() {
-        const std::uint64_t h = mix64(m_key ^ (0x9e3779b97f4a7c15ULL * (static_cast<std::uint64_t>(m_dim++) + 1)));
-        return static_cast<float>(h >> 40) * 0x1p-24f;
-    }
+    float next() { return value(m_dim++); }
     Vec2f next2() {
         const float a = next();
         return {a, next()};
     }
 
 private:
-    std::uint64_t m_key;
-    std::uint32_t m_dim = 0;
-};
+    float value(std::uint32_t d) {
+        if (d >= kSobolDims || m_sample > 0xFFFFFFFFu) {
+            const std::uint64_t h = mix64(m_pixel_key ^ mix64(m_sample * 0x9e3779b97f4a7c15ULL + d));
+            return static_cast<float>(h >> 40) * 0x1p-24f;
+        }
+        const std::uint32_t pair = d >> 1;
+        if (pair != m_pair) {
+            const std::uint64_t h = mix64(m_pixel_key + 0xd1b54a32d192ed03ULL * (pair + 1));
+            const auto seed_index = static_cast<std::uint32_t>(h), seed_x = static_cast<std::uint32_t>(h >> 32);
+            const std::uint32_t seed_y = static_cast<std::uint32_t>(mix64(h));
+            // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto
+            // an aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
+            // (owen_scramble written out: reverse(LK(reverse(x))) with the reversals shared.)
+            const std::uint32_t i = sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
+            m_pair_value[0] = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
+            m_pair_value[1] =
+                sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)));
+            m_pair = pair;
+        }
+        return m_pair_value[d & 1u];
+    }
 
-// Dimension layout (documented in docs/RENDERING.md).
-inline constexpr std::uint32_t kCameraDims = 4;   // film xy, lens uv
-inline constexpr std::uint32_t kVertexDims = 8;   // sun NEE 2, sky NEE 2, BSDF 3, roulette 1
+    std::uint64_t m_pixel_key;
+    std::uint64_t m_sample;
+    std::uint32_t m_reversed_sample;
+    std::uint32_t m_dim = 0;
+    std::uint32_t m_pair = 0xFFFFFFFFu;  // pair whose values are cached
+    float m_pair_value[2] = {0.0f, 0.0f};
+};
 
 }  // namespace iamatree::render
