@@ -65,15 +65,25 @@ TEST(Sky, EnvironmentMapIsReadAndImportanceSampled) {
     e.intensity = 2.0;
     const Sky sky(e);
     EXPECT_FLOAT_EQ(sky.radiance(Vec3f(0.0f, 0.0f, 1.0f)).r, 0.5f);  // zenith row, × intensity
-    // Row 3 spans θ ∈ [67.5°, 90°]: elevation 10° is in it.
-    const float el = glm::radians(10.0f);
-    EXPECT_FLOAT_EQ(sky.radiance(Vec3f(std::cos(el), 0.0f, std::sin(el))).g, 16.0f);
-    // ∫ L dω per row band: 2π (cos θ0 − cos θ1) · L.
+    // Row 3 spans θ ∈ [67.5°, 90°], its centre row of texels at θ = 78.75° (elevation 11.25°).
+    auto at_elevation = [&](float deg) {
+        const float el = glm::radians(deg);
+        return sky.radiance(Vec3f(std::cos(el), 0.0f, std::sin(el))).g;
+    };
+    EXPECT_NEAR(at_elevation(11.25f), 16.0f, 1e-4f);
+    // Bilinear: half-way between the centres of rows 3 and 4 (the horizon) is the mean.
+    EXPECT_NEAR(at_elevation(0.0f), 0.5f * (16.0f + 0.5f), 1e-3f);
+    EXPECT_NEAR(at_elevation(-11.25f), 0.5f, 1e-4f);
+    // ∫ L dω by quadrature of radiance() over the sphere; the importance-sampled estimate agrees.
     double expected = 0.0;
-    for (int r = 0; r < h; ++r) {
-        const double t0 = kPi * r / h, t1 = kPi * (r + 1) / h;
-        expected += 2 * kPi * (std::cos(t0) - std::cos(t1)) * 2.0 * (r == 3 ? 8.0 : 0.25);
-    }
+    const int nt = 720, np = 360;
+    for (int i = 0; i < nt; ++i)
+        for (int j = 0; j < np; ++j) {
+            const double th = kPi * (i + 0.5) / nt, ph = 2 * kPi * (j + 0.5) / np;
+            const Vec3f d(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::sin(th) * std::sin(ph)),
+                          static_cast<float>(std::cos(th)));
+            expected += sky.radiance(d).x * std::sin(th) * (kPi / nt) * (2 * kPi / np);
+        }
     EXPECT_NEAR(integrate(sky, 40000).x, expected, 0.01 * expected);
     e.environment = (test::temp_dir() / "missing.exr").string();
     EXPECT_THROW(Sky{e}, Error);

@@ -191,10 +191,19 @@ Vec3f Sky::radiance(const Vec3f& w) const {
         case Kind::Gradient:  // L = horizon + (zenith - horizon)·sin(elevation); ground below
             return w.z < 0.0f ? m_ground : m_horizon + (m_zenith - m_horizon) * w.z;
         case Kind::Environment: {
+            // Bilinear between texel centres: wraps around in φ, clamps at the poles.
             const Vec2f uv = direction_to_uv(w);
-            const int x = std::clamp(static_cast<int>(uv.x * static_cast<float>(m_width)), 0, m_width - 1);
-            const int y = std::clamp(static_cast<int>(uv.y * static_cast<float>(m_height)), 0, m_height - 1);
-            return m_pixels[static_cast<std::size_t>(y) * m_width + x];
+            const float fx = uv.x * static_cast<float>(m_width) - 0.5f, fy = uv.y * static_cast<float>(m_height) - 0.5f;
+            const float x0f = std::floor(fx), y0f = std::floor(fy);
+            const float tx = fx - x0f, ty = fy - y0f;
+            const int x0 = static_cast<int>(x0f), y0 = static_cast<int>(y0f);
+            auto texel = [&](int x, int y) -> const Vec3f& {
+                x = ((x % m_width) + m_width) % m_width;
+                y = std::clamp(y, 0, m_height - 1);
+                return m_pixels[static_cast<std::size_t>(y) * m_width + x];
+            };
+            return (texel(x0, y0) * (1.0f - tx) + texel(x0 + 1, y0) * tx) * (1.0f - ty) +
+                   (texel(x0, y0 + 1) * (1.0f - tx) + texel(x0 + 1, y0 + 1) * tx) * ty;
         }
     }
     return Vec3f(0.0f);
