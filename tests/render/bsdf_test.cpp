@@ -243,21 +243,23 @@ TEST(Bsdf, ReciprocalLobes) {
 }
 
 TEST(Bsdf, MetalWhiteFurnace) {
-    // F = 1 everywhere for base_color 1: never more than 1; what is missing is GGX
-    // single-scattering loss (no multiple-scattering compensation), measured here: < 0.3 % at
-    // roughness 0.1, 1–11 % at 0.3, 9–15 % at 0.5, 21–44 % at 0.8, 30–68 % at roughness 1
-    // (α = 1 at normal view: half the visible normals reflect below the horizon, E = 0.32).
+    // F = 1 everywhere for base_color 1. Single-scattering GGX alone would return only 0.32–0.7
+    // at roughness 1 (α = 1); the Kulla–Conty lobe puts the lost energy back, so a white metal
+    // reflects 1 at every roughness and angle, within the E(μ, r) table's interpolation (< 1 %).
     for (float r : {0.1f, 0.3f, 0.5f, 0.8f, 1.0f}) {
         for (float z : {0.95f, 0.5f, 0.15f}) {
             const MaterialParams m = metal(r);
             const double a = albedo3(m, dir(z), 20000).y;
-            EXPECT_LT(a, 1.01) << r << " " << z;
-            const double lo = r <= 0.1f ? 0.99 : r <= 0.3f ? 0.88 : (r <= 0.5f ? 0.84 : 0.3);
-            EXPECT_GT(a, lo) << r << " " << z;
+            EXPECT_NEAR(a, 1.0, 0.012) << r << " " << z;
             // The sampled albedo agrees with quadrature of eval (independent of the sampler).
             if (r >= 0.5f) EXPECT_NEAR(a, eval_integral(m, dir(z)).y, 0.01) << r << " " << z;
         }
     }
+    // A coloured rough metal is more saturated than its F0 (energy that bounces twice is
+    // tinted twice) and still below 1.
+    const Vec3 gold = albedo3(metal(0.8f, Vec3f(1.0f, 0.7f, 0.3f)), dir(0.7f), 20000);
+    EXPECT_LT(gold.x, 1.01);
+    EXPECT_LT(gold.z / gold.x, 0.3);
 }
 
 TEST(Bsdf, MetalnessChangesTheLook) {

@@ -62,7 +62,68 @@ float eon_albedo(float mu, float sigma) {  // directional albedo of the FON lobe
 
 // 1/7: where OpenPBR's F82-tint pins F to specular_color·F_Schlick.
 constexpr float kMuBar = 1.0f / 7.0f;
+
+// Directional albedo E(μ, r) of the GGX lobe with F = 1 (single scattering, our D and G2) on a
+// 32×32 grid of μ = cosθo and r = sqrt(α), and its cosine-weighted average Ē(r) = 2∫E μ dμ; for
+// the metal's multiple-scattering lobe (Kulla & Conty 2017). Built once per process (a few ms,
+// deterministic stratified visible-normal quadrature), read-only afterwards.
+constexpr int kTableN = 32;
+struct GgxAlbedoTable {
+    float e[kTableN][kTableN];  // [r][μ]
+    float avg[kTableN];
+};
+
+const GgxAlbedoTable& ggx_albedo_table() {
+    static const GgxAlbedoTable table = [] {
+        GgxAlbedoTable t{};
+        constexpr int ns = 32;  // ns² stratified samples per entry
+        for (int ir = 0; ir < kTableN; ++ir) {
+            const float r = static_cast<float>(ir) / (kTableN - 1);
+            const float alpha = std::max(r * r, 1e-3f), a2 = alpha * alpha;
+            for (int im = 0; im < kTableN; ++im) {
+                const float mu = std::max(static_cast<float>(im) / (kTableN - 1), 1e-3f);
+                const Vec3f wo(std::sqrt(1.0f - mu * mu), 0.0f, mu);
+                double sum = 0.0;
+                for (int i = 0; i < ns; ++i)
+                    for (int j = 0; j < ns; ++j) {
+                        const Vec2f u((i + 0.5f) / ns, (j + 0.5f) / ns);
+                        const Vec3f h = sample_vndf(wo, alpha, u);
+                        const Vec3f wi = 2.0f * glm::dot(wo, h) * h - wo;
+                        if (wi.z <= 0.0f) continue;
+                        // weight = f cosθi / pdf = G2 / G1(wo)
+                        sum += (1.0f + smith_lambda(wo.z, a2)) /
+                               (1.0f + smith_lambda(wo.z, a2) + smith_lambda(wi.z, a2));
+                    }
+                t.e[ir][im] = static_cast<float>(sum / (ns * ns));
+            }
+            double avg = 0.0;  // trapezoid of 2 E(μ) μ
+            for (int im = 0; im + 1 < kTableN; ++im) {
+                const double m0 = static_cast<double>(im) / (kTableN - 1), m1 = static_cast<double>(im + 1) / (kTableN - 1);
+                avg += (t.e[ir][im] * m0 + t.e[ir][im + 1] * m1) * (m1 - m0);
+            }
+            t.avg[ir] = static_cast<float>(std::min(avg, 1.0));
+        }
+        return t;
+    }();
+    return table;
+}
+
+// E(μ) on the row pair (row, row + 1) blended by w.
+float ggx_albedo(const GgxAlbedoTable& t, int row, float w, float mu) {
+    const float x = std::clamp(mu, 0.0f, 1.0f) * (kTableN - 1);
+    const int i = std::min(static_cast<int>(x), kTableN - 2);
+    const float f = x - static_cast<float>(i);
+    const float a = t.e[row][i] + (t.e[row][i + 1] - t.e[row][i]) * f;
+    const float b = t.e[row + 1][i] + (t.e[row + 1][i + 1] - t.e[row + 1][i]) * f;
+    return a + (b - a) * w;
+}
 }  // namespace
+
+void warm_up_bsdf_tables() { (void)ggx_albedo_table(); }
+
+float Bsdf::metal_albedo_ss(float mu) const {
+    return ggx_albedo(ggx_albedo_table(), m_ms_row, m_ms_w, mu);
+}
 
 Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kind(m.kind), m_n(n) {
     orthonormal_basis(n, m_t, m_b);
@@ -92,13 +153,28 @@ Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kin
         m_transmit *= 1.0f - metal;
         m_has_spec = true;
     }
+    m_alpha = std::max(m.alpha, 1e-3f);
+    if (metal > 0.0f) {
+        // Multiple scattering between the metal's microfacets (Kulla & Conty 2017):
+        // f_ms = F_ms (1 - E(μo)) (1 - E(μi)) / (π (1 - Ē)), F_ms = F̄² Ē / (1 - F̄ (1 - Ē)),
+        // F̄ the cosine-weighted average of the F82-tint Schlick F (F0 + (1-F0)/21 - b/126).
+        const GgxAlbedoTable& t = ggx_albedo_table();
+        const float x = std::sqrt(m_alpha) * (kTableN - 1);
+        m_ms_row = std::min(static_cast<int>(x), kTableN - 2);
+        m_ms_w = std::min(x - static_cast<float>(m_ms_row), 1.0f);
+        const float e_avg = t.avg[m_ms_row] + (t.avg[m_ms_row + 1] - t.avg[m_ms_row]) * m_ms_w;
+        const Vec3f f_avg = glm::clamp(m_metal_f0 + (Vec3f(1.0f) - m_metal_f0) * (1.0f / 21.0f) - m_metal_b * (1.0f / 126.0f),
+                                       Vec3f(0.0f), Vec3f(1.0f));
+        const Vec3f f_ms = f_avg * f_avg * e_avg / (Vec3f(1.0f) - f_avg * (1.0f - e_avg));
+        m_metal_ms = f_ms * (metal * kInvPi / std::max(1.0f - e_avg, 1e-4f));
+        m_metal_ms_albedo = luminance(f_ms) * metal;
+    }
     if (m.specular_weight > 0.0f && m_kind != BsdfKind::Diffuse) {
         m_spec_weight = std::min(m.specular_weight, 1.0f);
         m_spec_color = m.specular_color * (m_spec_weight * (1.0f - metal));
         m_f0 = m.f0;
         m_has_spec = true;
     }
-    if (m_has_spec) m_alpha = std::max(m.alpha, 1e-3f);
     if (m.diffuse_roughness > 0.0f) {
         m_rough = true;
         m_sigma = std::min(m.diffuse_roughness, 1.0f);
@@ -118,13 +194,18 @@ float Bsdf::spec_probability(float cos_o) const {
     if (!m_has_spec) return 0.0f;
     const float fd = m_spec_weight > 0.0f ? schlick(m_f0, cos_o) : 0.0f;
     float s = luminance(m_spec_color) * fd;
+    const float d_base = luminance(m_diffuse + m_transmit) * (1.0f - m_spec_weight * fd);
+    float d = d_base;
     if (m_metal > 0.0f) {
         const float f0 = luminance(m_metal_f0);
         s += m_metal * (f0 + (1.0f - f0) * pow5(std::clamp(1.0f - cos_o, 0.0f, 1.0f)));
+        d += m_metal_ms_albedo * (1.0f - metal_albedo_ss(cos_o));  // the metal's multiple scattering
     }
-    const float d = luminance(m_diffuse + m_transmit) * (1.0f - m_spec_weight * fd);
     if (!(d > 0.0f)) return s > 0.0f ? 1.0f : 0.0f;
-    return std::clamp(s / std::max(s + d, 1e-6f), 0.1f, 0.9f);
+    const float p = s / std::max(s + d, 1e-6f);
+    // Clamped so neither strategy starves when both carry a real diffuse part; a pure metal's
+    // cosine strategy only covers its (small, smooth) multiple-scattering lobe.
+    return d_base > 0.0f ? std::clamp(p, 0.1f, 0.9f) : std::clamp(p, 0.02f, 0.98f);
 }
 
 Vec3f Bsdf::diffuse_f(const Vec3f& wo, const Vec3f& wi) const {
@@ -175,6 +256,7 @@ Vec3f Bsdf::eval_local(const Vec3f& wo, const Vec3f& wi) const {
     if (wi.z == 0.0f) return Vec3f(0.0f);
     Vec3f f = diffuse_f(wo, wi) * layer;
     if (m_has_spec) f += spec_f(wo, wi);
+    if (m_metal > 0.0f) f += m_metal_ms * ((1.0f - metal_albedo_ss(wo.z)) * (1.0f - metal_albedo_ss(wi.z)));
     return f * wi.z;
 }
 

@@ -6,6 +6,8 @@
 //   f_metal      = F82(wo·h) D G / (4 cosθo cosθi)           GGX conductor; Schlick F with
 //                  F0 = base_weight·base_color, tinted towards specular_color near grazing
 //                  (OpenPBR's F82-tint: F(1/7) = specular_color·F_Schlick(1/7))
+//                + F_ms (1-E(μo))(1-E(μi)) / (π(1-Ē))     multiple scattering (Kulla–Conty),
+//                  so a white metal reflects 1 at any roughness
 //   f_dielectric = w_s c_s F(wo·h) D G / (4 cosθo cosθi)     GGX dielectric layer (w_s, c_s =
 //                  specular_weight, specular_color; Schlick F, F0 = ((ior-1)/(ior+1))²)
 //                + (1 - w_s F(cosθo)) (f_r + f_t)           the sheet/base under it
@@ -17,7 +19,8 @@
 //                t, c_t = transmission_weight, transmission_color; albedo = per-leaf Munsell
 //                albedo (or base_color) times base_weight.
 // Height-correlated Smith G2, α = specular_roughness² shared by both GGX lobes, visible-normal sampling
-// (Dupuy & Benyoub 2023). Single scattering: a rough GGX lobe loses energy (≈ 1 - E_ss(α)).
+// (Dupuy & Benyoub 2023). The dielectric layer is single scattering (it loses 1 - E(μ), small
+// since its F is small); the metal is compensated.
 // Lobe flags are precomputed, so Lambert and plain Leaf evaluate as cheaply as before.
 #include "core/math.h"
 
@@ -81,6 +84,15 @@ private:
     float m_metal = 0.0f;
     float m_spec_weight = 0.0f, m_alpha = 0.25f, m_f0 = 0.04f, m_p_transmit = 0.0f;
     float m_sigma = 0.0f, m_on_a = 1.0f;
+    Vec3f m_metal_ms{0.0f};                     // M F_ms / (π (1 - Ē)), Kulla–Conty
+    float m_metal_ms_albedo = 0.0f;             // M lum(F_ms), for the lobe choice
+    int m_ms_row = 0;                           // E(μ, r) table row and blend for this α
+    float m_ms_w = 0.0f;
+    float metal_albedo_ss(float mu) const;      // E(μ) of the GGX lobe at F = 1
 };
+
+// Builds the GGX albedo table the metal's multiple-scattering lobe uses (once per process; the
+// first metal Bsdf would do it otherwise). material_params calls it for metallic materials.
+void warm_up_bsdf_tables();
 
 }  // namespace iamatree::render

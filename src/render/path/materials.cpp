@@ -32,6 +32,7 @@ MaterialParams material_params(const scene::Material& m) {
     p.base_color = Vec3f(m.base_color);
     p.base_weight = static_cast<float>(m.base_weight);
     p.metalness = static_cast<float>(m.base_metalness);
+    if (p.metalness > 0.0f) warm_up_bsdf_tables();
     p.diffuse_roughness = static_cast<float>(m.base_diffuse_roughness);
     p.specular_weight = static_cast<float>(m.specular_weight);
     p.specular_color = Vec3f(m.specular_color);
