@@ -1,12 +1,13 @@
 // BSDF sampling is consistent with eval/pdf (weight = eval / pdf) and conserves energy; every
 // OpenPBR parameter the material parser accepts changes what the BSDF does.
+#include "render/path/bsdf.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
 #include "core/rng.h"
-#include "render/path/bsdf.h"
 #include "render/path/materials.h"
 #include "scene/material_library.h"
 #include "support/test_support.h"
@@ -92,7 +93,8 @@ double pdf_integral(const MaterialParams& m, const Vec3f& wo) {
         const double th = (i + 0.5) * kPi / nt;
         for (int j = 0; j < np; ++j) {
             const double ph = (j + 0.5) * 2.0 * kPi / np;
-            const Vec3f wi(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::sin(th) * std::sin(ph)),
+            const Vec3f wi(static_cast<float>(std::sin(th) * std::cos(ph)),
+                           static_cast<float>(std::sin(th) * std::sin(ph)),
                            static_cast<float>(std::cos(th)));
             sum += b.pdf(wo, wi) * std::sin(th);
         }
@@ -109,7 +111,8 @@ Vec3 eval_integral(const MaterialParams& m, const Vec3f& wo) {
         const double th = (i + 0.5) * kPi / nt;
         for (int j = 0; j < np; ++j) {
             const double ph = (j + 0.5) * 2.0 * kPi / np;
-            const Vec3f wi(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::sin(th) * std::sin(ph)),
+            const Vec3f wi(static_cast<float>(std::sin(th) * std::cos(ph)),
+                           static_cast<float>(std::sin(th) * std::sin(ph)),
                            static_cast<float>(std::cos(th)));
             sum += Vec3(b.eval(wo, wi)) * std::sin(th);
         }
@@ -193,14 +196,16 @@ TEST(Bsdf, FiniteAtTheHorizonAndForSharpLobes) {
                     const Vec3f wo = dir(zo, 0.2f), wi = dir(zi * sign, 3.3f);
                     const Vec3f e = b.eval(wo, wi);
                     const float p = b.pdf(wo, wi);
-                    for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(e[c]) && e[c] >= 0.0f) << zo << " " << zi;
+                    for (int c = 0; c < 3; ++c)
+                        ASSERT_TRUE(std::isfinite(e[c]) && e[c] >= 0.0f) << zo << " " << zi;
                     ASSERT_TRUE(std::isfinite(p) && p >= 0.0f) << zo << " " << zi;
                     const Vec3f mirror(-wo.x, -wo.y, wo.z);
                     for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(b.eval(wo, mirror)[c]));
                     BsdfSample s;
                     for (float u0 : {0.0f, 0.05f, 0.5f, 0.999f})
                         if (b.sample(wo, u0, Vec2f(0.3f, 0.999f), s))
-                            for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(s.weight[c]) && s.pdf > 0.0f);
+                            for (int c = 0; c < 3; ++c)
+                                ASSERT_TRUE(std::isfinite(s.weight[c]) && s.pdf > 0.0f);
                 }
     }
 }
@@ -219,7 +224,8 @@ TEST(Bsdf, PdfIntegratesToAtMostOne) {
 }
 
 TEST(Bsdf, ReciprocalLobes) {
-    // Metal, EON and the dielectric GGX lobe alone (black base) are reciprocal: f(wo,wi) = f(wi,wo).
+    // Metal, EON and the dielectric GGX lobe alone (black base) are reciprocal: f(wo,wi) =
+    // f(wi,wo).
     MaterialParams on;
     on.base_color = Vec3f(0.9f, 0.5f, 0.2f);
     on.diffuse_roughness = 0.7f;
@@ -234,8 +240,10 @@ TEST(Bsdf, ReciprocalLobes) {
     for (const auto& m : {on, tinted, coat}) {
         const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
         for (int i = 0; i < 200; ++i) {
-            const Vec3f a = dir(0.05f + 0.95f * rng.uniform_float(), 6.2831853f * rng.uniform_float());
-            const Vec3f c = dir(0.05f + 0.95f * rng.uniform_float(), 6.2831853f * rng.uniform_float());
+            const Vec3f a =
+                dir(0.05f + 0.95f * rng.uniform_float(), 6.2831853f * rng.uniform_float());
+            const Vec3f c =
+                dir(0.05f + 0.95f * rng.uniform_float(), 6.2831853f * rng.uniform_float());
             const Vec3f f_ac = b.eval(a, c) / c.z, f_ca = b.eval(c, a) / a.z;
             for (int k = 0; k < 3; ++k) EXPECT_NEAR(f_ac[k], f_ca[k], 1e-4f * (1.0f + f_ac[k]));
         }
@@ -277,7 +285,8 @@ TEST(Bsdf, MetalnessChangesTheLook) {
     MaterialParams half = gold, dielectric = gold;
     half.metalness = 0.5f;
     dielectric.metalness = 0.0f;
-    const Bsdf bh(half, half.base_color, Vec3f(0, 0, 1)), bd(dielectric, dielectric.base_color, Vec3f(0, 0, 1));
+    const Bsdf bh(half, half.base_color, Vec3f(0, 0, 1)),
+        bd(dielectric, dielectric.base_color, Vec3f(0, 0, 1));
     for (const Vec3f& wi : {mirror, off}) {
         const Vec3f e = 0.5f * (b.eval(wo, wi) + bd.eval(wo, wi));
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(bh.eval(wo, wi)[c], e[c], 1e-4f * (1.0f + e[c]));
@@ -295,10 +304,11 @@ TEST(Bsdf, MetalnessChangesTheLook) {
 TEST(Bsdf, LeafCuticleSpecularAddsNoEnergy) {
     const Vec3f wo = dir(0.7f);
     const MaterialParams plain = leaf_with(0.0f), waxy = leaf_with(1.0f);
-    const Bsdf bp(plain, plain.base_color, Vec3f(0, 0, 1)), bw(waxy, waxy.base_color, Vec3f(0, 0, 1));
+    const Bsdf bp(plain, plain.base_color, Vec3f(0, 0, 1)),
+        bw(waxy, waxy.base_color, Vec3f(0, 0, 1));
     const Vec3f mirror(-wo.x, -wo.y, wo.z), behind(0.0f, 0.0f, -1.0f);
     EXPECT_GT(bw.eval(wo, mirror).g, 1.2f * bp.eval(wo, mirror).g);  // a highlight
-    EXPECT_LT(bw.eval(wo, behind).g, bp.eval(wo, behind).g);        // transmission scaled down
+    EXPECT_LT(bw.eval(wo, behind).g, bp.eval(wo, behind).g);         // transmission scaled down
     // No gain; the loss is the layering approximation (the sheet is scaled by 1 - w_s F(cosθo),
     // more than the GGX lobe reflects), largest at grazing view.
     for (float z : {0.95f, 0.5f, 0.15f}) {
@@ -345,7 +355,8 @@ TEST(Bsdf, DiffuseRoughnessIsEnergyPreservingOrenNayar) {
         EXPECT_NEAR(albedo3(rough, dir(z), 40000).y, 1.0, 0.015) << z;
     }
     // Rough diffuse is flatter: back-scattering (towards the light) beats forward scattering.
-    const Bsdf b(rough, rough.base_color, Vec3f(0, 0, 1)), l(white, white.base_color, Vec3f(0, 0, 1));
+    const Bsdf b(rough, rough.base_color, Vec3f(0, 0, 1)),
+        l(white, white.base_color, Vec3f(0, 0, 1));
     const Vec3f wo = dir(0.3f, 0.0f), back = dir(0.3f, 0.0f), fwd = dir(0.3f, 3.14159265f);
     EXPECT_GT(b.eval(wo, back).g, 1.5f * b.eval(wo, fwd).g);
     EXPECT_NEAR(l.eval(wo, back).g, l.eval(wo, fwd).g, 1e-6f);
@@ -382,8 +393,8 @@ TEST(MaterialParams, OpenPbrParametersReachTheBsdf) {
 
 TEST(MaterialParams, RepositoryMaterialsConserveEnergyAndLeavesHaveTheirCuticle) {
     for (const char* name : {"bark", "leaf", "ground"}) {
-        const scene::Material mat =
-            scene::load_material_file((test::source_dir() / "materials" / (std::string(name) + ".toml")).string());
+        const scene::Material mat = scene::load_material_file(
+            (test::source_dir() / "materials" / (std::string(name) + ".toml")).string());
         MaterialParams p = material_params(mat);
         p.base_color = Vec3f(1.0f);  // the brightest per-leaf albedo a palette could give
         for (float z : {0.9f, 0.4f, 0.1f}) {

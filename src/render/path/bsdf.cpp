@@ -1,8 +1,9 @@
 #include "render/path/bsdf.h"
-#include "render/path/shading_math.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "render/path/shading_math.h"
 
 namespace iamatree::render {
 namespace {
@@ -12,14 +13,22 @@ Vec3f cosine_hemisphere(Vec2f u) {
     const float a = 2.0f * u.x - 1.0f, b = 2.0f * u.y - 1.0f;
     float r = 0.0f, phi = 0.0f;
     if (a != 0.0f || b != 0.0f) {
-        if (a * a > b * b) { r = a; phi = (kPiF / 4.0f) * (b / a); }
-        else { r = b; phi = (kPiF / 2.0f) - (kPiF / 4.0f) * (a / b); }
+        if (a * a > b * b) {
+            r = a;
+            phi = (kPiF / 4.0f) * (b / a);
+        } else {
+            r = b;
+            phi = (kPiF / 2.0f) - (kPiF / 4.0f) * (a / b);
+        }
     }
     const float x = r * std::cos(phi), y = r * std::sin(phi);
     return {x, y, std::sqrt(std::max(0.0f, 1.0f - x * x - y * y))};
 }
 
-float pow5(float m) { const float m2 = m * m; return m2 * m2 * m; }
+float pow5(float m) {
+    const float m2 = m * m;
+    return m2 * m2 * m;
+}
 
 float schlick(float f0, float cos_t) {  // F = F0 + (1-F0)(1-cosθ)^5
     return f0 + (1.0f - f0) * pow5(std::clamp(1.0f - cos_t, 0.0f, 1.0f));
@@ -30,7 +39,8 @@ float ggx_d(float cos_h, float a2) {  // D = α² / (π (cos²θh (α²-1) + 1)�
     return a2 / (kPiF * d * d);
 }
 
-float smith_g1(float cos_t, float a2) {  // G1 = 1 / (1 + Λ) = 2cosθ / (cosθ + sqrt(α² + (1-α²)cos²θ))
+// G1 = 1 / (1 + Λ) = 2cosθ / (cosθ + sqrt(α² + (1-α²)cos²θ))
+float smith_g1(float cos_t, float a2) {
     return 2.0f * cos_t / (cos_t + std::sqrt(a2 + (1.0f - a2) * cos_t * cos_t));
 }
 
@@ -56,7 +66,8 @@ constexpr float kFon1 = 0.5f - 2.0f / (3.0f * kPiF);
 constexpr float kFon2 = 2.0f / 3.0f - 28.0f / (15.0f * kPiF);
 float eon_albedo(float mu, float sigma) {  // directional albedo of the FON lobe at ρ = 1 (fit)
     const float m = 1.0f - mu;
-    const float g = m * (0.0571085289f + m * (0.491881867f + m * (-0.332181442f + m * 0.0714429953f)));
+    const float g =
+        m * (0.0571085289f + m * (0.491881867f + m * (-0.332181442f + m * 0.0714429953f)));
     return (1.0f + sigma * g) / (1.0f + kFon1 * sigma);
 }
 
@@ -98,7 +109,8 @@ const GgxAlbedoTable& ggx_albedo_table() {
             }
             double avg = 0.0;  // trapezoid of 2 E(μ) μ
             for (int im = 0; im + 1 < kTableN; ++im) {
-                const double m0 = static_cast<double>(im) / (kTableN - 1), m1 = static_cast<double>(im + 1) / (kTableN - 1);
+                const double m0 = static_cast<double>(im) / (kTableN - 1),
+                             m1 = static_cast<double>(im + 1) / (kTableN - 1);
                 avg += (t.e[ir][im] * m0 + t.e[ir][im + 1] * m1) * (m1 - m0);
             }
             t.avg[ir] = static_cast<float>(std::min(avg, 1.0));
@@ -147,7 +159,8 @@ Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kin
         m_metal = metal;
         m_metal_f0 = base;  // F0 = base_weight·base_color
         const Vec3f fs_bar = base + (Vec3f(1.0f) - base) * pow5(1.0f - kMuBar);
-        m_metal_b = fs_bar * (Vec3f(1.0f) - glm::clamp(m.specular_color, Vec3f(0.0f), Vec3f(1.0f))) /
+        m_metal_b = fs_bar *
+                    (Vec3f(1.0f) - glm::clamp(m.specular_color, Vec3f(0.0f), Vec3f(1.0f))) /
                     (kMuBar * pow5(1.0f - kMuBar) * (1.0f - kMuBar));
         m_diffuse *= 1.0f - metal;
         m_transmit *= 1.0f - metal;
@@ -163,8 +176,9 @@ Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kin
         m_ms_row = std::min(static_cast<int>(x), kTableN - 2);
         m_ms_w = std::min(x - static_cast<float>(m_ms_row), 1.0f);
         const float e_avg = t.avg[m_ms_row] + (t.avg[m_ms_row + 1] - t.avg[m_ms_row]) * m_ms_w;
-        const Vec3f f_avg = glm::clamp(m_metal_f0 + (Vec3f(1.0f) - m_metal_f0) * (1.0f / 21.0f) - m_metal_b * (1.0f / 126.0f),
-                                       Vec3f(0.0f), Vec3f(1.0f));
+        const Vec3f f_avg = glm::clamp(
+            m_metal_f0 + (Vec3f(1.0f) - m_metal_f0) * (1.0f / 21.0f) - m_metal_b * (1.0f / 126.0f),
+            Vec3f(0.0f), Vec3f(1.0f));
         const Vec3f f_ms = f_avg * f_avg * e_avg / (Vec3f(1.0f) - f_avg * (1.0f - e_avg));
         m_metal_ms = f_ms * (metal * kInvPi / std::max(1.0f - e_avg, 1e-4f));
         m_metal_ms_albedo = luminance(f_ms) * metal;
@@ -182,7 +196,8 @@ Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kin
         const float avg = m_on_a * (1.0f + kFon2 * m_sigma);
         // ρ_ms = ρ² Ē / (1 - ρ(1 - Ē)), on the reflectance before the (1 - M) metal split.
         const Vec3f rho = metal < 1.0f ? m_diffuse / (1.0f - metal) : Vec3f(0.0f);
-        m_ms = rho * rho * avg / (Vec3f(1.0f) - rho * (1.0f - avg)) * ((1.0f - metal) / (1.0f - avg));
+        m_ms =
+            rho * rho * avg / (Vec3f(1.0f) - rho * (1.0f - avg)) * ((1.0f - metal) / (1.0f - avg));
     }
     if (m_kind == BsdfKind::Leaf) {
         const float lr = luminance(m_diffuse), lt = luminance(m_transmit);
@@ -199,7 +214,7 @@ float Bsdf::spec_probability(float cos_o) const {
     if (m_metal > 0.0f) {
         const float f0 = luminance(m_metal_f0);
         s += m_metal * (f0 + (1.0f - f0) * pow5(std::clamp(1.0f - cos_o, 0.0f, 1.0f)));
-        d += m_metal_ms_albedo * (1.0f - metal_albedo_ss(cos_o));  // the metal's multiple scattering
+        d += m_metal_ms_albedo * (1.0f - metal_albedo_ss(cos_o));  // its multiple scattering
     }
     if (!(d > 0.0f)) return s > 0.0f ? 1.0f : 0.0f;
     const float p = s / std::max(s + d, 1e-6f);
@@ -229,7 +244,8 @@ Vec3f Bsdf::spec_f(const Vec3f& wo, const Vec3f& wi) const {
     if (m_metal > 0.0f) {  // F82-tint Schlick, clamped to [0, 1]
         const float mc = std::clamp(1.0f - cos_oh, 0.0f, 1.0f);
         const Vec3f fs = m_metal_f0 + (Vec3f(1.0f) - m_metal_f0) * pow5(mc);
-        F += m_metal * glm::clamp(fs - m_metal_b * (cos_oh * pow5(mc) * mc), Vec3f(0.0f), Vec3f(1.0f));
+        F += m_metal *
+             glm::clamp(fs - m_metal_b * (cos_oh * pow5(mc) * mc), Vec3f(0.0f), Vec3f(1.0f));
     }
     return F * dg;
 }
@@ -238,12 +254,14 @@ Vec3f Bsdf::eval(const Vec3f& wo_w, const Vec3f& wi_w) const {
     const float cos_o = glm::dot(wo_w, m_n), cos_i = glm::dot(wi_w, m_n);
     if (cos_o <= 0.0f) return Vec3f(0.0f);
     if (!m_has_spec && !m_rough) {  // Lambert / plain sheet, the common case: no local frame needed
-        if (cos_i < 0.0f) return m_kind == BsdfKind::Leaf ? m_transmit * (-cos_i * kInvPi) : Vec3f(0.0f);
+        if (cos_i < 0.0f)
+            return m_kind == BsdfKind::Leaf ? m_transmit * (-cos_i * kInvPi) : Vec3f(0.0f);
         return m_diffuse * (cos_i * kInvPi);
     }
     if (cos_i < 0.0f) {
         if (m_kind != BsdfKind::Leaf) return Vec3f(0.0f);
-        const float layer = m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, cos_o) : 1.0f;
+        const float layer =
+            m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, cos_o) : 1.0f;
         return m_transmit * (layer * -cos_i * kInvPi);
     }
     if (cos_i == 0.0f) return Vec3f(0.0f);
@@ -252,11 +270,13 @@ Vec3f Bsdf::eval(const Vec3f& wo_w, const Vec3f& wi_w) const {
 
 Vec3f Bsdf::eval_local(const Vec3f& wo, const Vec3f& wi) const {
     const float layer = m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, wo.z) : 1.0f;
-    if (wi.z < 0.0f) return m_kind == BsdfKind::Leaf ? m_transmit * (layer * -wi.z * kInvPi) : Vec3f(0.0f);
+    if (wi.z < 0.0f)
+        return m_kind == BsdfKind::Leaf ? m_transmit * (layer * -wi.z * kInvPi) : Vec3f(0.0f);
     if (wi.z == 0.0f) return Vec3f(0.0f);
     Vec3f f = diffuse_f(wo, wi) * layer;
     if (m_has_spec) f += spec_f(wo, wi);
-    if (m_metal > 0.0f) f += m_metal_ms * ((1.0f - metal_albedo_ss(wo.z)) * (1.0f - metal_albedo_ss(wi.z)));
+    if (m_metal > 0.0f)
+        f += m_metal_ms * ((1.0f - metal_albedo_ss(wo.z)) * (1.0f - metal_albedo_ss(wi.z)));
     return f * wi.z;
 }
 
@@ -281,7 +301,8 @@ float Bsdf::pdf_reflect(float cos_o, float cos_i, float cos_h, float p_spec) con
 }
 
 bool Bsdf::sample(const Vec3f& wo_w, float u0, Vec2f u, BsdfSample& out) const {
-    if (!m_has_spec && !m_rough) {  // Lambert / plain sheet: weight = ρ/(lobe probability), no eval/pdf
+    // Lambert / plain sheet: weight = ρ/(lobe probability), no eval/pdf.
+    if (!m_has_spec && !m_rough) {
         if (!(glm::dot(wo_w, m_n) > 0.0f)) return false;
         Vec3f wi = cosine_hemisphere(u);
         if (wi.z == 0.0f) return false;

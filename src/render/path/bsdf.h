@@ -18,10 +18,10 @@
 //   Thin-walled: ρ_r = albedo (1-t)(1-S),  ρ_t = albedo t c_t (1-S) + S subsurface_color
 //                t, c_t = transmission_weight, transmission_color; albedo = per-leaf Munsell
 //                albedo (or base_color) times base_weight.
-// Height-correlated Smith G2, α = specular_roughness² shared by both GGX lobes, visible-normal sampling
-// (Dupuy & Benyoub 2023). The dielectric layer is single scattering (it loses 1 - E(μ), small
-// since its F is small); the metal is compensated.
-// Lobe flags are precomputed, so Lambert and plain Leaf evaluate as cheaply as before.
+// Height-correlated Smith G2, α = specular_roughness² shared by both GGX lobes, visible-normal
+// sampling (Dupuy & Benyoub 2023). The dielectric layer is single scattering (it loses 1 - E(μ),
+// small since its F is small); the metal is compensated. Lobe flags are precomputed, so Lambert
+// and plain Leaf evaluate as cheaply as before.
 #include "core/math.h"
 
 namespace iamatree::render {
