@@ -203,9 +203,11 @@ TEST(Bsdf, FiniteAtTheHorizonAndForSharpLobes) {
                     for (int c = 0; c < 3; ++c) ASSERT_TRUE(std::isfinite(b.eval(wo, mirror)[c]));
                     BsdfSample s;
                     for (float u0 : {0.0f, 0.05f, 0.5f, 0.999f})
-                        if (b.sample(wo, u0, Vec2f(0.3f, 0.999f), s))
-                            for (int c = 0; c < 3; ++c)
+                        if (b.sample(wo, u0, Vec2f(0.3f, 0.999f), s)) {
+                            for (int c = 0; c < 3; ++c) {
                                 ASSERT_TRUE(std::isfinite(s.weight[c]) && s.pdf > 0.0f);
+                            }
+                        }
                 }
     }
 }
@@ -260,7 +262,9 @@ TEST(Bsdf, MetalWhiteFurnace) {
             const double a = albedo3(m, dir(z), 20000).y;
             EXPECT_NEAR(a, 1.0, 0.012) << r << " " << z;
             // The sampled albedo agrees with quadrature of eval (independent of the sampler).
-            if (r >= 0.5f) EXPECT_NEAR(a, eval_integral(m, dir(z)).y, 0.01) << r << " " << z;
+            if (r >= 0.5f) {
+                EXPECT_NEAR(a, eval_integral(m, dir(z)).y, 0.01) << r << " " << z;
+            }
         }
     }
     // A coloured rough metal is more saturated than its F0 (energy that bounces twice is
