@@ -36,9 +36,10 @@ void warn_unrendered(const TomlTable& t, const Material& m) {
         warn(at("transmission_weight", "geometry_thin_walled") +
              "transmission_weight on a solid (not thin-walled) material is not rendered (no refraction); "
              "set geometry_thin_walled = true for diffuse translucency");
-    if (m.geometry_opacity < 1.0 && t.has("geometry_opacity"))
-        warn(at("geometry_opacity", "geometry_opacity") +
-             "geometry_opacity < 1 is not rendered yet (only opacity_mask cuts leaves); surfaces stay opaque");
+    if (!m.geometry_thin_walled && m.geometry_opacity < 1.0 && (t.has("geometry_opacity") || solid_keys))
+        warn(at("geometry_opacity", "geometry_thin_walled") +
+             "geometry_opacity < 1 is rendered on thin-walled (leaf) materials only; this solid surface stays "
+             "opaque");
 }
 
 }  // namespace

@@ -93,6 +93,41 @@ TEST(FrameScene, MaskedLeafIsCutExactlyToItsMaskWhateverTheCrop) {
     EXPECT_EQ(wrong, 0);
 }
 
+TEST(FrameScene, LeafOpacityKeepsThatFractionOfHitsDeterministically) {
+    Device device;
+    FrameScene fs(device, {});
+    scene::Scene s = test::base_scene();
+    const Camera cam(s.camera, 40, 30);
+    scene::FrameGeometry g;
+    scene::LeafGeometry leaf;
+    leaf.position = {0.0f, 0.0f, 1.0f};
+    leaf.size = 0.4f;
+    g.leaves.push_back(leaf);
+    PartMaterials pm;
+    pm.leaf = {0};
+    pm.leaf_mask = {-1};
+    pm.leaf_opacity = {0.3f};
+    fs.update(g, s.camera, pm, -1.0f, 0.0f);
+    const scene::LeafQuad q = scene::leaf_quad(leaf, s.camera);
+    const Vec3f ax = 0.5f * (q.corners[1] - q.corners[0]), ay = 0.5f * (q.corners[3] - q.corners[0]);
+    Rng rng = Rng::for_key(2, RngPurpose::Test);
+    int inside = 0, hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const float x = rng.uniform_float() * 2.0f - 1.0f, y = rng.uniform_float() * 2.0f - 1.0f;
+        if (!analytic_leaf_inside(x, y)) continue;
+        const Vec3f dir = glm::normalize(leaf.position + x * ax + y * ay - cam.position());
+        Hit h;
+        const bool hit = fs.intersect(cam.position(), dir, 1e30f, h);
+        ++inside;
+        hits += hit;
+        EXPECT_EQ(fs.occluded(cam.position(), dir, 1e30f), hit);  // the same ray, the same answer
+        Hit again;
+        EXPECT_EQ(fs.intersect(cam.position(), dir, 1e30f, again), hit);
+    }
+    EXPECT_GT(inside, 5000);
+    EXPECT_NEAR(static_cast<double>(hits) / inside, 0.3, 0.02);
+}
+
 TEST(FrameScene, StaticBvhRebuiltOnlyWhenTheTreeChanges) {
     Device device;
     FrameScene fs(device, {});

@@ -137,7 +137,8 @@ TEST(SceneFile, UnrenderedOpenPbrParametersWarnWithFileAndLine) {
     const fs::path dir = test::temp_dir();
     write(dir, "materials/wax.toml", "base_color = [0.5, 0.5, 0.5]\nsubsurface_weight = 0.5\n");
     write(dir, "materials/glass.toml", "description = \"x\"\ntransmission_weight = 1\n");
-    write(dir, "materials/veil.toml", "geometry_thin_walled = true\n\ngeometry_opacity = 0.5\n");
+    write(dir, "materials/veil.toml", "base_color = [1, 1, 1]\n\ngeometry_opacity = 0.5\n");
+    write(dir, "materials/gauze.toml", "geometry_thin_walled = true\ngeometry_opacity = 0.5\n");
     write(dir, "materials/sheet.toml", "geometry_thin_walled = true\nsubsurface_weight = 1\ntransmission_weight = 0.5\n");
     auto warnings = [&](const std::string& material) {
         testing::internal::CaptureStderr();
@@ -148,7 +149,8 @@ TEST(SceneFile, UnrenderedOpenPbrParametersWarnWithFileAndLine) {
     EXPECT_NE(wax.find("warning: "), std::string::npos) << wax;
     EXPECT_NE(wax.find("wax.toml:2: subsurface_weight on a solid"), std::string::npos) << wax;
     EXPECT_NE(warnings("glass").find("glass.toml:2: transmission_weight on a solid"), std::string::npos);
-    EXPECT_NE(warnings("veil").find("veil.toml:3: geometry_opacity < 1"), std::string::npos);
+    EXPECT_NE(warnings("veil").find("veil.toml:3: geometry_opacity < 1 is rendered on thin-walled"), std::string::npos);
+    EXPECT_EQ(warnings("gauze"), "");  // leaves: stochastic opacity in the leaf filter
     EXPECT_EQ(warnings("sheet"), "");  // thin-walled subsurface and transmission are rendered
     // Inline materials: located in the scene file; `from` does not repeat the base's warning.
     testing::internal::CaptureStderr();

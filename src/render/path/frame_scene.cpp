@@ -39,13 +39,24 @@ void leaf_filter(const RTCFilterFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-        const int mask = data->leaves[prim].mask;
+        const FrameScene::LeafRecord& rec = data->leaves[prim];
+        const int mask = rec.mask;
         // Embree's uv on the cropped quad -> uv on the leaf's full square.
         const FrameScene::UvRect& r = data->crops[mask + 1];
         const float u = r.u0 + RTCHitN_u(args->hit, args->N, i) * (r.u1 - r.u0);
         const float v = r.v0 + RTCHitN_v(args->hit, args->N, i) * (r.v1 - r.v0);
-        const bool inside = mask < 0 ? analytic_leaf_inside(2.0f * u - 1.0f, 2.0f * v - 1.0f)
+        bool inside = mask < 0 ? analytic_leaf_inside(2.0f * u - 1.0f, 2.0f * v - 1.0f)
                                      : mask_inside(data->masks[mask], u, v);
+        if (inside && rec.opacity < 1.0f) {
+            // Stochastic opacity: keep the hit with probability `opacity`, decided by a hash of
+            // the ray and the leaf, so the same ray always gets the same answer (any thread).
+            const float o[6] = {RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                                RTCRayN_org_z(args->ray, args->N, i), RTCRayN_dir_x(args->ray, args->N, i),
+                                RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i)};
+            std::uint64_t h = prim;
+            for (float f : o) h = mix64(h ^ float_bits(f));
+            if (static_cast<float>(h >> 40) * 0x1p-24f >= rec.opacity) inside = false;
+        }
         if (!inside) args->valid[i] = 0;
     }
 }
@@ -235,7 +246,8 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
         const scene::LeafQuad quad = scene::leaf_quad(leaf, camera);
         const std::size_t t = static_cast<std::size_t>(leaf.tree);
         const int mask = t < materials.leaf_mask.size() ? materials.leaf_mask[t] : -1;
-        m_leaf_records[i] = {leaf.albedo, t < materials.leaf.size() ? materials.leaf[t] : 0, mask};
+        m_leaf_records[i] = {leaf.albedo, t < materials.leaf.size() ? materials.leaf[t] : 0, mask,
+                             t < materials.leaf_opacity.size() ? materials.leaf_opacity[t] : 1.0f};
         // Cropped to the outline's uv bounds: corner(u, v) = c0 + (c1 - c0) u + (c3 - c0) v.
         const UvRect& r = m_crops[static_cast<std::size_t>(mask + 1)];
         const Vec3f c0 = quad.corners[0], eu = quad.corners[1] - c0, ev = quad.corners[3] - c0;

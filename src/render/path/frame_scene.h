@@ -40,6 +40,7 @@ struct PartMaterials {
     std::vector<int> bark;  // per tree
     std::vector<int> leaf;  // per tree
     std::vector<int> leaf_mask;  // per tree: index into masks, -1 = analytic outline
+    std::vector<float> leaf_opacity;  // per tree: geometry_opacity of the leaf material (1 if absent)
 };
 
 // Leaf outline in quad coordinates x ∈ [-1,1] (across), y ∈ [-1,1] (stem -> tip):
@@ -82,7 +83,8 @@ public:
     struct LeafRecord {
         Vec3f albedo;
         int material;
-        int mask;  // -1 = analytic
+        int mask;       // -1 = analytic
+        float opacity;  // geometry_opacity: a hit inside the outline is kept with this probability
     };
     // Public for the filter callback.
     struct FilterData {

@@ -79,11 +79,13 @@ MaterialTable build_material_table(const scene::Scene& scene) {
         const int leaf = resolve(tree.leaf_material, true);
         table.parts.leaf.push_back(leaf);
         table.parts.leaf_mask.push_back(table.params[static_cast<std::size_t>(leaf)].mask);
+        table.parts.leaf_opacity.push_back(table.params[static_cast<std::size_t>(leaf)].opacity);
     }
     // Frames with more trees than the scene lists (hand-built test geometry) use the defaults.
     table.parts.bark.push_back(resolve("bark", false));
     table.parts.leaf.push_back(resolve("leaf", true));
     table.parts.leaf_mask.push_back(table.params[static_cast<std::size_t>(table.parts.leaf.back())].mask);
+    table.parts.leaf_opacity.push_back(table.params[static_cast<std::size_t>(table.parts.leaf.back())].opacity);
     return table;
 }
 
