@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/path/fast_trig.h"
 #include "render/path/shading_math.h"
 
 namespace iamatree::render {
@@ -11,17 +12,19 @@ namespace {
 // Cosine-weighted hemisphere (Malley): concentric disc mapped up; pdf = cosθ/π.
 Vec3f cosine_hemisphere(Vec2f u) {
     const float a = 2.0f * u.x - 1.0f, b = 2.0f * u.y - 1.0f;
-    float r = 0.0f, phi = 0.0f;
+    float r = 0.0f, turns = 0.0f;  // φ = 2π·turns
     if (a != 0.0f || b != 0.0f) {
         if (a * a > b * b) {
             r = a;
-            phi = (kPiF / 4.0f) * (b / a);
+            turns = 0.125f * (b / a);  // φ = (π/4)(b/a)
         } else {
             r = b;
-            phi = (kPiF / 2.0f) - (kPiF / 4.0f) * (a / b);
+            turns = 0.25f - 0.125f * (a / b);  // φ = π/2 - (π/4)(a/b)
         }
     }
-    const float x = r * std::cos(phi), y = r * std::sin(phi);
+    float sin_p, cos_p;
+    sincos_turns(turns, sin_p, cos_p);
+    const float x = r * cos_p, y = r * sin_p;
     return {x, y, std::sqrt(std::max(0.0f, 1.0f - x * x - y * y))};
 }
 
@@ -52,10 +55,11 @@ float smith_lambda(float cos_t, float a2) {  // Λ = (sqrt(α² + (1-α²)cos²�
 // Density D_v(h) = G1(v) max(0, v·h) D(h) / v.z.
 Vec3f sample_vndf(const Vec3f& v, float alpha, Vec2f u) {
     const Vec3f vs = glm::normalize(Vec3f(alpha * v.x, alpha * v.y, v.z));
-    const float phi = 2.0f * kPiF * u.x;
+    float sin_p, cos_p;
+    sincos_turns(u.x, sin_p, cos_p);  // φ = 2π u.x
     const float z = (1.0f - u.y) * (1.0f + vs.z) - vs.z;
     const float s = std::sqrt(std::clamp(1.0f - z * z, 0.0f, 1.0f));
-    const Vec3f hs = Vec3f(s * std::cos(phi), s * std::sin(phi), z) + vs;
+    const Vec3f hs = Vec3f(s * cos_p, s * sin_p, z) + vs;
     return glm::normalize(Vec3f(alpha * hs.x, alpha * hs.y, std::max(hs.z, 0.0f)));
 }
 

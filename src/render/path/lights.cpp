@@ -214,7 +214,8 @@ LightSample Sky::sample(Vec2f u) const {
     if (!m_distribution.valid()) return s;
     float pdf_uv = 0.0f;
     const Vec2f uv = m_distribution.sample(u, pdf_uv);
-    const float sin_t = std::sin(uv.y * kPiF);
+    float sin_t, cos_t;
+    sincos_turns(0.5f * uv.y, sin_t, cos_t);  // θ = π v
     if (pdf_uv <= 0.0f || sin_t <= 0.0f) return s;
     s.wi = uv_to_direction(uv);
     // dω = 2π² sinθ du dv, so pdf_ω = pdf_uv / (2π² sinθ). Evaluated through pdf(wi), the same
@@ -228,7 +229,8 @@ LightSample Sky::sample(Vec2f u) const {
 float Sky::pdf(const Vec3f& w) const {
     if (!m_distribution.valid()) return 0.0f;
     const Vec2f uv = direction_to_uv(w);
-    const float sin_t = std::sin(uv.y * kPiF);
+    float sin_t, cos_t;
+    sincos_turns(0.5f * uv.y, sin_t, cos_t);  // θ = π v
     if (sin_t <= 0.0f) return 0.0f;
     return m_distribution.pdf(uv) / (2.0f * kPiF * kPiF * sin_t);
 }
