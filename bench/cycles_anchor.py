@@ -23,7 +23,8 @@
 #    times intensity (a world node tree on the view direction); "constant": one colour.
 #  - leaves (leaf_* groups of the .mtl, colour = Kd): (1 - t) Diffuse(Kd) + t Translucent(Kd * tc),
 #    t = transmission_weight, tc = transmission_color (our thin leaf BSDF, bsdf.h), shown where
-#    the map_d mask's alpha >= 0.5 (closest texel, as our Embree filter), Transparent elsewhere.
+#    the map_d mask's alpha >= 0.5 (closest texel, as our Embree filter), Transparent elsewhere
+#    (and a geometry_opacity < 1 as a Transparent mix); Kd times base_weight.
 #  - bark, leaves: with specular_weight w > 0, our GGX layer as Mix(w * Schlick F(view), base,
 #    Glossy GGX, roughness = specular_roughness) (specular_layer below); ground: Diffuse(Kd).
 #  - max depth D path vertices after the camera = Cycles max_bounces D - 1 (0 bounces = direct
@@ -127,6 +128,7 @@ def build_leaf(nt, kd, leaf, mask_image):
     tc = leaf.get("transmission_color", [1.0, 1.0, 1.0])
     out = nt.nodes.new("ShaderNodeOutputMaterial")
     diffuse = nt.nodes.new("ShaderNodeBsdfDiffuse")
+    kd = [c * float(leaf.get("base_weight", 1.0)) for c in kd]  # the .mtl holds the bare albedo
     diffuse.inputs["Color"].default_value = rgba(kd)
     translucent = nt.nodes.new("ShaderNodeBsdfTranslucent")
     translucent.inputs["Color"].default_value = rgba([kd[i] * tc[i] for i in range(3)])
@@ -135,16 +137,22 @@ def build_leaf(nt, kd, leaf, mask_image):
     nt.links.new(diffuse.outputs["BSDF"], sheet.inputs[1])
     nt.links.new(translucent.outputs["BSDF"], sheet.inputs[2])
     surface = specular_layer(nt, sheet.outputs["Shader"], leaf)
-    if mask_image is not None:
-        uv = nt.nodes.new("ShaderNodeTexCoord")
-        tex = nt.nodes.new("ShaderNodeTexImage")
-        tex.image = mask_image
-        tex.interpolation = "Closest"
-        nt.links.new(uv.outputs["UV"], tex.inputs["Vector"])
-        cut = math_node(nt, "GREATER_THAN", tex.outputs["Alpha"], 0.4999)
+    opacity = float(leaf.get("geometry_opacity", 1.0))
+    if mask_image is not None or opacity < 1.0:
+        cut = opacity
+        if mask_image is not None:
+            uv = nt.nodes.new("ShaderNodeTexCoord")
+            tex = nt.nodes.new("ShaderNodeTexImage")
+            tex.image = mask_image
+            tex.interpolation = "Closest"
+            nt.links.new(uv.outputs["UV"], tex.inputs["Vector"])
+            cut = math_node(nt, "MULTIPLY", math_node(nt, "GREATER_THAN", tex.outputs["Alpha"], 0.4999), opacity)
         transparent = nt.nodes.new("ShaderNodeBsdfTransparent")
         alpha = nt.nodes.new("ShaderNodeMixShader")
-        nt.links.new(cut, alpha.inputs["Fac"])
+        if isinstance(cut, float):
+            alpha.inputs["Fac"].default_value = cut
+        else:
+            nt.links.new(cut, alpha.inputs["Fac"])
         nt.links.new(transparent.outputs["BSDF"], alpha.inputs[1])
         nt.links.new(surface, alpha.inputs[2])
         surface = alpha.outputs["Shader"]
