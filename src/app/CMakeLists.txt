@@ -1,9 +1,11 @@
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE IAT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT IAT_GIT_REVISION)
-  set(IAT_GIT_REVISION "unknown")
-endif()
-configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
+# version.h names the git revision at BUILD time (a configure-time value went stale with every
+# commit); cmake/GitRevision.cmake rewrites it only when the revision changes.
+set(IAT_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h)
+add_custom_target(iat_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/version.h.in
+          -DOUTPUT=${IAT_VERSION_HEADER} -DPROJECT_VERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${IAT_VERSION_HEADER}
+  COMMENT "git revision -> version.h" VERBATIM)
 
 # One file per subcommand (cmd_<name>.cpp); helpers of a command add themselves in the
 # area's .cmake file below with target_sources(iamatree PRIVATE ...).
@@ -25,6 +27,7 @@ target_link_libraries(iamatree PRIVATE
   iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion iamatree::core
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb OpenImageIO::OpenImageIO iat_warnings)
 set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_dependencies(iamatree iat_version)
 include(motion.cmake OPTIONAL)
 include(descriptors.cmake OPTIONAL)
 include(sim.cmake OPTIONAL)
