@@ -19,11 +19,11 @@
 # If blender is missing this prints how to install it and exits 0 (skipped).
 set -eu
 build=${1:-build/release}
-here=$(cd "$(dirname "$0")" && pwd)
 if ! command -v blender >/dev/null 2>&1; then
   echo "cycles_anchor: SKIPPED - blender not found (Debian 12: apt-get install -y blender, which is 3.4)"
   exit 0
 fi
+here=$(cd "$(dirname "$0")" && pwd)
 out=$build/bench/cycles_anchor
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
