@@ -128,6 +128,47 @@ TEST(FrameScene, LeafOpacityKeepsThatFractionOfHitsDeterministically) {
     EXPECT_NEAR(static_cast<double>(hits) / inside, 0.3, 0.02);
 }
 
+TEST(FrameScene, PacketQueriesFindTheSameHitsAsSingleRays) {
+    Device device;
+    FrameScene fs(device, {});
+    const scene::FrameGeometry g = test::small_tree(400);
+    PartMaterials pm;
+    pm.bark = {1};
+    pm.leaf = {2};
+    pm.leaf_mask = {-1};
+    pm.ground = 3;
+    const scene::Scene s = test::base_scene();
+    fs.update(g, s.camera, pm, 0.0f, 5.0f);
+    const Camera cam(s.camera, 40, 30);
+    Rng rng = Rng::for_key(3, RngPurpose::Test);
+    int parts[4] = {0, 0, 0, 0};
+    for (int p = 0; p < 400; ++p) {
+        const int count = 1 + p % FrameScene::kPacket;  // partial packets too
+        Vec3f org[FrameScene::kPacket], dir[FrameScene::kPacket];
+        for (int i = 0; i < count; ++i) {
+            const CameraRay r = cam.generate({rng.uniform_float() * 40.0f, rng.uniform_float() * 30.0f}, {0.5f, 0.5f});
+            org[i] = r.origin;
+            dir[i] = r.direction;
+        }
+        Hit hits[FrameScene::kPacket];
+        bool found[FrameScene::kPacket];
+        fs.intersect_packet(org, dir, count, hits, found);
+        for (int i = 0; i < count; ++i) {
+            Hit h;
+            const bool f = fs.intersect(org[i], dir[i], 1e30f, h);
+            ASSERT_EQ(found[i], f) << p << "/" << i;
+            if (!f) continue;
+            EXPECT_EQ(hits[i].part, h.part);
+            EXPECT_EQ(hits[i].material, h.material);
+            EXPECT_NEAR(hits[i].t, h.t, 1e-4f * h.t);
+            ++parts[static_cast<int>(h.part)];
+        }
+    }
+    EXPECT_GT(parts[static_cast<int>(HitPart::Ground)], 20);
+    EXPECT_GT(parts[static_cast<int>(HitPart::Leaf)], 20);
+    EXPECT_GT(parts[static_cast<int>(HitPart::Bark)], 5);
+}
+
 TEST(FrameScene, StaticBvhRebuiltOnlyWhenTheTreeChanges) {
     Device device;
     FrameScene fs(device, {});

@@ -319,6 +319,59 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
     return std::isfinite(hit.ng.x);
 }
 
+void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits, bool* found) const {
+    alignas(32) int valid[kPacket];
+    alignas(32) RTCRayHit8 rh;
+    for (int i = 0; i < kPacket; ++i) {
+        const bool active = i < count;
+        valid[i] = active ? -1 : 0;
+        const Vec3f o = active ? org[i] : Vec3f(0.0f), d = active ? dir[i] : Vec3f(0.0f, 0.0f, 1.0f);
+        float tfar = std::numeric_limits<float>::infinity();
+        Hit& hit = hits[i];
+        hit.part = HitPart::None;
+        float t_ground = 0.0f;
+        found[i] = active && ground_hit(o, d, tfar, t_ground);
+        if (found[i]) {
+            hit.part = HitPart::Ground;
+            hit.t = t_ground;
+            hit.ng = Vec3f(0.0f, 0.0f, 1.0f);
+            hit.material = m_ground_material;
+            tfar = t_ground;
+        }
+        rh.ray.org_x[i] = o.x; rh.ray.org_y[i] = o.y; rh.ray.org_z[i] = o.z;
+        rh.ray.dir_x[i] = d.x; rh.ray.dir_y[i] = d.y; rh.ray.dir_z[i] = d.z;
+        rh.ray.tnear[i] = 0.0f;
+        rh.ray.tfar[i] = tfar;
+        rh.ray.time[i] = 0.0f;
+        rh.ray.mask[i] = 0xFFFFFFFFu;
+        rh.ray.id[i] = static_cast<unsigned>(i);
+        rh.ray.flags[i] = 0;
+        rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    if (!m_leaf_attached && !m_curve_attached) return;
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    rtcIntersect8(valid, m_scene, &ctx, &rh);
+    for (int i = 0; i < count; ++i) {
+        if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
+        Hit& hit = hits[i];
+        hit.t = rh.ray.tfar[i];
+        hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]));
+        if (rh.hit.geomID[i] == kLeafGeometryId) {
+            const LeafRecord& rec = m_leaf_records[rh.hit.primID[i]];
+            hit.part = HitPart::Leaf;
+            hit.material = rec.material;
+            hit.albedo = rec.albedo;
+        } else {
+            hit.part = HitPart::Bark;
+            hit.material = m_segment_material[rh.hit.primID[i]];
+        }
+        found[i] = std::isfinite(hit.ng.x);
+    }
+}
+
 bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const {
     float t_ground = 0.0f;
     if (ground_hit(org, dir, tfar, t_ground)) return true;

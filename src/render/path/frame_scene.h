@@ -78,6 +78,10 @@ public:
                       float ground_height, float ground_size);
 
     bool intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;
+    // Up to kPacket coherent rays (a pixel's camera rays) as one Embree packet query: the same
+    // hits as intersect() ray by ray, traversed together. found[i] as intersect()'s result.
+    static constexpr int kPacket = 8;
+    void intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits, bool* found) const;
     bool occluded(const Vec3f& org, const Vec3f& dir, float tfar) const;
 
     struct LeafRecord {

@@ -30,6 +30,13 @@ Vec3f offset_origin(const Vec3f& p, const Vec3f& n, const Vec3f& dir) {
 }  // namespace
 
 PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, const Vec3f& view_axis) const {
+    Hit hit;
+    const bool found = m_scene.intersect(camera_ray.origin, camera_ray.direction, kInf, hit);
+    return trace_from(camera_ray, hit, found, sampler, view_axis);
+}
+
+PathResult Integrator::trace_from(const CameraRay& camera_ray, const Hit& first_hit, bool first_found, Sampler& sampler,
+                                  const Vec3f& view_axis) const {
     PathResult out;
     const LightSampling mode = m_settings.light_sampling;
     const bool use_nee = mode != LightSampling::BsdfOnly;
@@ -42,7 +49,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, cons
     for (int depth = 0;; ++depth) {
         Hit hit;
         ++out.rays;
-        const bool found = m_scene.intersect(org, dir, kInf, hit);
+        const bool found = depth == 0 ? (hit = first_hit, first_found) : m_scene.intersect(org, dir, kInf, hit);
         if (!found) {
             // Escaped: the sky and (inside the disc) the sun. Seen directly from the camera they
             // have no competing strategy; after a bounce, NEE sampled them too, so weight by MIS.

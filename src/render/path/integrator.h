@@ -8,11 +8,11 @@
 #include "core/math.h"
 #include "render/path/bsdf.h"
 #include "render/path/camera.h"
+#include "render/path/frame_scene.h"
 #include "render/path/renderer.h"
 
 namespace iamatree::render {
 
-class FrameScene;
 class Sampler;
 class Sun;
 class Sky;
@@ -42,6 +42,11 @@ public:
 
     // Allocates nothing, takes no locks.
     PathResult trace(const CameraRay& ray, Sampler& sampler, const Vec3f& view_axis) const;
+    // The same path, its camera ray already intersected (FrameScene::intersect_packet).
+    PathResult trace_from(const CameraRay& ray, const Hit& first_hit, bool first_found, Sampler& sampler,
+                          const Vec3f& view_axis) const;
+
+    const FrameScene& scene() const { return m_scene; }
 
 private:
     const FrameScene& m_scene;

@@ -12,6 +12,7 @@
 
 #include "render/path/camera.h"
 #include "render/path/filter_sampler.h"
+#include "render/path/frame_scene.h"
 #include "render/path/integrator.h"
 #include "render/path/sampler.h"
 
@@ -26,25 +27,42 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     Vec3f albedo(0.0f), normal(0.0f);
     double depth_sum = 0.0;
     int accepted = 0, hits = 0;
-    for (int k = 0; k < s.spp; ++k) {
-        Sampler sampler(s.seed, s.frame_key, index, static_cast<std::uint64_t>(k));
-        const Vec2f u = sampler.next2();
-        const float dx = filter.sample(u.x), dy = filter.sample(u.y);
-        const Vec2f lens = sampler.next2();
-        const CameraRay ray = camera.generate({static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
-        const PathResult res = integrator.trace(ray, sampler, camera.forward());
-        stats.rays += res.rays;
-        if (!finite3(res.radiance)) {
-            ++stats.nonfinite;
-            continue;
+    // Camera rays in packets of up to 8 samples of this pixel (coherent: one Embree packet
+    // traversal), then each path on its own. Packets are formed by sample index, never by thread.
+    constexpr int kPacket = FrameScene::kPacket;
+    Sampler samplers[kPacket];
+    CameraRay rays[kPacket];
+    Vec3f org[kPacket], dir[kPacket];
+    Hit first[kPacket];
+    bool found[kPacket];
+    for (int k0 = 0; k0 < s.spp; k0 += kPacket) {
+        const int count = std::min(kPacket, s.spp - k0);
+        for (int j = 0; j < count; ++j) {
+            Sampler& sampler = samplers[j];
+            sampler = Sampler(s.seed, s.frame_key, index, static_cast<std::uint64_t>(k0 + j));
+            const Vec2f u = sampler.next2();
+            const float dx = filter.sample(u.x), dy = filter.sample(u.y);
+            const Vec2f lens = sampler.next2();
+            rays[j] = camera.generate({static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
+            org[j] = rays[j].origin;
+            dir[j] = rays[j].direction;
         }
-        sum += glm::dvec3(res.radiance);
-        ++accepted;
-        if (res.hit) {
-            ++hits;
-            albedo += res.albedo;
-            normal += res.normal;
-            depth_sum += res.depth;
+        integrator.scene().intersect_packet(org, dir, count, first, found);
+        for (int j = 0; j < count; ++j) {
+            const PathResult res = integrator.trace_from(rays[j], first[j], found[j], samplers[j], camera.forward());
+            stats.rays += res.rays;
+            if (!finite3(res.radiance)) {
+                ++stats.nonfinite;
+                continue;
+            }
+            sum += glm::dvec3(res.radiance);
+            ++accepted;
+            if (res.hit) {
+                ++hits;
+                albedo += res.albedo;
+                normal += res.normal;
+                depth_sum += res.depth;
+            }
         }
     }
     if (accepted > 0) {

@@ -73,6 +73,7 @@ inline constexpr float to_unit(std::uint32_t x) { return static_cast<float>(x >>
 
 class Sampler {
 public:
+    Sampler() = default;  // placeholder, assigned before use
     // frame_key: the frame number, or 0 with --lock-seed (same noise pattern every frame).
     Sampler(std::uint64_t seed, std::uint64_t frame_key, std::uint64_t pixel, std::uint64_t sample)
         : m_pixel_key(hash_words({seed, static_cast<std::uint64_t>(RngPurpose::Render), frame_key, pixel})),
@@ -110,9 +111,9 @@ private:
         return m_pair_value[d & 1u];
     }
 
-    std::uint64_t m_pixel_key;
-    std::uint64_t m_sample;
-    std::uint32_t m_reversed_sample;
+    std::uint64_t m_pixel_key = 0;
+    std::uint64_t m_sample = 0;
+    std::uint32_t m_reversed_sample = 0;
     std::uint32_t m_dim = 0;
     std::uint32_t m_pair = 0xFFFFFFFFu;  // pair whose values are cached
     float m_pair_value[2] = {0.0f, 0.0f};
