@@ -42,7 +42,8 @@ LightSample Sun::sample(Vec2f u) const {
     const float sin_t = std::sqrt(std::max(0.0f, 1.0f - cos_t * cos_t));
     float sin_p, cos_p;
     sincos_turns(u.y, sin_p, cos_p);
-    s.wi = glm::normalize(m_direction * cos_t + (m_tangent * cos_p + m_bitangent * sin_p) * sin_t);
+    // Unit to float precision already (orthonormal frame, cos² + sin² = 1): no normalize.
+    s.wi = m_direction * cos_t + (m_tangent * cos_p + m_bitangent * sin_p) * sin_t;
     s.radiance = m_radiance;
     s.pdf = m_pdf;
     return s;

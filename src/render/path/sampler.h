@@ -91,7 +91,9 @@ public:
 private:
     float value(std::uint32_t d) {
         if (d >= kSobolDims || m_sample > 0xFFFFFFFFu) {
-            const std::uint64_t h = mix64(m_pixel_key ^ mix64(m_sample * 0x9e3779b97f4a7c15ULL + d));
+            // One SplitMix64 round over a Weyl-style combination (as the SplitMix generator does).
+            const std::uint64_t h =
+                mix64(m_pixel_key + m_sample * 0x9e3779b97f4a7c15ULL + (d + 1) * 0xd1b54a32d192ed03ULL);
             return static_cast<float>(h >> 40) * 0x1p-24f;
         }
         const std::uint32_t pair = d >> 1;
