@@ -38,8 +38,10 @@ ours_wall=$(echo "$ours" | sed -n 's/.*render \([0-9.]*\) s (best.*/\1/p')
 
 echo "== Embree pathtracer tutorial (opaque leaves)"
 pt=$(command -v pathtracer || echo /usr/bin/embree3/pathtracer)
+# BENCHMARK_RENDER_AVG is frames per second (the tutorial's log says "fps").
 (cd "$out" && "$pt" -c anchor.ecs --size 640 480 --spp 16 --threads 2 --benchmark 1 1 -o anchor_embree.ppm 2>&1 |
-  grep -E "BENCHMARK_RENDER_(AVG|MRAYPS_AVG) ")
+  awk '/^BENCHMARK_RENDER_AVG / { printf "embree pathtracer render: %.3f s/frame (%s fps)\n", 1 / $2, $2 }
+       /^BENCHMARK_RENDER_MRAYPS_AVG / { printf "embree pathtracer: %s Mrays/s\n", $2 }')
 ptcpu() { (cd "$out" && /usr/bin/time -f "%U %S" "$pt" -c anchor.ecs --size 640 480 --spp 16 --threads 2 --benchmark 1 "$1" 2>&1 >/dev/null | tail -n 1 | awk '{print $1 + $2}'); }
 e1=$(ptcpu 1); e3=$(ptcpu 3)
 embree_cpu=$(echo "$e1 $e3" | awk '{printf "%.3f", ($2 - $1) / 2}')
