@@ -77,8 +77,19 @@ PathResult Integrator::trace_from(const CameraRay& camera_ray, const Hit& first_
             out.normal = n;
             out.depth = hit.t * glm::dot(dir, view_axis);
         }
-        sampler.set_dimension(kCameraDims + kVertexDims * static_cast<std::uint32_t>(depth));
-        const Vec2f u_sun = sampler.next2(), u_sky = sampler.next2();  // the pairs of sampler.h
+        // The vertex's four pairs of sampler.h at fixed dimensions; a pair no strategy uses here
+        // (the sky's, when the sky has no NEE) is not computed.
+        const std::uint32_t base = kCameraDims + kVertexDims * static_cast<std::uint32_t>(depth);
+        Vec2f u_sun(0.0f), u_sky(0.0f);
+        if (use_nee && m_sun.enabled()) {
+            sampler.set_dimension(base);
+            u_sun = sampler.next2();
+        }
+        if (use_nee && sky_nee) {
+            sampler.set_dimension(base + 2);
+            u_sky = sampler.next2();
+        }
+        sampler.set_dimension(base + 4);
         const Vec2f u_bsdf = sampler.next2();
         const float u_lobe = sampler.next();
         const float u_rr = sampler.next();
