@@ -130,7 +130,7 @@ FrameScene::~FrameScene() {
 FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                                           const PartMaterials& materials, float gh, float gs) {
     BuildTimes times;
-    // Content hash of everything the static BVH holds: rebuild only when it changed.
+    // Content hash of the trunks and branches (and ground): re-create the curves only when it changed.
     std::uint64_t h = hash_words({float_bits(gh), float_bits(gs), static_cast<std::uint64_t>(materials.ground)});
     for (std::size_t i = 0; i < geometry.trees.size(); ++i) {
         const auto& tree = geometry.trees[i];

@@ -15,7 +15,7 @@ namespace iamatree::render {
 
 struct RenderStats {
     double render_s = 0.0;          // wall time of the tile loop
-    double bvh_build_ms = 0.0;      // static (when rebuilt) + leaf BVH build this frame
+    double bvh_build_ms = 0.0;      // curve geometry (when re-created) + leaf quads + the scene commit, this frame
     bool static_rebuilt = false;    // trunks/branches/ground changed since the last frame
     std::uint64_t rays = 0;         // closest-hit + shadow rays
     double mrays_per_s = 0.0;
@@ -40,7 +40,7 @@ struct RendererOptions {
     std::string embree_config = "max_isa=avx2";  // extra tokens are appended, never replace the pin
 };
 
-class PathRenderer {  // holds the Embree device and the static BVH across frames
+class PathRenderer {  // holds the Embree device and the frame scene (curves re-created only on change) across frames
 public:
     // Validates the scene's rendering half (materials resolvable, environment readable…);
     // throws Error.
