@@ -3,24 +3,15 @@
 // A 1-spp warm-up first (first-touch allocations, TBB start-up), then one timed frame.
 //   usage: anchor_spp OUT.exr SPP SEED
 // Prints one line: "spp N seed S render_s X cpu_s Y mrays_per_s Z".
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "image/exr_writer.h"
 #include "render/path/renderer.h"
+#include "process_cpu.h"
 #include "render_anchor_scene.h"
 
-namespace {
-double cpu_seconds() {  // user + system time of the whole process (all threads)
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-}  // namespace
 
 int main(int argc, char** argv) {
     using namespace iamatree;
@@ -48,9 +39,9 @@ int main(int argc, char** argv) {
         s.render.spp = spp;
         s.render.seed = static_cast<std::uint64_t>(seed);
         render::PathRenderer r(s);
-        const double cpu0 = cpu_seconds();
+        const double cpu0 = bench::process_cpu_seconds();
         const render::RenderStats st = r.render(g, 0, film);
-        const double cpu = cpu_seconds() - cpu0;
+        const double cpu = bench::process_cpu_seconds() - cpu0;
         std::printf("spp %d seed %lld render_s %.3f cpu_s %.3f mrays_per_s %.3f\n", spp, seed, st.render_s, cpu,
                     st.mrays_per_s);
         image::ExrMetadata md = r.metadata(0, st);

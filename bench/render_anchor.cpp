@@ -6,8 +6,6 @@
 //   (--spp: e.g. a high-spp reference for noise measurements; --res: e.g. a small frame for
 //   callgrind instruction counts, which do not depend on the machine's load; --frames: timed frames after the
 //   warm-up; --sky: the renderer's sky sampling strategy; --stem: output image names)
-#include <sys/resource.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,16 +15,9 @@
 #include "image/exr_writer.h"
 #include "image/png_writer.h"
 #include "render/path/renderer.h"
+#include "process_cpu.h"
 #include "render_anchor_scene.h"
 
-namespace {
-double cpu_seconds() {  // user + system time of the whole process (all threads)
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-}  // namespace
 
 int main(int argc, char** argv) {
     using namespace iamatree;
@@ -67,7 +58,7 @@ int main(int argc, char** argv) {
         r.render(g, 0, film);  // warm-up (first-touch allocations, TBB start-up)
         double best = 1e30;
         render::RenderStats best_stats;
-        const double cpu0 = cpu_seconds();
+        const double cpu0 = bench::process_cpu_seconds();
         for (int i = 0; i < frames; ++i) {
             const render::RenderStats st = r.render(g, 0, film);
             if (st.render_s < best) {
@@ -75,7 +66,7 @@ int main(int argc, char** argv) {
                 best_stats = st;
             }
         }
-        const double cpu_per_frame = (cpu_seconds() - cpu0) / frames;
+        const double cpu_per_frame = (bench::process_cpu_seconds() - cpu0) / frames;
         std::printf("iamatree: %dx%d %d spp, %zu leaves, 2 threads: render %.3f s (best of %d), CPU %.3f s/frame, "
                     "%.2f Mrays/s, %llu rays, BVH %.2f ms, non-finite %llu\n",
                     s.render.width, s.render.height, s.render.spp, g.leaves.size(), best_stats.render_s, frames, cpu_per_frame,

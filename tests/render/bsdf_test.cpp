@@ -15,53 +15,6 @@
 namespace iamatree::render {
 namespace {
 
-double albedo_estimate(const MaterialParams& m, const Vec3f& wo, int n) {
-    const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
-    Rng rng = Rng::for_key(3, RngPurpose::Test);
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) {
-        BsdfSample s;
-        const float u0 = rng.uniform_float();
-        const Vec2f u(rng.uniform_float(), rng.uniform_float());
-        if (!b.sample(wo, u0, u, s)) continue;
-        const Vec3f e = b.eval(wo, s.wi);
-        EXPECT_NEAR(e.g / s.pdf, s.weight.g, 1e-3f * (1.0f + s.weight.g));
-        EXPECT_NEAR(b.pdf(wo, s.wi), s.pdf, 1e-3f * s.pdf);
-        sum += s.weight.g;
-    }
-    return sum / n;
-}
-
-TEST(Bsdf, DiffuseAndLeafReturnTheirAlbedo) {
-    MaterialParams d;
-    d.base_color = Vec3f(0.6f);
-    const Vec3f wo = glm::normalize(Vec3f(0.3f, 0.1f, 0.9f));
-    EXPECT_NEAR(albedo_estimate(d, wo, 20000), 0.6, 1e-3);
-    MaterialParams leaf = d;
-    leaf.kind = BsdfKind::Leaf;
-    leaf.transmission = 0.4f;
-    EXPECT_NEAR(albedo_estimate(leaf, wo, 20000), 0.6, 1e-3);
-}
-
-TEST(Bsdf, LayeredBarkConservesEnergy) {
-    MaterialParams m;
-    m.kind = BsdfKind::Layered;
-    m.base_color = Vec3f(1.0f);
-    m.specular_weight = 1.0f;
-    m.alpha = 0.3f;
-    for (float z : {0.9f, 0.5f, 0.15f}) {
-        const Vec3f wo = glm::normalize(Vec3f(std::sqrt(1 - z * z), 0.0f, z));
-        const double a = albedo_estimate(m, wo, 40000);
-        EXPECT_LT(a, 1.03) << z;
-        EXPECT_GT(a, 0.6) << z;  // single-scattering GGX loses energy at grazing angles
-    }
-}
-
-Vec3f dir(float z, float phi = 0.0f) {
-    const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
-    return {s * std::cos(phi), s * std::sin(phi), z};
-}
-
 // Mean sampled weight (the directional albedo, RGB), checking weight == eval/pdf, the returned
 // pdf == pdf(), finiteness, and that no sample leaves more energy than the estimate allows.
 Vec3 albedo3(const MaterialParams& m, const Vec3f& wo, int n, std::uint64_t seed = 5) {
@@ -84,11 +37,42 @@ Vec3 albedo3(const MaterialParams& m, const Vec3f& wo, int n, std::uint64_t seed
     return sum / static_cast<double>(n);
 }
 
-// ∫ pdf dω over the whole sphere (midpoint rule in θ, φ).
-double pdf_integral(const MaterialParams& m, const Vec3f& wo) {
-    const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
+TEST(Bsdf, DiffuseAndLeafReturnTheirAlbedo) {
+    MaterialParams d;
+    d.base_color = Vec3f(0.6f);
+    const Vec3f wo = glm::normalize(Vec3f(0.3f, 0.1f, 0.9f));
+    EXPECT_NEAR(albedo3(d, wo, 20000, 3).y, 0.6, 1e-3);
+    MaterialParams leaf = d;
+    leaf.kind = BsdfKind::Leaf;
+    leaf.transmission = 0.4f;
+    EXPECT_NEAR(albedo3(leaf, wo, 20000, 3).y, 0.6, 1e-3);
+}
+
+TEST(Bsdf, LayeredBarkConservesEnergy) {
+    MaterialParams m;
+    m.kind = BsdfKind::Layered;
+    m.base_color = Vec3f(1.0f);
+    m.specular_weight = 1.0f;
+    m.alpha = 0.3f;
+    for (float z : {0.9f, 0.5f, 0.15f}) {
+        const Vec3f wo = glm::normalize(Vec3f(std::sqrt(1 - z * z), 0.0f, z));
+        const double a = albedo3(m, wo, 40000, 3).y;
+        EXPECT_LT(a, 1.03) << z;
+        EXPECT_GT(a, 0.6) << z;  // single-scattering GGX loses energy at grazing angles
+    }
+}
+
+Vec3f dir(float z, float phi = 0.0f) {
+    const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    return {s * std::cos(phi), s * std::sin(phi), z};
+}
+
+
+// ∫ g(ω) dω over the whole sphere (midpoint rule in θ, φ; 720 × 720).
+template <typename T, typename G>
+T sphere_integral(G g) {
     const int nt = 720, np = 720;
-    double sum = 0.0;
+    T sum(0.0);
     for (int i = 0; i < nt; ++i) {
         const double th = (i + 0.5) * kPi / nt;
         for (int j = 0; j < np; ++j) {
@@ -96,29 +80,24 @@ double pdf_integral(const MaterialParams& m, const Vec3f& wo) {
             const Vec3f wi(static_cast<float>(std::sin(th) * std::cos(ph)),
                            static_cast<float>(std::sin(th) * std::sin(ph)),
                            static_cast<float>(std::cos(th)));
-            sum += b.pdf(wo, wi) * std::sin(th);
+            sum += T(g(wi)) * std::sin(th);
         }
     }
-    return sum * (kPi / nt) * (2.0 * kPi / np);
+    return sum * ((kPi / nt) * (2.0 * kPi / np));
+}
+
+// ∫ pdf dω over the whole sphere.
+double pdf_integral(const MaterialParams& m, const Vec3f& wo) {
+    const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
+    return sphere_integral<double>([&](const Vec3f& wi) { return static_cast<double>(b.pdf(wo, wi)); });
 }
 
 // ∫ f |cosθi| dω over the sphere by quadrature: the directional albedo without sampling.
 Vec3 eval_integral(const MaterialParams& m, const Vec3f& wo) {
     const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
-    const int nt = 720, np = 720;
-    Vec3 sum(0.0);
-    for (int i = 0; i < nt; ++i) {
-        const double th = (i + 0.5) * kPi / nt;
-        for (int j = 0; j < np; ++j) {
-            const double ph = (j + 0.5) * 2.0 * kPi / np;
-            const Vec3f wi(static_cast<float>(std::sin(th) * std::cos(ph)),
-                           static_cast<float>(std::sin(th) * std::sin(ph)),
-                           static_cast<float>(std::cos(th)));
-            sum += Vec3(b.eval(wo, wi)) * std::sin(th);
-        }
-    }
-    return sum * ((kPi / nt) * (2.0 * kPi / np));
+    return sphere_integral<Vec3>([&](const Vec3f& wi) { return Vec3(b.eval(wo, wi)); });
 }
+
 
 MaterialParams metal(float roughness, Vec3f color = Vec3f(1.0f)) {
     MaterialParams m;

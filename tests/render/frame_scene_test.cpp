@@ -52,6 +52,23 @@ TEST(FrameScene, RaysThroughTheCutPartOfALeafHitWhatIsBehind) {
     EXPECT_GE(agree, n - n / 200);  // only rays within float error of the outline may differ
 }
 
+// One leaf of edge 0.4 at (0, 0, 1) facing the base scene's camera, in its own FrameScene.
+struct OneLeafScene {
+    Device device;
+    FrameScene fs;
+    scene::Scene s = test::base_scene();
+    Camera cam{s.camera, 40, 30};
+    scene::LeafGeometry leaf;
+    OneLeafScene(const std::vector<image::FloatImage>& masks, PartMaterials pm) : fs(device, masks) {
+        leaf.position = {0.0f, 0.0f, 1.0f};
+        leaf.size = 0.4f;
+        scene::FrameGeometry g;
+        g.leaves.push_back(leaf);
+        pm.leaf = {0};
+        fs.update(g, s.camera, pm, -1.0f, 0.0f);  // no ground: what is behind is nothing
+    }
+};
+
 TEST(FrameScene, MaskedLeafIsCutExactlyToItsMaskWhateverTheCrop) {
     // A 16×16 mask whose inside is columns 4..7, rows 2..9 (row 0 = tip): the Embree quad is
     // cropped to that box, and rays must still hit exactly the inside texels.
@@ -62,20 +79,12 @@ TEST(FrameScene, MaskedLeafIsCutExactlyToItsMaskWhateverTheCrop) {
     for (int y = 2; y <= 9; ++y)
         for (int x = 4; x <= 7; ++x) mask.pixels[static_cast<std::size_t>(y * 16 + x)] = 1.0f;
     mask.pixels[static_cast<std::size_t>(5 * 16 + 5)] = 0.0f;  // a hole inside the box
-    Device device;
-    FrameScene fs(device, {mask});
-    scene::Scene s = test::base_scene();
-    const Camera cam(s.camera, 40, 30);
-    scene::FrameGeometry g;
-    scene::LeafGeometry leaf;
-    leaf.position = {0.0f, 0.0f, 1.0f};
-    leaf.size = 0.4f;
-    g.leaves.push_back(leaf);
     PartMaterials pm;
-    pm.leaf = {0};
     pm.leaf_mask = {0};
-    fs.update(g, s.camera, pm, -1.0f, 0.0f);
-    const scene::LeafQuad q = scene::leaf_quad(leaf, s.camera);
+    const OneLeafScene one({mask}, pm);
+    const FrameScene& fs = one.fs;
+    const Camera& cam = one.cam;
+    const scene::LeafQuad q = scene::leaf_quad(one.leaf, one.s.camera);
     const Vec3f eu = q.corners[1] - q.corners[0], ev = q.corners[3] - q.corners[0];
     int hits = 0, wrong = 0;
     for (int y = 0; y < 16; ++y)
@@ -94,21 +103,14 @@ TEST(FrameScene, MaskedLeafIsCutExactlyToItsMaskWhateverTheCrop) {
 }
 
 TEST(FrameScene, LeafOpacityKeepsThatFractionOfHitsDeterministically) {
-    Device device;
-    FrameScene fs(device, {});
-    scene::Scene s = test::base_scene();
-    const Camera cam(s.camera, 40, 30);
-    scene::FrameGeometry g;
-    scene::LeafGeometry leaf;
-    leaf.position = {0.0f, 0.0f, 1.0f};
-    leaf.size = 0.4f;
-    g.leaves.push_back(leaf);
     PartMaterials pm;
-    pm.leaf = {0};
     pm.leaf_mask = {-1};
     pm.leaf_opacity = {0.3f};
-    fs.update(g, s.camera, pm, -1.0f, 0.0f);
-    const scene::LeafQuad q = scene::leaf_quad(leaf, s.camera);
+    const OneLeafScene one({}, pm);
+    const FrameScene& fs = one.fs;
+    const Camera& cam = one.cam;
+    const scene::LeafGeometry& leaf = one.leaf;
+    const scene::LeafQuad q = scene::leaf_quad(leaf, one.s.camera);
     const Vec3f ax = 0.5f * (q.corners[1] - q.corners[0]), ay = 0.5f * (q.corners[3] - q.corners[0]);
     Rng rng = Rng::for_key(2, RngPurpose::Test);
     int inside = 0, hits = 0;
