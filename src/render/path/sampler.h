@@ -24,12 +24,11 @@ inline constexpr std::uint32_t kVertexDims = 8;
 inline constexpr std::uint32_t kSobolDims = kCameraDims + 2 * kVertexDims;
 
 namespace sobol {
-inline constexpr std::uint32_t reverse_bits(std::uint32_t x) {
+inline constexpr std::uint32_t reverse_bits(std::uint32_t x) {  // bits within bytes, then bswap
     x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
     x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
     x = ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
-    x = ((x >> 8) & 0x00FF00FFu) | ((x & 0x00FF00FFu) << 8);
-    return (x >> 16) | (x << 16);
+    return __builtin_bswap32(x);
 }
 // Laine-Karras style hash in which every output bit depends only on the same or lower input
 // bits: applied to bit-reversed values it is a nested uniform (Owen) scramble.
@@ -76,19 +75,42 @@ public:
     Sampler() = default;  // placeholder, assigned before use
     // frame_key: the frame number, or 0 with --lock-seed (same noise pattern every frame).
     Sampler(std::uint64_t seed, std::uint64_t frame_key, std::uint64_t pixel, std::uint64_t sample)
-        : m_pixel_key(hash_words({seed, static_cast<std::uint64_t>(RngPurpose::Render), frame_key, pixel})),
-          m_sample(sample),
-          m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
+        : Sampler(pixel_key(seed, frame_key, pixel), sample) {}
+    // The same, with the pixel's key computed once for all its samples (8 mix64 rounds).
+    static std::uint64_t pixel_key(std::uint64_t seed, std::uint64_t frame_key, std::uint64_t pixel) {
+        return hash_words({seed, static_cast<std::uint64_t>(RngPurpose::Render), frame_key, pixel});
+    }
+    Sampler(std::uint64_t pixel_key, std::uint64_t sample)
+        : m_pixel_key(pixel_key), m_sample(sample), m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
 
     void set_dimension(std::uint32_t d) { m_dim = d; }
     // Uniform in [0,1) with 24 bits (exactly representable floats, never 1).
     float next() { return value(m_dim++); }
     Vec2f next2() {
+        const std::uint32_t d = m_dim;
+        if ((d & 1u) == 0 && d < kSobolDims && m_sample <= 0xFFFFFFFFu) {  // a whole pair at once
+            m_dim += 2;
+            Vec2f v;
+            sobol_pair(d >> 1, v.x, v.y);
+            return v;
+        }
         const float a = next();
         return {a, next()};
     }
 
 private:
+    void sobol_pair(std::uint32_t pair, float& x, float& y) const {
+        const std::uint64_t h = mix64(m_pixel_key + 0xd1b54a32d192ed03ULL * (pair + 1));
+        const auto seed_index = static_cast<std::uint32_t>(h), seed_x = static_cast<std::uint32_t>(h >> 32);
+        const std::uint32_t seed_y = static_cast<std::uint32_t>(mix64(h));
+        // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto
+        // an aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
+        // (owen_scramble written out: reverse(LK(reverse(x))) with the reversals shared.)
+        const std::uint32_t i = sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
+        x = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
+        y = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)));
+    }
+
     float value(std::uint32_t d) {
         if (d >= kSobolDims || m_sample > 0xFFFFFFFFu) {
             // One SplitMix64 round over a Weyl-style combination (as the SplitMix generator does).
@@ -97,17 +119,8 @@ private:
             return static_cast<float>(h >> 40) * 0x1p-24f;
         }
         const std::uint32_t pair = d >> 1;
-        if (pair != m_pair) {
-            const std::uint64_t h = mix64(m_pixel_key + 0xd1b54a32d192ed03ULL * (pair + 1));
-            const auto seed_index = static_cast<std::uint32_t>(h), seed_x = static_cast<std::uint32_t>(h >> 32);
-            const std::uint32_t seed_y = static_cast<std::uint32_t>(mix64(h));
-            // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto
-            // an aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
-            // (owen_scramble written out: reverse(LK(reverse(x))) with the reversals shared.)
-            const std::uint32_t i = sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
-            m_pair_value[0] = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
-            m_pair_value[1] =
-                sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)));
+        if (pair != m_pair) {  // single dimensions: cache the pair for its other half
+            sobol_pair(pair, m_pair_value[0], m_pair_value[1]);
             m_pair = pair;
         }
         return m_pair_value[d & 1u];
