@@ -42,6 +42,24 @@ TEST(Sampler, SecondDimensionTablesMatchTheDefinition) {
     EXPECT_EQ(sobol::second_dimension(3), 0x40000000u);
 }
 
+TEST(Sampler, PerPixelSeedTableGivesTheSameValues) {
+    const std::uint64_t key = Sampler::pixel_key(42, 7, 3);
+    const SobolSeeds seeds(key);
+    for (std::uint64_t k = 0; k < 40; ++k) {
+        Sampler a(42, 7, 3, k), b(key, k, &seeds);
+        for (int d = 0; d < 30; ++d) {
+            if (d % 3 == 0) {
+                const Vec2f va = a.next2(), vb = b.next2();
+                ASSERT_EQ(va.x, vb.x);
+                ASSERT_EQ(va.y, vb.y);
+                ++d;
+            } else {
+                ASSERT_EQ(a.next(), b.next()) << k << " " << d;
+            }
+        }
+    }
+}
+
 TEST(Sampler, ValuesAreInTheUnitInterval) {
     for (std::uint64_t px = 0; px < 50; ++px)
         for (std::uint64_t k = 0; k < 64; ++k) {

@@ -31,6 +31,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     // traversal), then each path on its own. Packets are formed by sample index, never by thread.
     constexpr int kPacket = FrameScene::kPacket;
     const std::uint64_t pixel_key = Sampler::pixel_key(s.seed, s.frame_key, index);
+    const SobolSeeds seeds(pixel_key);
     Sampler samplers[kPacket];
     CameraRay rays[kPacket];
     Vec3f org[kPacket], dir[kPacket];
@@ -40,7 +41,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         const int count = std::min(kPacket, s.spp - k0);
         for (int j = 0; j < count; ++j) {
             Sampler& sampler = samplers[j];
-            sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j));
+            sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds);
             const Vec2f u = sampler.next2();
             const float dx = filter.sample(u.x), dy = filter.sample(u.y);
             const Vec2f lens = sampler.next2();

@@ -70,6 +70,23 @@ inline std::uint32_t reversed_second_dimension(std::uint32_t i) {
 inline constexpr float to_unit(std::uint32_t x) { return static_cast<float>(x >> 8) * 0x1p-24f; }  // [0,1), 24 bits
 }  // namespace sobol
 
+// The per-(pixel, pair) scramble seeds: they do not depend on the sample, so the pixel loop
+// computes them once for all of a pixel's samples (two mix64 rounds per pair).
+struct SobolSeeds {
+    static constexpr std::uint32_t kPairs = kSobolDims / 2;
+    std::uint32_t index[kPairs], x[kPairs], y[kPairs];
+    explicit SobolSeeds(std::uint64_t pixel_key) {
+        for (std::uint32_t p = 0; p < kPairs; ++p) seeds(pixel_key, p, index[p], x[p], y[p]);
+    }
+    static void seeds(std::uint64_t pixel_key, std::uint32_t pair, std::uint32_t& si, std::uint32_t& sx,
+                      std::uint32_t& sy) {
+        const std::uint64_t h = mix64(pixel_key + 0xd1b54a32d192ed03ULL * (pair + 1));
+        si = static_cast<std::uint32_t>(h);
+        sx = static_cast<std::uint32_t>(h >> 32);
+        sy = static_cast<std::uint32_t>(mix64(h));
+    }
+};
+
 class Sampler {
 public:
     Sampler() = default;  // placeholder, assigned before use
@@ -80,8 +97,12 @@ public:
     static std::uint64_t pixel_key(std::uint64_t seed, std::uint64_t frame_key, std::uint64_t pixel) {
         return hash_words({seed, static_cast<std::uint64_t>(RngPurpose::Render), frame_key, pixel});
     }
-    Sampler(std::uint64_t pixel_key, std::uint64_t sample)
-        : m_pixel_key(pixel_key), m_sample(sample), m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
+    // seeds: SobolSeeds(pixel_key), shared by the pixel's samples (nullptr: computed per use).
+    Sampler(std::uint64_t pixel_key, std::uint64_t sample, const SobolSeeds* seeds = nullptr)
+        : m_pixel_key(pixel_key),
+          m_sample(sample),
+          m_seeds(seeds),
+          m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
 
     void set_dimension(std::uint32_t d) { m_dim = d; }
     // Uniform in [0,1) with 24 bits (exactly representable floats, never 1).
@@ -100,9 +121,14 @@ public:
 
 private:
     void sobol_pair(std::uint32_t pair, float& x, float& y) const {
-        const std::uint64_t h = mix64(m_pixel_key + 0xd1b54a32d192ed03ULL * (pair + 1));
-        const auto seed_index = static_cast<std::uint32_t>(h), seed_x = static_cast<std::uint32_t>(h >> 32);
-        const std::uint32_t seed_y = static_cast<std::uint32_t>(mix64(h));
+        std::uint32_t seed_index, seed_x, seed_y;
+        if (m_seeds) {
+            seed_index = m_seeds->index[pair];
+            seed_x = m_seeds->x[pair];
+            seed_y = m_seeds->y[pair];
+        } else {
+            SobolSeeds::seeds(m_pixel_key, pair, seed_index, seed_x, seed_y);
+        }
         // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto
         // an aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
         // (owen_scramble written out: reverse(LK(reverse(x))) with the reversals shared.)
@@ -128,6 +154,7 @@ private:
 
     std::uint64_t m_pixel_key = 0;
     std::uint64_t m_sample = 0;
+    const SobolSeeds* m_seeds = nullptr;
     std::uint32_t m_reversed_sample = 0;
     std::uint32_t m_dim = 0;
     std::uint32_t m_pair = 0xFFFFFFFFu;  // pair whose values are cached
