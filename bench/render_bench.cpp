@@ -29,7 +29,7 @@ static void BM_LeafBvhBuild(benchmark::State& state) {
     for (auto _ : state) {
         for (auto& l : g.leaves) l.position.z -= 0.001f;  // leaves move every frame
         const auto t = fs.update(g, s.camera, pm, 0.0f, 20.0f);
-        leaves_ms += t.leaves_ms;
+        leaves_ms += t.build_ms;
         ++frame;
     }
     state.counters["leaf_bvh_ms"] = leaves_ms / frame;  // wall

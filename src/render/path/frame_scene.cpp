@@ -155,7 +155,7 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, 
     build_leaves(geometry, camera, materials);
     rtcCommitScene(m_scene);  // Embree keeps one BVH per primitive type and rebuilds both
     m_device.check("building the BVH");
-    times.leaves_ms = ms_since(t0);
+    times.build_ms = ms_since(t0);
     return times;
 }
 
@@ -218,7 +218,6 @@ void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMa
 void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                               const PartMaterials& materials) {
     const std::size_t n = geometry.leaves.size();
-    m_leaf_count = n;
     if (n == 0) {
         if (m_leaf_attached) rtcDetachGeometry(m_scene, kLeafGeometryId);
         m_leaf_attached = false;
@@ -278,17 +277,39 @@ bool FrameScene::ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, floa
     return std::fabs(x) <= m_ground_half && std::fabs(y) <= m_ground_half;
 }
 
-bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const {
+// The ground is tested first: a hit fills `hit` and returns the distance that clips the Embree
+// query; otherwise tfar is returned unchanged and hit.part is None.
+float FrameScene::ground_first(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const {
     hit.part = HitPart::None;
-    float t_ground = 0.0f;
-    const bool ground = ground_hit(org, dir, tfar, t_ground);
-    if (ground) {
-        hit.part = HitPart::Ground;
-        hit.t = t_ground;
-        hit.ng = Vec3f(0.0f, 0.0f, 1.0f);
-        hit.material = m_ground_material;
-        tfar = t_ground;
+    float t = 0.0f;
+    if (!ground_hit(org, dir, tfar, t)) return tfar;
+    hit.part = HitPart::Ground;
+    hit.t = t;
+    hit.ng = Vec3f(0.0f, 0.0f, 1.0f);
+    hit.material = m_ground_material;
+    return t;
+}
+
+// An Embree hit (geometry, primitive, distance, geometric normal) as our Hit; false for a
+// degenerate normal.
+bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng, Hit& hit) const {
+    hit.t = t;
+    hit.ng = glm::normalize(ng);
+    if (geom_id == kLeafGeometryId) {
+        const LeafRecord& rec = m_leaf_records[prim_id];
+        hit.part = HitPart::Leaf;
+        hit.material = rec.material;
+        hit.albedo = rec.albedo;
+    } else {
+        hit.part = HitPart::Bark;
+        hit.material = m_segment_material[prim_id];
     }
+    return std::isfinite(hit.ng.x);
+}
+
+bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const {
+    tfar = ground_first(org, dir, tfar, hit);
+    const bool ground = hit.part == HitPart::Ground;
     if (!m_leaf_attached && !m_curve_attached) return ground;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
@@ -305,18 +326,7 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(m_scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return ground;
-    hit.t = rh.ray.tfar;
-    hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-    if (rh.hit.geomID == kLeafGeometryId) {
-        const LeafRecord& rec = m_leaf_records[rh.hit.primID];
-        hit.part = HitPart::Leaf;
-        hit.material = rec.material;
-        hit.albedo = rec.albedo;
-    } else {
-        hit.part = HitPart::Bark;
-        hit.material = m_segment_material[rh.hit.primID];
-    }
-    return std::isfinite(hit.ng.x);
+    return embree_hit(rh.hit.geomID, rh.hit.primID, rh.ray.tfar, Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), hit);
 }
 
 void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits, bool* found) const {
@@ -326,18 +336,8 @@ void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count,
         const bool active = i < count;
         valid[i] = active ? -1 : 0;
         const Vec3f o = active ? org[i] : Vec3f(0.0f), d = active ? dir[i] : Vec3f(0.0f, 0.0f, 1.0f);
-        float tfar = std::numeric_limits<float>::infinity();
-        Hit& hit = hits[i];
-        hit.part = HitPart::None;
-        float t_ground = 0.0f;
-        found[i] = active && ground_hit(o, d, tfar, t_ground);
-        if (found[i]) {
-            hit.part = HitPart::Ground;
-            hit.t = t_ground;
-            hit.ng = Vec3f(0.0f, 0.0f, 1.0f);
-            hit.material = m_ground_material;
-            tfar = t_ground;
-        }
+        const float tfar = ground_first(o, d, std::numeric_limits<float>::infinity(), hits[i]);
+        found[i] = active && hits[i].part == HitPart::Ground;
         rh.ray.org_x[i] = o.x; rh.ray.org_y[i] = o.y; rh.ray.org_z[i] = o.z;
         rh.ray.dir_x[i] = d.x; rh.ray.dir_y[i] = d.y; rh.ray.dir_z[i] = d.z;
         rh.ray.tnear[i] = 0.0f;
@@ -354,22 +354,10 @@ void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count,
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect8(valid, m_scene, &ctx, &rh);
-    for (int i = 0; i < count; ++i) {
-        if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) continue;
-        Hit& hit = hits[i];
-        hit.t = rh.ray.tfar[i];
-        hit.ng = glm::normalize(Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]));
-        if (rh.hit.geomID[i] == kLeafGeometryId) {
-            const LeafRecord& rec = m_leaf_records[rh.hit.primID[i]];
-            hit.part = HitPart::Leaf;
-            hit.material = rec.material;
-            hit.albedo = rec.albedo;
-        } else {
-            hit.part = HitPart::Bark;
-            hit.material = m_segment_material[rh.hit.primID[i]];
-        }
-        found[i] = std::isfinite(hit.ng.x);
-    }
+    for (int i = 0; i < count; ++i)
+        if (rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID)
+            found[i] = embree_hit(rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i],
+                                  Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), hits[i]);
 }
 
 bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const {

@@ -72,7 +72,8 @@ public:
     FrameScene(const FrameScene&) = delete;
     FrameScene& operator=(const FrameScene&) = delete;
 
-    struct BuildTimes { double static_ms = 0.0, leaves_ms = 0.0; bool static_rebuilt = false; };
+    // build_ms: curve geometry (when re-created) + leaf quads + the scene commit.
+    struct BuildTimes { double build_ms = 0.0; bool static_rebuilt = false; };
     // Ground: z = ground_height, half-extent ground_size (disabled when ground_size <= 0).
     BuildTimes update(const scene::FrameGeometry& geometry, const scene::Camera& camera, const PartMaterials& materials,
                       float ground_height, float ground_size);
@@ -102,13 +103,14 @@ private:
     void build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera, const PartMaterials& materials);
 
     bool ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, float& t) const;
+    float ground_first(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;
+    bool embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng, Hit& hit) const;
 
     const Device& m_device;
     RTCScene m_scene = nullptr;
     RTCGeometry m_leaf_geom = nullptr;
     bool m_leaf_attached = false, m_curve_attached = false;
     std::size_t m_leaf_capacity = 0;
-    std::size_t m_leaf_count = 0;
     std::uint64_t m_static_hash = 0;
     bool m_has_static = false;
     float m_ground_height = 0.0f, m_ground_half = 0.0f;  // half-extent 0 = no ground

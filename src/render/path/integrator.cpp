@@ -29,14 +29,8 @@ Vec3f offset_origin(const Vec3f& p, const Vec3f& n, const Vec3f& dir) {
 }
 }  // namespace
 
-PathResult Integrator::trace(const CameraRay& camera_ray, Sampler& sampler, const Vec3f& view_axis) const {
-    Hit hit;
-    const bool found = m_scene.intersect(camera_ray.origin, camera_ray.direction, kInf, hit);
-    return trace_from(camera_ray, hit, found, sampler, view_axis);
-}
-
-PathResult Integrator::trace_from(const CameraRay& camera_ray, const Hit& first_hit, bool first_found, Sampler& sampler,
-                                  const Vec3f& view_axis) const {
+PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, bool first_found, Sampler& sampler,
+                             const Vec3f& view_axis) const {
     PathResult out;
     const LightSampling mode = m_settings.light_sampling;
     const bool use_nee = mode != LightSampling::BsdfOnly;

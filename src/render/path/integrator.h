@@ -40,11 +40,10 @@ public:
                const IntegratorSettings& settings)
         : m_scene(scene), m_sun(sun), m_sky(sky), m_materials(materials), m_settings(settings) {}
 
-    // Allocates nothing, takes no locks.
-    PathResult trace(const CameraRay& ray, Sampler& sampler, const Vec3f& view_axis) const;
-    // The same path, its camera ray already intersected (FrameScene::intersect_packet).
-    PathResult trace_from(const CameraRay& ray, const Hit& first_hit, bool first_found, Sampler& sampler,
-                          const Vec3f& view_axis) const;
+    // The path of a camera ray the caller has already intersected (first_hit/first_found, from
+    // FrameScene::intersect_packet). Allocates nothing, takes no locks.
+    PathResult trace(const CameraRay& ray, const Hit& first_hit, bool first_found, Sampler& sampler,
+                     const Vec3f& view_axis) const;
 
     const FrameScene& scene() const { return m_scene; }
 

@@ -51,7 +51,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         }
         integrator.scene().intersect_packet(org, dir, count, first, found);
         for (int j = 0; j < count; ++j) {
-            const PathResult res = integrator.trace_from(rays[j], first[j], found[j], samplers[j], camera.forward());
+            const PathResult res = integrator.trace(rays[j], first[j], found[j], samplers[j], camera.forward());
             stats.rays += res.rays;
             if (!finite3(res.radiance)) {
                 ++stats.nonfinite;

@@ -65,7 +65,7 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     const FrameScene::BuildTimes bt =
         im.frame_scene.update(geometry, im.scene.camera, im.materials.parts, static_cast<float>(im.scene.ground.height),
                               im.scene.ground.enabled ? static_cast<float>(im.scene.ground.size) : 0.0f);
-    stats.bvh_build_ms = bt.static_ms + bt.leaves_ms;
+    stats.bvh_build_ms = bt.build_ms;
     stats.static_rebuilt = bt.static_rebuilt;
 
     film.reset(r.width, r.height);

@@ -31,7 +31,7 @@ inline constexpr std::uint32_t reverse_bits(std::uint32_t x) {  // bits within b
     return __builtin_bswap32(x);
 }
 // Laine-Karras style hash in which every output bit depends only on the same or lower input
-// bits: applied to bit-reversed values it is a nested uniform (Owen) scramble.
+// bits: applied to bit-reversed values, reverse(LK(reverse(x))) is a nested uniform (Owen) scramble.
 inline constexpr std::uint32_t laine_karras(std::uint32_t x, std::uint32_t seed) {
     x += seed;
     x ^= x * 0x6c50b47cu;
@@ -39,9 +39,6 @@ inline constexpr std::uint32_t laine_karras(std::uint32_t x, std::uint32_t seed)
     x ^= x * 0xc7afe638u;
     x ^= x * 0x8d22f6e6u;
     return x;
-}
-inline constexpr std::uint32_t owen_scramble(std::uint32_t x, std::uint32_t seed) {
-    return reverse_bits(laine_karras(reverse_bits(x), seed));
 }
 // Second Sobol dimension (the first is the bit-reversed index): x = Σ bit_k(i) v_k with
 // v_0 = 2^31, v_{k+1} = v_k ^ (v_k >> 1).
@@ -109,7 +106,7 @@ public:
     float next() { return value(m_dim++); }
     Vec2f next2() {
         const std::uint32_t d = m_dim;
-        if ((d & 1u) == 0 && d < kSobolDims && m_sample <= 0xFFFFFFFFu) {  // a whole pair at once
+        if ((d & 1u) == 0 && is_sobol(d)) {  // a whole pair at once
             m_dim += 2;
             Vec2f v;
             sobol_pair(d >> 1, v.x, v.y);
@@ -120,6 +117,8 @@ public:
     }
 
 private:
+    // Sobol dimensions: the first kSobolDims, for sample indices that fit the 32-bit sequence.
+    bool is_sobol(std::uint32_t d) const { return d < kSobolDims && m_sample <= 0xFFFFFFFFu; }
     void sobol_pair(std::uint32_t pair, float& x, float& y) const {
         std::uint32_t seed_index, seed_x, seed_y;
         if (m_seeds) {
@@ -131,14 +130,14 @@ private:
         }
         // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto
         // an aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
-        // (owen_scramble written out: reverse(LK(reverse(x))) with the reversals shared.)
+        // (Owen scrambles written out, with the reversals shared: m_reversed_sample is reverse(k).)
         const std::uint32_t i = sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
         x = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
         y = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)));
     }
 
     float value(std::uint32_t d) {
-        if (d >= kSobolDims || m_sample > 0xFFFFFFFFu) {
+        if (!is_sobol(d)) {
             // One SplitMix64 round over a Weyl-style combination (as the SplitMix generator does).
             const std::uint64_t h =
                 mix64(m_pixel_key + m_sample * 0x9e3779b97f4a7c15ULL + (d + 1) * 0xd1b54a32d192ed03ULL);
