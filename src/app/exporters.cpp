@@ -71,12 +71,17 @@ nlohmann::json materials_json(const scene::Scene& s) {
     for (const auto& m : s.materials) {
         out[m.name] = {{"base_weight", m.base_weight},
                        {"base_color", {m.base_color.x, m.base_color.y, m.base_color.z}},
+                       {"base_metalness", m.base_metalness},
+                       {"base_diffuse_roughness", m.base_diffuse_roughness},
                        {"specular_weight", m.specular_weight},
                        {"specular_color", {m.specular_color.x, m.specular_color.y, m.specular_color.z}},
                        {"specular_roughness", m.specular_roughness},
                        {"specular_ior", m.specular_ior},
                        {"transmission_weight", m.transmission_weight},
                        {"transmission_color", {m.transmission_color.x, m.transmission_color.y, m.transmission_color.z}},
+                       {"subsurface_weight", m.subsurface_weight},
+                       {"subsurface_color", {m.subsurface_color.x, m.subsurface_color.y, m.subsurface_color.z}},
+                       {"subsurface_radius", m.subsurface_radius},
                        {"geometry_thin_walled", m.geometry_thin_walled},
                        {"geometry_opacity", m.geometry_opacity}};
     }

@@ -134,7 +134,11 @@ TEST(RenderCli, ExportsObjAndEmbreeXml) {
     EXPECT_NE(obj.find("o ground"), std::string::npos);
     if (with_tree) EXPECT_NE(obj.find("o tree0_bark"), std::string::npos);
     EXPECT_TRUE(fs::exists(dir / "obj/s.0010.mtl"));
-    EXPECT_TRUE(fs::exists(dir / "obj/s.0010.camera.json"));
+    const std::string camera_json = read_file(dir / "obj/s.0010.camera.json");
+    if (with_tree)  // every OpenPBR value the renderer honours, for rebuilding the materials elsewhere
+        for (const char* key : {"\"base_metalness\"", "\"base_diffuse_roughness\"", "\"subsurface_weight\"",
+                                "\"specular_roughness\"", "\"geometry_opacity\""})
+            EXPECT_NE(camera_json.find(key), std::string::npos) << key;
 
     r = test::run_cli({"export", scene.string(), "--frame", "10", "--format", "embree-xml", "-o", (dir / "xml").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
