@@ -8,10 +8,9 @@
 #include <string>
 
 #include "image/exr_writer.h"
-#include "render/path/renderer.h"
 #include "process_cpu.h"
+#include "render/path/renderer.h"
 #include "render_anchor_scene.h"
-
 
 int main(int argc, char** argv) {
     using namespace iamatree;
@@ -42,8 +41,8 @@ int main(int argc, char** argv) {
         const double cpu0 = bench::process_cpu_seconds();
         const render::RenderStats st = r.render(g, 0, film);
         const double cpu = bench::process_cpu_seconds() - cpu0;
-        std::printf("spp %d seed %lld render_s %.3f cpu_s %.3f mrays_per_s %.3f\n", spp, seed, st.render_s, cpu,
-                    st.mrays_per_s);
+        std::printf("spp %d seed %lld render_s %.3f cpu_s %.3f mrays_per_s %.3f\n", spp, seed,
+                    st.render_s, cpu, st.mrays_per_s);
         image::ExrMetadata md = r.metadata(0, st);
         md.software = "iamatree bench anchor_spp";
         image::write_exr(film, out, md);

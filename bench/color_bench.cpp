@@ -17,7 +17,8 @@ void BM_LeafAlbedoLut(benchmark::State& state) {
     long i = 0;
     for (auto _ : state) {
         ++i;
-        benchmark::DoNotOptimize(leaf_albedo(p, frac(i * 0.6180339887498949), frac(i * 0.7548776662466927)));
+        benchmark::DoNotOptimize(
+            leaf_albedo(p, frac(i * 0.6180339887498949), frac(i * 0.7548776662466927)));
     }
 }
 BENCHMARK(BM_LeafAlbedoLut);
@@ -37,7 +38,8 @@ void BM_MunsellToLinear(benchmark::State& state) {
     long i = 0;
     for (auto _ : state) {
         ++i;
-        benchmark::DoNotOptimize(munsell_to_linear_srgb(frac(i * 0.618) * 100.0, 1.0 + frac(i * 0.7548) * 8.0, 6.0));
+        benchmark::DoNotOptimize(
+            munsell_to_linear_srgb(frac(i * 0.618) * 100.0, 1.0 + frac(i * 0.7548) * 8.0, 6.0));
     }
 }
 BENCHMARK(BM_MunsellToLinear);

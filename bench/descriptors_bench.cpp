@@ -25,11 +25,12 @@ void BM_DescriptorsOnly(benchmark::State& state) {
     const SeriesView x{m.positions.data(), m.frame_count, m.point_count()};
     const std::vector<Vec3> com = motion::center_of_mass(m);
     const JointSet joints = skeleton_joints(m);
-    const JointSet hands = uniform_joints({m.role(motion::Role::LeftHand), m.role(motion::Role::RightHand)});
+    const JointSet hands =
+        uniform_joints({m.role(motion::Role::LeftHand), m.role(motion::Role::RightHand)});
     std::vector<int> eff;
     for (motion::Role r : {motion::Role::LeftHand, motion::Role::RightHand, motion::Role::LeftAnkle,
-                           motion::Role::RightAnkle, motion::Role::LeftShoulder, motion::Role::RightShoulder,
-                           motion::Role::Head})
+                           motion::Role::RightAnkle, motion::Role::LeftShoulder,
+                           motion::Role::RightShoulder, motion::Role::Head})
         eff.push_back(m.role(r));
     Kinematics kin;
     std::vector<Vec3> off;
@@ -39,7 +40,8 @@ void BM_DescriptorsOnly(benchmark::State& state) {
     SpaceScratch ss;
     for (auto _ : state) {
         central_differences(x, 1.0 / 200.0, kin);
-        com_offset(x, com, m.role(motion::Role::Pelvis), m.role(motion::Role::LeftHip), m.role(motion::Role::RightHip), off);
+        com_offset(x, com, m.role(motion::Role::Pelvis), m.role(motion::Role::LeftHip),
+                   m.role(motion::Role::RightHip), off);
         bounding_volume(x, joints, bv);
         shape_directional(kin, hands, 10, shs, sd);
         flow_effort(kin, joints, 20, WindowAlign::Trailing, per, ws, fl);

@@ -37,11 +37,13 @@ int main(int argc, char** argv) {
         const image::FloatImage a = image::read_float_image(argv[1]);
         const image::FloatImage b = image::read_float_image(argv[2]);
         if (a.width != b.width || a.height != b.height || a.channels < 3 || b.channels < 3) {
-            std::fprintf(stderr, "image_rmse: %s and %s differ in size or have fewer than 3 channels\n", argv[1],
-                         argv[2]);
+            std::fprintf(stderr,
+                         "image_rmse: %s and %s differ in size or have fewer than 3 channels\n",
+                         argv[1], argv[2]);
             return 2;
         }
-        const std::size_t n = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
+        const std::size_t n =
+            static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
         double se = 0.0, sum_ref = 0.0, se_nw = 0.0, sum_ref_nw = 0.0;
         std::size_t white = 0;
         for (std::size_t p = 0; p < n; ++p) {
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
                     y[c] = to_8bit(y[c]);
                 }
             }
-            const bool is_white = (x[0] >= 1.0 && x[1] >= 1.0 && x[2] >= 1.0) || (y[0] >= 1.0 && y[1] >= 1.0 && y[2] >= 1.0);
+            const bool is_white = (x[0] >= 1.0 && x[1] >= 1.0 && x[2] >= 1.0) ||
+                                  (y[0] >= 1.0 && y[1] >= 1.0 && y[2] >= 1.0);
             white += is_white ? 1 : 0;
             for (int c = 0; c < 3; ++c) {
                 const double d2 = (x[c] - y[c]) * (x[c] - y[c]);
@@ -69,9 +72,11 @@ int main(int argc, char** argv) {
         const double rmse = std::sqrt(se / (3.0 * static_cast<double>(n)));
         const double mean = sum_ref / (3.0 * static_cast<double>(n));
         const double kept = 3.0 * static_cast<double>(n - white);
-        const double rel_nw = kept > 0 && sum_ref_nw > 0 ? std::sqrt(se_nw / kept) / (sum_ref_nw / kept) : 0.0;
-        std::printf("rmse %.6f mean_ref %.6f rel_rmse %.5f pixels %zu white %zu rel_rmse_nowhite %.5f\n", rmse, mean,
-                    mean > 0 ? rmse / mean : 0.0, n, white, rel_nw);
+        const double rel_nw =
+            kept > 0 && sum_ref_nw > 0 ? std::sqrt(se_nw / kept) / (sum_ref_nw / kept) : 0.0;
+        std::printf(
+            "rmse %.6f mean_ref %.6f rel_rmse %.5f pixels %zu white %zu rel_rmse_nowhite %.5f\n",
+            rmse, mean, mean > 0 ? rmse / mean : 0.0, n, white, rel_nw);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "image_rmse: error: %s\n", e.what());
         return 2;

@@ -4,8 +4,8 @@
 // Embree's pathtracer tutorial on the .ecs in the same run.
 //   usage: render_anchor DIR [--spp N] [--res WxH] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]
 //   (--spp: e.g. a high-spp reference for noise measurements; --res: e.g. a small frame for
-//   callgrind instruction counts, which do not depend on the machine's load; --frames: timed frames after the
-//   warm-up; --sky: the renderer's sky sampling strategy; --stem: output image names)
+//   callgrind instruction counts, which do not depend on the machine's load; --frames: timed frames
+//   after the warm-up; --sky: the renderer's sky sampling strategy; --stem: output image names)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,15 +14,16 @@
 #include "app/exporters.h"
 #include "image/exr_writer.h"
 #include "image/png_writer.h"
-#include "render/path/renderer.h"
 #include "process_cpu.h"
+#include "render/path/renderer.h"
 #include "render_anchor_scene.h"
-
 
 int main(int argc, char** argv) {
     using namespace iamatree;
     auto usage = [] {
-        std::fprintf(stderr, "usage: render_anchor DIR [--spp N] [--res WxH] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]\n");
+        std::fprintf(stderr,
+                     "usage: render_anchor DIR [--spp N] [--res WxH] [--frames N] [--sky "
+                     "auto|nee|bsdf] [--stem NAME]\n");
         return 2;
     };
     if (argc < 2) return usage();
@@ -33,14 +34,22 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; i += 2) {
         if (i + 1 >= argc) return usage();
         const std::string key = argv[i], value = argv[i + 1];
-        if (key == "--spp") spp = std::atoi(value.c_str());
-        else if (key == "--frames") frames = std::atoi(value.c_str());
-        else if (key == "--res" && std::sscanf(value.c_str(), "%dx%d", &width, &height) == 2 && width > 0 && height > 0) {}
-        else if (key == "--stem") stem = value;
-        else if (key == "--sky" && value == "auto") options.sky_sampling = render::SkySampling::Auto;
-        else if (key == "--sky" && value == "nee") options.sky_sampling = render::SkySampling::Nee;
-        else if (key == "--sky" && value == "bsdf") options.sky_sampling = render::SkySampling::Bsdf;
-        else return usage();
+        if (key == "--spp")
+            spp = std::atoi(value.c_str());
+        else if (key == "--frames")
+            frames = std::atoi(value.c_str());
+        else if (key == "--res" && std::sscanf(value.c_str(), "%dx%d", &width, &height) == 2 &&
+                 width > 0 && height > 0) {
+        } else if (key == "--stem")
+            stem = value;
+        else if (key == "--sky" && value == "auto")
+            options.sky_sampling = render::SkySampling::Auto;
+        else if (key == "--sky" && value == "nee")
+            options.sky_sampling = render::SkySampling::Nee;
+        else if (key == "--sky" && value == "bsdf")
+            options.sky_sampling = render::SkySampling::Bsdf;
+        else
+            return usage();
     }
     if (frames < 1) return usage();
     try {
@@ -52,7 +61,8 @@ int main(int argc, char** argv) {
         }
         const scene::FrameGeometry g = bench::anchor_frame();
         app::export_embree_xml(s, g, scene::TessellationOptions{}, dir, "anchor");
-        app::export_obj(s, g, scene::TessellationOptions{}, dir, "anchor");  // for bench/cycles_anchor.sh
+        app::export_obj(s, g, scene::TessellationOptions{}, dir,
+                        "anchor");  // for bench/cycles_anchor.sh
         render::PathRenderer r(s, options);
         image::Film film;
         r.render(g, 0, film);  // warm-up (first-touch allocations, TBB start-up)
@@ -67,11 +77,14 @@ int main(int argc, char** argv) {
             }
         }
         const double cpu_per_frame = (bench::process_cpu_seconds() - cpu0) / frames;
-        std::printf("iamatree: %dx%d %d spp, %zu leaves, 2 threads: render %.3f s (best of %d), CPU %.3f s/frame, "
-                    "%.2f Mrays/s, %llu rays, BVH %.2f ms, non-finite %llu\n",
-                    s.render.width, s.render.height, s.render.spp, g.leaves.size(), best_stats.render_s, frames, cpu_per_frame,
-                    best_stats.mrays_per_s, static_cast<unsigned long long>(best_stats.rays), best_stats.bvh_build_ms,
-                    static_cast<unsigned long long>(best_stats.nonfinite_samples));
+        std::printf(
+            "iamatree: %dx%d %d spp, %zu leaves, 2 threads: render %.3f s (best of %d), CPU %.3f "
+            "s/frame, "
+            "%.2f Mrays/s, %llu rays, BVH %.2f ms, non-finite %llu\n",
+            s.render.width, s.render.height, s.render.spp, g.leaves.size(), best_stats.render_s,
+            frames, cpu_per_frame, best_stats.mrays_per_s,
+            static_cast<unsigned long long>(best_stats.rays), best_stats.bvh_build_ms,
+            static_cast<unsigned long long>(best_stats.nonfinite_samples));
         image::ExrMetadata md = r.metadata(0, best_stats);
         md.software = "iamatree bench render_anchor";
         image::write_exr(film, dir + "/" + stem + ".exr", md);

@@ -29,7 +29,8 @@ inline scene::Scene anchor_scene() {
     s.render.threads = 2;
     s.render.seed = 1;
     scene::MaterialLibrary lib({});  // the embedded copies of materials/*.toml
-    for (const char* name : {"bark", "leaf", "ground"}) s.materials.push_back(lib.get(name, s.file, 0));
+    for (const char* name : {"bark", "leaf", "ground"})
+        s.materials.push_back(lib.get(name, s.file, 0));
     scene::TreeSpec tree;
     tree.name = "anchor";
     s.trees.push_back(tree);
@@ -64,7 +65,8 @@ inline scene::FrameGeometry anchor_frame(int leaves = 5000) {
         l.id = static_cast<std::uint64_t>(i);
         const Vec3f tip = tips[i % 3];
         const float fall = rng.uniform_float();
-        l.position = tip + Vec3f(rng.uniform_float() - 0.5f, rng.uniform_float() - 0.5f, 0.0f) * 0.5f +
+        l.position = tip +
+                     Vec3f(rng.uniform_float() - 0.5f, rng.uniform_float() - 0.5f, 0.0f) * 0.5f +
                      Vec3f(0.0f, 0.0f, 0.25f - 1.2f * fall * fall);
         l.velocity = {rng.uniform_float() - 0.5f, rng.uniform_float() - 0.5f, -0.5f - fall};
         l.size = 0.06f * (1.0f - 0.5f * fall);

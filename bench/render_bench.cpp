@@ -17,7 +17,8 @@ static void BM_LeafBvhBuild(benchmark::State& state) {
     const scene::Scene s = bench::anchor_scene();
     scene::FrameGeometry g = bench::anchor_frame(static_cast<int>(state.range(0)));
     render::Device device;
-    render::FrameScene fs(device, {}, state.range(1) ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
+    render::FrameScene fs(device, {},
+                          state.range(1) ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
     render::PartMaterials pm;
     pm.bark = {0};
     pm.leaf = {0};
@@ -33,10 +34,15 @@ static void BM_LeafBvhBuild(benchmark::State& state) {
         ++frame;
     }
     state.counters["leaf_bvh_ms"] = leaves_ms / frame;  // wall
-    state.counters["process_cpu_ms"] = 1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / frame;
+    state.counters["process_cpu_ms"] =
+        1e3 * static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC / frame;
 }
 // Args: leaves, quality (0 = LOW, 1 = MEDIUM, the renderer's choice).
-BENCHMARK(BM_LeafBvhBuild)->Args({5000, 1})->Args({10000, 0})->Args({10000, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LeafBvhBuild)
+    ->Args({5000, 1})
+    ->Args({10000, 0})
+    ->Args({10000, 1})
+    ->Unit(benchmark::kMillisecond);
 
 static void BM_AnchorFrame(benchmark::State& state) {
     const scene::Scene s = bench::anchor_scene();

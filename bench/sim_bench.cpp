@@ -30,7 +30,8 @@ sim::TreeParams tree() {
     p.apex = Vec3(0, 0, 1.0);
     for (int i = 0; i < 3; ++i) {
         const double a = 2 * kPi * i / 3;
-        p.tips[static_cast<std::size_t>(i)] = p.apex + glm::normalize(Vec3(std::cos(a), std::sin(a), 0.6)) * 0.6;
+        p.tips[static_cast<std::size_t>(i)] =
+            p.apex + glm::normalize(Vec3(std::cos(a), std::sin(a), 0.6)) * 0.6;
     }
     return p;
 }

@@ -33,7 +33,8 @@ int run_analyze(const AnalyzeOptions& o) {
     std::optional<Calibration> cal;
     if (!o.calibration.empty()) cal = load_calibration(o.calibration);
     if (o.plot && !gnuplot_available())
-        throw_input_error("", 0, "--plot needs gnuplot on PATH (Debian package gnuplot-nox); not found");
+        throw_input_error("", 0,
+                          "--plot needs gnuplot on PATH (Debian package gnuplot-nox); not found");
     std::vector<PlotSeries> series;
     for (std::size_t i = 0; i < o.common.motions.size(); ++i) {
         const std::string& path = o.common.motions[i];
@@ -46,7 +47,8 @@ int run_analyze(const AnalyzeOptions& o) {
         used.lowpass = o.common.lowpass_hz > 0.0;
         if (used.lowpass) used.lowpass_hz = o.common.lowpass_hz;
         write_file_atomically(summary, summary_json(t, path, used));
-        inform("wrote " + csv.string() + " (" + std::to_string(t.frame_count()) + " frames) and " + summary.string());
+        inform("wrote " + csv.string() + " (" + std::to_string(t.frame_count()) + " frames) and " +
+               summary.string());
         series.push_back({stems[i], csv.string()});
     }
     if (o.plot) {
@@ -61,13 +63,16 @@ int run_analyze(const AnalyzeOptions& o) {
 void add_analyze_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<AnalyzeOptions>();
     auto* sub = app.add_subcommand(
-        "analyze", "Expressive descriptors of motions: per-frame CSV at 200 Hz, JSON summary, optional plots");
+        "analyze",
+        "Expressive descriptors of motions: per-frame CSV at 200 Hz, JSON summary, optional plots");
     add_descriptor_cli_options(*sub, o->common);
     sub->add_option("-o,--output", o->out_dir, "Output directory (default output/)");
-    sub->add_option("--calibration", o->calibration,
-                    "Calibration JSON from `iamatree calibrate`: adds normalised n_* columns in [0, 1]")
+    sub->add_option(
+           "--calibration", o->calibration,
+           "Calibration JSON from `iamatree calibrate`: adds normalised n_* columns in [0, 1]")
         ->check(CLI::ExistingFile);
-    sub->add_flag("--plot", o->plot, "Also draw one figure per descriptor with every motion overlaid (gnuplot)");
+    sub->add_flag("--plot", o->plot,
+                  "Also draw one figure per descriptor with every motion overlaid (gnuplot)");
     sub->callback([&exit_code, o] { exit_code = run_analyze(*o); });
 }
 

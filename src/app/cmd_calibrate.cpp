@@ -19,13 +19,15 @@ struct CalibrateOptions {
 int run_calibrate(const CalibrateOptions& o) {
     using namespace descriptors;
     std::vector<DescriptorTable> tables;
-    for (const std::string& path : o.common.motions) tables.push_back(load_and_analyze(path, o.common));
+    for (const std::string& path : o.common.motions)
+        tables.push_back(load_and_analyze(path, o.common));
     std::vector<const DescriptorTable*> ptrs;
     for (const auto& t : tables) ptrs.push_back(&t);
     Calibration c = calibrate(ptrs, o.mode);
     c.motions = o.common.motions;
     save_calibration(c, o.output);
-    inform("wrote " + o.output + " (" + c.mode + ", " + std::to_string(tables.size()) + " motions)");
+    inform("wrote " + o.output + " (" + c.mode + ", " + std::to_string(tables.size()) +
+           " motions)");
     return 0;
 }
 
@@ -33,10 +35,12 @@ int run_calibrate(const CalibrateOptions& o) {
 
 void add_calibrate_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<CalibrateOptions>();
-    auto* sub = app.add_subcommand("calibrate", "Scaling ranges of every descriptor over a motion set (JSON)");
+    auto* sub = app.add_subcommand("calibrate",
+                                   "Scaling ranges of every descriptor over a motion set (JSON)");
     add_descriptor_cli_options(*sub, o->common);
     sub->add_option("-o,--output", o->output, "Calibration JSON to write")->required();
-    sub->add_option("--mode", o->mode, "robust (p1/p99, default) or minmax (the paper's literal min/max)")
+    sub->add_option("--mode", o->mode,
+                    "robust (p1/p99, default) or minmax (the paper's literal min/max)")
         ->check(CLI::IsMember({"robust", "minmax"}));
     sub->callback([&exit_code, o] { exit_code = run_calibrate(*o); });
 }

@@ -2,10 +2,9 @@
 // spec, its numbers, XYZ (D65), linear Rec.709 before gamut mapping, the gamut-mapped albedo,
 // 8-bit sRGB of the albedo and whether the colour was in gamut. See docs/COLOR.md.
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "color/cie.h"
@@ -17,7 +16,9 @@
 namespace iamatree::app {
 namespace {
 
-nlohmann::ordered_json vec_json(const Vec3& v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
+nlohmann::ordered_json vec_json(const Vec3& v) {
+    return nlohmann::ordered_json::array({v.x, v.y, v.z});
+}
 
 nlohmann::ordered_json color_json(const color::MunsellColor& m) {
     using namespace iamatree::color;
@@ -69,11 +70,13 @@ void add_color_command(CLI::App& app, int& exit_code) {
     auto specs = std::make_shared<std::vector<std::string>>();
     auto* sub = app.add_subcommand(
         "color", "Munsell colours -> JSON (XYZ D65, linear Rec.709, gamut-mapped albedo, sRGB8)");
-    sub->add_option("spec", *specs,
-                    "Munsell specs: H V/C (5GY 6/8, 7.5R 4.5/10.2), N V (N 5), or hue100 V/C (37.5 6/8)")
+    sub->add_option(
+           "spec", *specs,
+           "Munsell specs: H V/C (5GY 6/8, 7.5R 4.5/10.2), N V (N 5), or hue100 V/C (37.5 6/8)")
         ->required();
     sub->footer(
-        "Hue100: R = (0, 10], YR = (10, 20], ... RP = (90, 100]; 10RP = 0R. Illuminant C renotation\n"
+        "Hue100: R = (0, 10], YR = (10, 20], ... RP = (90, 100]; 10RP = 0R. Illuminant C "
+        "renotation\n"
         "data (munsell.js 1.1.6) -> Bradford -> D65 -> linear Rec.709. Out-of-gamut colours lose\n"
         "chroma at constant hue and value (albedo); linear_srgb is before that mapping.");
     sub->callback([&exit_code, specs] {

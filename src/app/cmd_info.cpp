@@ -5,9 +5,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "app/commands.h"
 #include "app/info_c3d.h"
@@ -47,14 +46,18 @@ nlohmann::json vec_json(const Vec3& v) {
 nlohmann::json roles_json(const motion::Motion& m) {
     nlohmann::json roles = nlohmann::json::object();
     for (int r = 0; r < motion::kRoleCount; ++r)
-        if (m.roles[r] >= 0) roles[std::string(motion::role_name(static_cast<motion::Role>(r)))] = m.point_names[m.roles[r]];
+        if (m.roles[r] >= 0)
+            roles[std::string(motion::role_name(static_cast<motion::Role>(r)))] =
+                m.point_names[m.roles[r]];
     return roles;
 }
 
 void add_pose(nlohmann::json& j, const motion::Motion& m, int frame) {
     if (frame < 0 || frame >= m.frame_count)
-        throw_input_error(m.source, 0, "--pose " + std::to_string(frame) + " is out of range (the motion has frames 0.." +
-                                           std::to_string(m.frame_count - 1) + ")");
+        throw_input_error(m.source, 0,
+                          "--pose " + std::to_string(frame) +
+                              " is out of range (the motion has frames 0.." +
+                              std::to_string(m.frame_count - 1) + ")");
     nlohmann::json pose = nlohmann::json::object();
     for (int p = 0; p < m.point_count(); ++p) pose[m.point_names[p]] = vec_json(m.at(frame, p));
     j["pose_frame"] = frame;
@@ -112,13 +115,17 @@ void add_info_command(CLI::App& app, int& exit_code) {
     auto args = std::make_shared<InfoArgs>();
     auto* sub = app.add_subcommand("info", "Describe a motion file (BVH or C3D) as JSON on stdout");
     sub->add_option("MOTION", args->path, "Motion file (.bvh or .c3d)")->required();
-    args->pose_option = sub->add_option("--pose", args->pose,
-                    "Also print the world positions (metres, Z up) and CoM of this frame (0-based)");
+    args->pose_option = sub->add_option(
+        "--pose", args->pose,
+        "Also print the world positions (metres, Z up) and CoM of this frame (0-based)");
     sub->add_option("--units", args->load.units,
-                    "Length unit of the file: m, cm, mm, in or cmu (default: inferred from the stature for BVH, "
+                    "Length unit of the file: m, cm, mm, in or cmu (default: inferred from the "
+                    "stature for BVH, "
                     "from the file for C3D)");
-    sub->add_option("--up-axis", args->load.up_axis, "Up axis of the file: x, y or z (default: BVH y, C3D as stored)");
-    sub->add_option("--roles", args->load.roles_file, "TOML file overriding joint -> role (see docs/MOTION.md)");
+    sub->add_option("--up-axis", args->load.up_axis,
+                    "Up axis of the file: x, y or z (default: BVH y, C3D as stored)");
+    sub->add_option("--roles", args->load.roles_file,
+                    "TOML file overriding joint -> role (see docs/MOTION.md)");
     sub->add_option("--markerset", args->load.markerset, "C3D marker set name or TOML file");
     sub->callback([&exit_code, args] { exit_code = run_info(*args); });
 }

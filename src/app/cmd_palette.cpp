@@ -8,10 +8,9 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "app/commands.h"
 #include "color/cie.h"
@@ -50,13 +49,14 @@ int run_palette(const PaletteArgs& args) {
     int width = 0, height = 0;
     parse_size(args.size, width, height);
     const std::filesystem::path target =
-        args.output.empty()
-            ? std::filesystem::path("output") / (std::filesystem::path(args.file).stem().string() + ".swatch.png")
-            : std::filesystem::path(args.output);
+        args.output.empty() ? std::filesystem::path("output") /
+                                  (std::filesystem::path(args.file).stem().string() + ".swatch.png")
+                            : std::filesystem::path(args.output);
 
     // Pixel centres sample the controls; grid lines where a multiple of 0.1 falls in a pixel.
     auto on_grid = [](int px, int n) {
-        const double a = static_cast<double>(px) / n * 10.0, b = static_cast<double>(px + 1) / n * 10.0;
+        const double a = static_cast<double>(px) / n * 10.0,
+                     b = static_cast<double>(px + 1) / n * 10.0;
         return std::floor(a) != std::floor(b) || px == 0;
     };
     std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * height * 3);
@@ -68,7 +68,8 @@ int run_palette(const PaletteArgs& args) {
             const double u = (x + 0.5) / width;
             Vec3 albedo = color::leaf_albedo(p, u, w);
             const color::MunsellColor m = color::leaf_munsell(p, u, w);
-            if (color::in_unit_cube(color::munsell_to_linear_srgb(m.hue100, m.value, m.chroma))) ++in_gamut;
+            if (color::in_unit_cube(color::munsell_to_linear_srgb(m.hue100, m.value, m.chroma)))
+                ++in_gamut;
             if (grid_row || on_grid(x, width)) albedo *= 0.55;  // grid: darker line, same hue
             const auto s8 = color::linear_to_srgb8(albedo);
             std::uint8_t* px = &pixels[(static_cast<std::size_t>(y) * width + x) * 3];
@@ -95,12 +96,17 @@ int run_palette(const PaletteArgs& args) {
 
 void add_palette_command(CLI::App& app, int& exit_code) {
     auto args = std::make_shared<PaletteArgs>();
-    auto* sub = app.add_subcommand("palette", "Swatch image of a leaf palette over its two controls");
-    sub->add_option("file", args->file, "Leaf palette TOML (e.g. materials/leaves.toml)")->required();
-    sub->add_option("-o,--output", args->output, "Swatch image (.png, .tif, .jpg); default output/<stem>.swatch.png");
+    auto* sub =
+        app.add_subcommand("palette", "Swatch image of a leaf palette over its two controls");
+    sub->add_option("file", args->file, "Leaf palette TOML (e.g. materials/leaves.toml)")
+        ->required();
+    sub->add_option("-o,--output", args->output,
+                    "Swatch image (.png, .tif, .jpg); default output/<stem>.swatch.png");
     sub->add_option("--size", args->size, "Image size WxH")->capture_default_str();
-    sub->footer("x: hue control n(Extensiveness) 0 -> 1 (left to right); y: value control n(Weight Effort)\n"
-                "0 -> 1 (bottom to top); grid every 0.1. Prints a JSON summary (in_gamut_fraction).");
+    sub->footer(
+        "x: hue control n(Extensiveness) 0 -> 1 (left to right); y: value control n(Weight "
+        "Effort)\n"
+        "0 -> 1 (bottom to top); grid every 0.1. Prints a JSON summary (in_gamut_fraction).");
     sub->callback([&exit_code, args] { exit_code = run_palette(*args); });
 }
 

@@ -66,8 +66,11 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
     if (!o.res.empty()) {
         unsigned w = 0, h = 0;
         char tail = 0;
-        if (std::sscanf(o.res.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 || w > 16384 || h > 16384)
-            throw_input_error("", 0, "--res '" + o.res + "': expected WIDTHxHEIGHT, e.g. 1280x720 (1 to 16384 each)");
+        if (std::sscanf(o.res.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 ||
+            w > 16384 || h > 16384)
+            throw_input_error(
+                "", 0,
+                "--res '" + o.res + "': expected WIDTHxHEIGHT, e.g. 1280x720 (1 to 16384 each)");
         d.push_back("render.width=" + std::to_string(w));
         d.push_back("render.height=" + std::to_string(h));
     }
@@ -102,12 +105,14 @@ int run_render(const RenderOptions& o) {
 
     // Frames: the scene's (or --frames) range; none given -> the middle of the performance.
     std::vector<int> frames;
-    if (!scene.render.frames.empty()) frames = scene::parse_frame_range(scene.render.frames, "frames");
+    if (!scene.render.frames.empty())
+        frames = scene::parse_frame_range(scene.render.frames, "frames");
     std::string pattern = scene.output;
     const bool png_only = fs::path(pattern).extension() == ".png";
     auto outputs = [&](int f) {
         const std::string main = scene::expand_output_pattern(pattern, f);
-        return std::make_pair(png_only ? std::string() : main, png_only ? main : scene::replace_extension(main, ".png"));
+        return std::make_pair(png_only ? std::string() : main,
+                              png_only ? main : scene::replace_extension(main, ".png"));
     };
 
     if (o.list_frames && !frames.empty()) {
@@ -136,14 +141,17 @@ int run_render(const RenderOptions& o) {
         for (int f : frames)
             if (f < 0 || f >= frame_count)
                 throw_input_error(scene.file, 0,
-                                  "frame " + std::to_string(f) + " is outside the animation (frames 0-" +
-                                      std::to_string(frame_count - 1) + " at " + std::to_string(scene.render.fps) +
-                                      " fps)");
+                                  "frame " + std::to_string(f) +
+                                      " is outside the animation (frames 0-" +
+                                      std::to_string(frame_count - 1) + " at " +
+                                      std::to_string(scene.render.fps) + " fps)");
     }
-    if (frames.size() > 1 && !scene::has_frame_token(pattern)) pattern = scene::with_frame_token(pattern);
+    if (frames.size() > 1 && !scene::has_frame_token(pattern))
+        pattern = scene::with_frame_token(pattern);
 
     render::PathRenderer renderer(scene);
-    const image::ViewTransform view{image::view_from_name(scene.render.view), scene.render.exposure_ev};
+    const image::ViewTransform view{image::view_from_name(scene.render.view),
+                                    scene.render.exposure_ev};
     const ProgressMode mode = progress_mode_from_name(o.progress);
     const std::string software = std::string("iamatree ") + kVersion;
     const std::string command_line = process_command_line();
@@ -187,8 +195,8 @@ int run_render(const RenderOptions& o) {
 
         FrameProgress progress(mode, f, scene.render.spp, o.progress_interval_s);
         const auto t_frame = std::chrono::steady_clock::now();
-        const render::RenderStats rs =
-            renderer.render(geometry, f, film, [&progress](double fraction) { progress.update(fraction); });
+        const render::RenderStats rs = renderer.render(
+            geometry, f, film, [&progress](double fraction) { progress.update(fraction); });
         progress.update(1.0);
         progress.finish();
 
@@ -207,11 +215,14 @@ int run_render(const RenderOptions& o) {
         std::printf("Saved: '%s'\n", png.c_str());
         const double write_s = seconds_since(t_write);
         const double frame_s = seconds_since(t_frame);
-        std::printf("Fra:%d | Time:%s (%.2f s) | %.2f Mrays/s | BVH build %.1f ms%s | %zu leaves%s\n", f,
-                    format_hms(frame_s).c_str(), frame_s, rs.mrays_per_s, rs.bvh_build_ms,
-                    rs.static_rebuilt ? " (static rebuilt)" : "", geometry.leaves.size(),
-                    rs.nonfinite_samples ? (" | " + std::to_string(rs.nonfinite_samples) + " non-finite samples rejected").c_str()
-                                         : "");
+        std::printf(
+            "Fra:%d | Time:%s (%.2f s) | %.2f Mrays/s | BVH build %.1f ms%s | %zu leaves%s\n", f,
+            format_hms(frame_s).c_str(), frame_s, rs.mrays_per_s, rs.bvh_build_ms,
+            rs.static_rebuilt ? " (static rebuilt)" : "", geometry.leaves.size(),
+            rs.nonfinite_samples
+                ? (" | " + std::to_string(rs.nonfinite_samples) + " non-finite samples rejected")
+                      .c_str()
+                : "");
         std::fflush(stdout);
         stats["frames"].push_back({{"frame", f},
                                    {"exr", exr},
@@ -230,7 +241,8 @@ int run_render(const RenderOptions& o) {
     }
     save_stats();
     inform("rendered " + std::to_string(rendered) + " frame(s)" +
-           (skipped ? ", skipped " + std::to_string(skipped) : "") + " in " + format_hms(seconds_since(t_start)));
+           (skipped ? ", skipped " + std::to_string(skipped) : "") + " in " +
+           format_hms(seconds_since(t_start)));
     return 0;
 }
 
@@ -239,28 +251,39 @@ int run_render(const RenderOptions& o) {
 void add_render_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* sub = app.add_subcommand(
-        "render", "Path-trace frames of a scene (no SCENE: the paper's Figure 1, scenes/figure1.toml)");
+        "render",
+        "Path-trace frames of a scene (no SCENE: the paper's Figure 1, scenes/figure1.toml)");
     sub->add_option("scene", o->scene, "Scene file (TOML); default scenes/figure1.toml");
-    sub->add_option("-f,--frames", o->frames, "Frames: 12, 1-100, 1-100x2, 1-100:2, 1..40, 1-10y3, 1,5,10-20");
-    sub->add_option("--spp", o->spp, "Samples per pixel (overrides render.spp)")->check(CLI::Range(1, 1 << 20));
+    sub->add_option("-f,--frames", o->frames,
+                    "Frames: 12, 1-100, 1-100x2, 1-100:2, 1..40, 1-10y3, 1,5,10-20");
+    sub->add_option("--spp", o->spp, "Samples per pixel (overrides render.spp)")
+        ->check(CLI::Range(1, 1 << 20));
     sub->add_option("--res", o->res, "Resolution WIDTHxHEIGHT (overrides render.width/height)");
-    sub->add_option("-t,--threads,--nthreads", o->threads, "Threads (0 = all; default SLURM_CPUS_PER_TASK if set)")
+    sub->add_option("-t,--threads,--nthreads", o->threads,
+                    "Threads (0 = all; default SLURM_CPUS_PER_TASK if set)")
         ->check(CLI::Range(0, 4096));
     sub->add_option("--seed", o->seed, "Random seed (overrides render.seed)");
-    sub->add_flag("--lock-seed", o->lock_seed, "Same noise pattern on every frame (perception stimuli)");
-    sub->add_option("-o,--output", o->output,
-                    "Output pattern: out/a.####.exr, out/a.$F4.exr, out/a.%04d.exr; '//' = scene's directory");
-    sub->add_option("-D,--define", o->defines, "Override a scene value: -D render.spp=16 -D tree[0].seed=3")
+    sub->add_flag("--lock-seed", o->lock_seed,
+                  "Same noise pattern on every frame (perception stimuli)");
+    sub->add_option(
+        "-o,--output", o->output,
+        "Output pattern: out/a.####.exr, out/a.$F4.exr, out/a.%04d.exr; '//' = scene's directory");
+    sub->add_option("-D,--define", o->defines,
+                    "Override a scene value: -D render.spp=16 -D tree[0].seed=3")
         ->allow_extra_args(false);
     sub->add_flag("--skip-existing", o->skip_existing,
                   "Skip frames whose EXR exists with the same scene hash, spp and size");
     sub->add_option("--stats-json", o->stats_json, "Write run and per-frame statistics as JSON");
-    sub->add_option("--cache", o->cache, "Use a simulation cache (iamatree simulate -o) instead of simulating");
-    sub->add_option("--progress", o->progress, "auto (bar on a terminal, else lines), bar, lines, none")
+    sub->add_option("--cache", o->cache,
+                    "Use a simulation cache (iamatree simulate -o) instead of simulating");
+    sub->add_option("--progress", o->progress,
+                    "auto (bar on a terminal, else lines), bar, lines, none")
         ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
-    sub->add_option("--progress-interval", o->progress_interval_s, "Seconds between progress lines (default 10)")
+    sub->add_option("--progress-interval", o->progress_interval_s,
+                    "Seconds between progress lines (default 10)")
         ->check(CLI::Range(0.0, 3600.0));
-    sub->add_flag("--list-frames", o->list_frames, "Print the frames that would be rendered and exit");
+    sub->add_flag("--list-frames", o->list_frames,
+                  "Print the frames that would be rendered and exit");
     sub->callback([o, &exit_code] { exit_code = run_render(*o); });
 }
 

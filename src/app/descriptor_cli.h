@@ -22,7 +22,8 @@ struct DescriptorCliOptions {
 void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o);
 
 // Loads and analyses one motion with the options (lowpass_hz > 0 switches the filter on).
-descriptors::DescriptorTable load_and_analyze(const std::string& path, const DescriptorCliOptions& o);
+descriptors::DescriptorTable load_and_analyze(const std::string& path,
+                                              const DescriptorCliOptions& o);
 
 // Output stem of a motion file ("dir/a.bvh" -> "a"); throws if two inputs share a stem.
 std::vector<std::string> unique_stems(const std::vector<std::string>& paths);

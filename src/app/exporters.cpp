@@ -37,7 +37,8 @@ std::string f3(const Vec3& v) {
 std::string f3(const Vec3f& v) { return f3(Vec3(v)); }
 
 // Bark meshes, one per tree (trunk + branches).
-std::vector<scene::Mesh> bark_meshes(const scene::FrameGeometry& g, const scene::TessellationOptions& o) {
+std::vector<scene::Mesh> bark_meshes(const scene::FrameGeometry& g,
+                                     const scene::TessellationOptions& o) {
     std::vector<scene::Mesh> meshes;
     for (const auto& tree : g.trees) {
         scene::Mesh m;
@@ -61,7 +62,8 @@ Vec3 base_color(const scene::Scene& s, const std::string& name, const Vec3& def)
 // Ground square corners (z = height), counter-clockwise seen from above.
 std::array<Vec3, 4> ground_corners(const scene::Ground& g) {
     const double h = g.size;
-    return {Vec3(-h, -h, g.height), Vec3(h, -h, g.height), Vec3(h, h, g.height), Vec3(-h, h, g.height)};
+    return {Vec3(-h, -h, g.height), Vec3(h, -h, g.height), Vec3(h, h, g.height),
+            Vec3(-h, h, g.height)};
 }
 
 // The OpenPBR parameters the .mtl cannot hold (bark's GGX layer, the leaves' thin-walled
@@ -69,21 +71,24 @@ std::array<Vec3, 4> ground_corners(const scene::Ground& g) {
 nlohmann::json materials_json(const scene::Scene& s) {
     nlohmann::json out = nlohmann::json::object();
     for (const auto& m : s.materials) {
-        out[m.name] = {{"base_weight", m.base_weight},
-                       {"base_color", {m.base_color.x, m.base_color.y, m.base_color.z}},
-                       {"base_metalness", m.base_metalness},
-                       {"base_diffuse_roughness", m.base_diffuse_roughness},
-                       {"specular_weight", m.specular_weight},
-                       {"specular_color", {m.specular_color.x, m.specular_color.y, m.specular_color.z}},
-                       {"specular_roughness", m.specular_roughness},
-                       {"specular_ior", m.specular_ior},
-                       {"transmission_weight", m.transmission_weight},
-                       {"transmission_color", {m.transmission_color.x, m.transmission_color.y, m.transmission_color.z}},
-                       {"subsurface_weight", m.subsurface_weight},
-                       {"subsurface_color", {m.subsurface_color.x, m.subsurface_color.y, m.subsurface_color.z}},
-                       {"subsurface_radius", m.subsurface_radius},
-                       {"geometry_thin_walled", m.geometry_thin_walled},
-                       {"geometry_opacity", m.geometry_opacity}};
+        out[m.name] = {
+            {"base_weight", m.base_weight},
+            {"base_color", {m.base_color.x, m.base_color.y, m.base_color.z}},
+            {"base_metalness", m.base_metalness},
+            {"base_diffuse_roughness", m.base_diffuse_roughness},
+            {"specular_weight", m.specular_weight},
+            {"specular_color", {m.specular_color.x, m.specular_color.y, m.specular_color.z}},
+            {"specular_roughness", m.specular_roughness},
+            {"specular_ior", m.specular_ior},
+            {"transmission_weight", m.transmission_weight},
+            {"transmission_color",
+             {m.transmission_color.x, m.transmission_color.y, m.transmission_color.z}},
+            {"subsurface_weight", m.subsurface_weight},
+            {"subsurface_color",
+             {m.subsurface_color.x, m.subsurface_color.y, m.subsurface_color.z}},
+            {"subsurface_radius", m.subsurface_radius},
+            {"geometry_thin_walled", m.geometry_thin_walled},
+            {"geometry_opacity", m.geometry_opacity}};
     }
     return out;
 }
@@ -119,7 +124,8 @@ nlohmann::json camera_lights_json(const scene::Scene& s) {
           {"filter", s.render.filter},
           {"filter_radius_px", s.render.filter_radius_px}}},
         {"materials", materials_json(s)},
-        {"leaf_material", s.trees.empty() ? std::string("leaf") : s.trees[0].leaf_material},  // of every leaf_* group
+        {"leaf_material", s.trees.empty() ? std::string("leaf")
+                                          : s.trees[0].leaf_material},  // of every leaf_* group
     };
 }
 
@@ -138,7 +144,8 @@ std::string copy_leaf_mask(const scene::Scene& s, const std::string& dir) {
 }  // namespace
 
 ExportResult export_obj(const scene::Scene& s, const scene::FrameGeometry& g,
-                        const scene::TessellationOptions& o, const std::string& dir, const std::string& stem) {
+                        const scene::TessellationOptions& o, const std::string& dir,
+                        const std::string& stem) {
     ExportResult result;
     fs::create_directories(dir);
     const std::string mask = copy_leaf_mask(s, dir);
@@ -174,7 +181,8 @@ ExportResult export_obj(const scene::Scene& s, const scene::FrameGeometry& g,
         for (const auto* leaf : leaves) {
             const scene::LeafQuad q = scene::leaf_quad(*leaf, s.camera);
             for (const auto& c : q.corners) obj << "v " << f3(c) << "\n";
-            obj << "f " << base << "/1 " << base + 1 << "/2 " << base + 2 << "/3 " << base + 3 << "/4\n";
+            obj << "f " << base << "/1 " << base + 1 << "/2 " << base + 2 << "/3 " << base + 3
+                << "/4\n";
             base += 4;
             ++result.leaves;
         }
@@ -196,13 +204,16 @@ ExportResult export_obj(const scene::Scene& s, const scene::FrameGeometry& g,
     const std::string leaf_mat = s.trees.empty() ? "leaf" : s.trees[0].leaf_material;
     const auto* lm = material_or_null(s, leaf_mat);
     for (const auto& [key, _] : by_color) {
-        mtl << "newmtl " << key_name(key) << "\nKd " << f3(key_color(key)) << "\nKs 0 0 0\nd 1\nillum 1\n";
-        if (lm && lm->transmission_weight > 0) mtl << "# thin-walled, transmission_weight " << lm->transmission_weight << "\n";
+        mtl << "newmtl " << key_name(key) << "\nKd " << f3(key_color(key))
+            << "\nKs 0 0 0\nd 1\nillum 1\n";
+        if (lm && lm->transmission_weight > 0)
+            mtl << "# thin-walled, transmission_weight " << lm->transmission_weight << "\n";
         if (!mask.empty()) mtl << "map_d " << mask << "\n";
         mtl << "\n";
     }
     write_file_atomically(fs::path(dir) / (stem + ".mtl"), mtl.str());
-    write_file_atomically(fs::path(dir) / (stem + ".camera.json"), camera_lights_json(s).dump(2) + "\n");
+    write_file_atomically(fs::path(dir) / (stem + ".camera.json"),
+                          camera_lights_json(s).dump(2) + "\n");
     result.main_file = (fs::path(dir) / (stem + ".obj")).string();
     write_file_atomically(result.main_file, obj.str());
     return result;
@@ -223,7 +234,8 @@ ExportResult export_embree_xml(const scene::Scene& s, const scene::FrameGeometry
     x << "<?xml version=\"1.0\"?>\n<!-- iamatree export: frame " << g.frame << " of " << s.file
       << "; right-handed, Z up, metres; leaves opaque (no alpha mask) -->\n<scene>\n"
       << "  <PerspectiveCamera name=\"iamatree\" from=\"" << f3(s.camera.position) << "\" to=\""
-      << f3(s.camera.look_at) << "\" up=\"" << f3(s.camera.up) << "\" fov=\"" << s.camera.fov_deg << "\"/>\n"
+      << f3(s.camera.look_at) << "\" up=\"" << f3(s.camera.up) << "\" fov=\"" << s.camera.fov_deg
+      << "\"/>\n"
       << "  <Group>\n";
     const auto bark = bark_meshes(g, o);
     for (std::size_t t = 0; t < bark.size(); ++t) {
@@ -233,7 +245,8 @@ ExportResult export_embree_xml(const scene::Scene& s, const scene::FrameGeometry
         x << "      </positions>\n      <normals>\n";
         for (const auto& n : m.normals) x << "        " << f3(n) << "\n";
         x << "      </normals>\n      <triangles>\n";
-        for (const auto& tri : m.triangles) x << "        " << tri[0] << " " << tri[1] << " " << tri[2] << "\n";
+        for (const auto& tri : m.triangles)
+            x << "        " << tri[0] << " " << tri[1] << " " << tri[2] << "\n";
         x << "      </triangles>\n";
         material(base_color(s, t < s.trees.size() ? s.trees[t].bark_material : "bark", Vec3(0.2)));
         x << "    </TriangleMesh>\n";
@@ -250,7 +263,8 @@ ExportResult export_embree_xml(const scene::Scene& s, const scene::FrameGeometry
         }
         x << "      </positions>\n      <indices>\n";
         for (std::size_t i = 0; i < leaves.size(); ++i)
-            x << "        " << 4 * i << " " << 4 * i + 1 << " " << 4 * i + 2 << " " << 4 * i + 3 << "\n";
+            x << "        " << 4 * i << " " << 4 * i + 1 << " " << 4 * i + 2 << " " << 4 * i + 3
+              << "\n";
         x << "      </indices>\n";
         material(Vec3(key_color(key)));
         x << "    </QuadMesh>\n";
@@ -270,16 +284,16 @@ ExportResult export_embree_xml(const scene::Scene& s, const scene::FrameGeometry
     std::ostringstream ecs;
     const auto& c = s.camera;
     ecs << "-i " << stem << ".xml\n"
-        << "--vp " << f3(c.position) << " --vi " << f3(c.look_at) << " --vu " << f3(c.up) << " --fov " << c.fov_deg
-        << " --righthanded\n";
+        << "--vp " << f3(c.position) << " --vi " << f3(c.look_at) << " --vu " << f3(c.up)
+        << " --fov " << c.fov_deg << " --righthanded\n";
     if (s.sun.enabled) {
         // --distantlight wants the direction light travels (from the sun), its radiance and the
         // cone's HALF angle [deg] (checked: a white plane under it renders E·ρ/π). Radiance of a
         // disc of half-angle a with irradiance E: L = E / (2π (1 - cos a)).
         const double half_deg = std::max(0.5 * s.sun.angular_diameter_deg, 0.01);
         const double solid = 2.0 * kPi * (1.0 - std::cos(half_deg * kPi / 180.0));
-        ecs << "--distantlight " << f3(-s.sun.direction) << " " << f3(s.sun.irradiance / solid) << " "
-            << half_deg << "\n";
+        ecs << "--distantlight " << f3(-s.sun.direction) << " " << f3(s.sun.irradiance / solid)
+            << " " << half_deg << "\n";
     }
     // The tutorial's sky is uniform: use the mean of the gradient's zenith and horizon (or the
     // constant sky), times intensity. Its pathtracer counts an ambient light twice once paths

@@ -27,7 +27,8 @@ nlohmann::json c3d_info(const std::string& path, const motion::LoadOptions& opti
     j["up_axis_in"] = m.up_axis_in;
     j["x_screen"] = f.x_screen;
     j["y_screen"] = f.y_screen;
-    j["analog"] = {{"channels", f.analog_channels}, {"rate", f.analog_rate_hz},
+    j["analog"] = {{"channels", f.analog_channels},
+                   {"rate", f.analog_rate_hz},
                    {"samples_per_frame", f.analog_samples_per_frame}};
 
     nlohmann::json gaps = nlohmann::json::object();
@@ -38,7 +39,8 @@ nlohmann::json c3d_info(const std::string& path, const motion::LoadOptions& opti
                                         {"missing_frames", g.missing_frames}};
     }
     j["gaps"] = gaps;
-    j["gap_fill"] = {{"max_frames", rep.max_gap_frames}, {"max_s", options.gap_fill_s},
+    j["gap_fill"] = {{"max_frames", rep.max_gap_frames},
+                     {"max_s", options.gap_fill_s},
                      {"filled_samples", rep.filled_samples}};
 
     if (rep.markerset.empty()) {
@@ -49,7 +51,9 @@ nlohmann::json c3d_info(const std::string& path, const motion::LoadOptions& opti
         // roles: role -> point name (as for BVH); role_markers: the labels averaged into it.
         nlohmann::json roles = nlohmann::json::object();
         for (int r = 0; r < motion::kRoleCount; ++r)
-            if (m.roles[r] >= 0) roles[std::string(motion::role_name(static_cast<motion::Role>(r)))] = m.point_names[m.roles[r]];
+            if (m.roles[r] >= 0)
+                roles[std::string(motion::role_name(static_cast<motion::Role>(r)))] =
+                    m.point_names[m.roles[r]];
         j["roles"] = roles;
         nlohmann::json markers = nlohmann::json::object();
         for (const auto& r : rep.roles) markers[std::string(motion::role_name(r.role))] = r.markers;

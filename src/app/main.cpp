@@ -1,12 +1,11 @@
 // iamatree: motion capture -> expressive descriptors -> mass-spring tree -> path-traced frames.
 // main only parses, dispatches, and turns exceptions into one message and an exit status:
 // 0 success, 2 bad input or usage, 1 internal failure.
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <new>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "app/commands.h"
 #include "app/version.h"
@@ -21,8 +20,9 @@ void print_error(const std::string& message) {
 
 int main(int argc, char** argv) {
     using namespace iamatree;
-    CLI::App app{"iamatree — turns a human motion capture into an expressive, physically animated\n"
-                 "tree and renders it (Larboulette & Gibet, \"I Am a Tree\", MOCO'16)."};
+    CLI::App app{
+        "iamatree — turns a human motion capture into an expressive, physically animated\n"
+        "tree and renders it (Larboulette & Gibet, \"I Am a Tree\", MOCO'16)."};
     app.name("iamatree");
     app.set_version_flag("--version", std::string("iamatree ") + app::kVersion + "\n");
     app.require_subcommand(1);
@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
     app.add_flag("-q,--quiet", quiet, "Only errors on stderr");
     app.add_flag("-v,--verbose", verbose, "More detail on stderr");
     app.parse_complete_callback([&] {
-        if (quiet) set_log_level(LogLevel::Quiet);
-        else if (verbose) set_log_level(LogLevel::Debug);
+        if (quiet)
+            set_log_level(LogLevel::Quiet);
+        else if (verbose)
+            set_log_level(LogLevel::Debug);
     });
 
     int exit_code = 0;
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        print_error(std::string(e.what()) + "\nRun 'iamatree --help' (or 'iamatree COMMAND --help') for usage.");
+        print_error(std::string(e.what()) +
+                    "\nRun 'iamatree --help' (or 'iamatree COMMAND --help') for usage.");
         return 2;
     } catch (const Error& e) {
         print_error(e.what());

@@ -28,13 +28,17 @@ std::string format_hms(double seconds) {
 }
 
 FrameProgress::FrameProgress(ProgressMode mode, int frame, int spp, double interval_s)
-    : m_mode(mode), m_frame(frame), m_spp(spp), m_interval_s(interval_s),
+    : m_mode(mode),
+      m_frame(frame),
+      m_spp(spp),
+      m_interval_s(interval_s),
       m_start(std::chrono::steady_clock::now()) {}
 
 void FrameProgress::update(double fraction) {
     if (m_mode == ProgressMode::None || m_done) return;
     fraction = std::min(1.0, std::max(0.0, fraction));
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
     // Remaining time, linear in the finished fraction: t_left = t (1 - f) / f.
     const double remaining = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : -1.0;
     const int sample = static_cast<int>(std::lround(fraction * m_spp));
@@ -47,14 +51,15 @@ void FrameProgress::update(double fraction) {
         const int filled = static_cast<int>(fraction * kWidth);
         std::string bar(filled, '#');
         bar.append(kWidth - filled, ' ');
-        std::fprintf(stderr, "\rFra:%d [%s] %3d%%  Sample %d/%d  %s | ETA %s ", m_frame, bar.c_str(), percent,
-                     sample, m_spp, format_hms(elapsed).c_str(), format_hms(remaining).c_str());
+        std::fprintf(stderr, "\rFra:%d [%s] %3d%%  Sample %d/%d  %s | ETA %s ", m_frame,
+                     bar.c_str(), percent, sample, m_spp, format_hms(elapsed).c_str(),
+                     format_hms(remaining).c_str());
         std::fflush(stderr);
     } else {
         if (fraction < 1.0 && elapsed - m_last_print_s < m_interval_s) return;
         m_last_print_s = elapsed;
-        std::fprintf(stdout, "Fra:%d Sample %d/%d | Elapsed:%s | Remaining:%s\n", m_frame, sample, m_spp,
-                     format_hms(elapsed).c_str(), format_hms(remaining).c_str());
+        std::fprintf(stdout, "Fra:%d Sample %d/%d | Elapsed:%s | Remaining:%s\n", m_frame, sample,
+                     m_spp, format_hms(elapsed).c_str(), format_hms(remaining).c_str());
         std::fflush(stdout);
     }
     if (fraction >= 1.0) m_done = true;
@@ -80,8 +85,10 @@ std::string process_command_line() {
         arg.clear();
     };
     for (char c : raw) {
-        if (c == '\0') flush();
-        else arg += c;
+        if (c == '\0')
+            flush();
+        else
+            arg += c;
     }
     if (!arg.empty()) flush();
     return out;

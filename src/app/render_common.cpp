@@ -19,8 +19,8 @@ std::string default_scene_path() {
     if (fs::is_regular_file(built, ec)) return built.string();
     if (fs::is_regular_file(local, ec)) return local.string();
     throw_input_error("", 0,
-                      "no SCENE given and the default scene was not found (looked for " + built.string() +
-                          " and ./" + local.string() + "); pass a scene file");
+                      "no SCENE given and the default scene was not found (looked for " +
+                          built.string() + " and ./" + local.string() + "); pass a scene file");
 }
 
 std::string toml_quote(const std::string& s) {

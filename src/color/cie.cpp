@@ -7,7 +7,7 @@ namespace iamatree::color {
 namespace {
 
 constexpr double kDelta = 6.0 / 29.0;
-constexpr double kEpsilon = 216.0 / 24389.0;         // (6/29)^3
+constexpr double kEpsilon = 216.0 / 24389.0;              // (6/29)^3
 constexpr double kKappaOver116 = 24389.0 / 27.0 / 116.0;  // (29/6)^2 / 3
 constexpr double kOffset = 16.0 / 116.0;
 constexpr double kDegPerRad = 360.0 / (2.0 * kPi);
@@ -45,7 +45,8 @@ Matrix3 inverse(const Matrix3& m) {
 
 Matrix3 make_bradford_c_to_d65() {
     // Bradford cone-response matrix (Lam 1985).
-    const Matrix3 b{{{0.8951, 0.2664, -0.1614}, {-0.7502, 1.7135, 0.0367}, {0.0389, -0.0685, 1.0296}}};
+    const Matrix3 b{
+        {{0.8951, 0.2664, -0.1614}, {-0.7502, 1.7135, 0.0367}, {0.0389, -0.0685, 1.0296}}};
     const Vec3 src = mul(b, kWhiteC), dst = mul(b, kWhiteD65);
     const Matrix3 scale{{{dst.x / src.x, 0, 0}, {0, dst.y / src.y, 0}, {0, 0, dst.z / src.z}}};
     return multiply(inverse(b), multiply(scale, b));
@@ -99,12 +100,14 @@ Vec3 lab_to_xyz(const Vec3& lab, const Vec3& white) {
 }
 
 Vec3 xyz_to_lab(const Vec3& xyz, const Vec3& white) {
-    const double fx = cie_f(xyz.x / white.x), fy = cie_f(xyz.y / white.y), fz = cie_f(xyz.z / white.z);
+    const double fx = cie_f(xyz.x / white.x), fy = cie_f(xyz.y / white.y),
+                 fz = cie_f(xyz.z / white.z);
     return {116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)};
 }
 
 Vec3 mul(const Matrix3& m, const Vec3& v) {
-    return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z, m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
+    return {m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
+            m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
             m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z};
 }
 

@@ -30,8 +30,8 @@ Vec3 xyz_to_lab(const Vec3& xyz, const Vec3& white);
 using Matrix3 = std::array<std::array<double, 3>, 3>;
 Vec3 mul(const Matrix3& m, const Vec3& v);
 
-const Matrix3& bradford_c_to_d65();     // XYZ (C) -> XYZ (D65)
-const Matrix3& xyz_d65_to_linear_srgb(); // XYZ (D65) -> linear Rec.709 (corrected, see above)
+const Matrix3& bradford_c_to_d65();       // XYZ (C) -> XYZ (D65)
+const Matrix3& xyz_d65_to_linear_srgb();  // XYZ (D65) -> linear Rec.709 (corrected, see above)
 const Matrix3& linear_srgb_to_xyz_d65();
 Vec3 xyz_c_to_d65(const Vec3& xyz_c);
 Vec3 xyz_to_linear_srgb(const Vec3& xyz_d65);

@@ -12,9 +12,9 @@ inline constexpr double kGamutTolerance = 1e-9;
 bool in_unit_cube(const Vec3& rgb, double tolerance = kGamutTolerance);
 
 struct GamutMapped {
-    Vec3 linear;                // the mapped colour, each channel in [0, 1]
-    double chroma = 0.0;        // the chroma it was reached at (== input chroma when in gamut)
-    bool in_gamut = true;       // whether the input colour was already inside
+    Vec3 linear;           // the mapped colour, each channel in [0, 1]
+    double chroma = 0.0;   // the chroma it was reached at (== input chroma when in gamut)
+    bool in_gamut = true;  // whether the input colour was already inside
 };
 
 // Largest chroma c' in [0, chroma] whose colour is inside (to 1e-12 chroma), by a bracketing

@@ -64,8 +64,9 @@ MunsellColor leaf_munsell(const LeafPalette& p, double hue_control, double value
     const double u = control01(hue_control), w = control01(value_control);
     MunsellColor m;
     m.hue100 = wrap100(p.hue_start + p.hue_span * u);
-    m.value = p.value_direction == ValueDirection::Result ? p.value_lo + (p.value_hi - p.value_lo) * w
-                                                          : p.value_hi - (p.value_hi - p.value_lo) * w;
+    m.value = p.value_direction == ValueDirection::Result
+                  ? p.value_lo + (p.value_hi - p.value_lo) * w
+                  : p.value_hi - (p.value_hi - p.value_lo) * w;
     m.chroma = p.chroma_mode == ChromaMode::Fixed ? p.chroma : ellipse_chroma(p, m.hue100, m.value);
     return m;
 }
@@ -102,7 +103,8 @@ void build_leaf_lut(LeafPalette& p) {
     const double step = 1.0 / (n - 1);
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-            lut->nodes[static_cast<std::size_t>(j) * n + i] = leaf_albedo_exact(p, i * step, j * step);
+            lut->nodes[static_cast<std::size_t>(j) * n + i] =
+                leaf_albedo_exact(p, i * step, j * step);
     auto max_diff = [](const Vec3& a, const Vec3& b) {
         const Vec3 d = glm::abs(a - b);
         return std::max({d.x, d.y, d.z});
@@ -116,17 +118,20 @@ void build_leaf_lut(LeafPalette& p) {
             h_err[static_cast<std::size_t>(j) * (n - 1) + i] = max_diff(mid, lin);
             const Vec3 vmid = leaf_albedo_exact(p, j * step, (i + 0.5) * step);
             const Vec3 vlin = 0.5 * (lut->nodes[i * n + j] + lut->nodes[(i + 1) * n + j]);
-            v_err[static_cast<std::size_t>(j) * (n - 1) + i] = max_diff(vmid, vlin);  // column j, row i
+            v_err[static_cast<std::size_t>(j) * (n - 1) + i] =
+                max_diff(vmid, vlin);  // column j, row i
         }
     for (int j = 0; j + 1 < n; ++j)
         for (int i = 0; i + 1 < n; ++i) {
             const std::size_t k = static_cast<std::size_t>(j) * n + i;
             const Vec3 centre = leaf_albedo_exact(p, (i + 0.5) * step, (j + 0.5) * step);
-            const Vec3 bil = 0.25 * (lut->nodes[k] + lut->nodes[k + 1] + lut->nodes[k + n] + lut->nodes[k + n + 1]);
-            const double err = std::max({max_diff(centre, bil), h_err[static_cast<std::size_t>(j) * (n - 1) + i],
-                                         h_err[static_cast<std::size_t>(j + 1) * (n - 1) + i],
-                                         v_err[static_cast<std::size_t>(i) * (n - 1) + j],
-                                         v_err[static_cast<std::size_t>(i + 1) * (n - 1) + j]});
+            const Vec3 bil = 0.25 * (lut->nodes[k] + lut->nodes[k + 1] + lut->nodes[k + n] +
+                                     lut->nodes[k + n + 1]);
+            const double err =
+                std::max({max_diff(centre, bil), h_err[static_cast<std::size_t>(j) * (n - 1) + i],
+                          h_err[static_cast<std::size_t>(j + 1) * (n - 1) + i],
+                          v_err[static_cast<std::size_t>(i) * (n - 1) + j],
+                          v_err[static_cast<std::size_t>(i + 1) * (n - 1) + j]});
             lut->exact[static_cast<std::size_t>(j) * (n - 1) + i] = err > kLutTolerance ? 1 : 0;
         }
     p.lut_size = n;

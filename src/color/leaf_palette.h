@@ -28,16 +28,16 @@ enum class ChromaMode { Fixed, Ellipse };
 
 struct LeafPalette {
     std::string name = "autumn-to-spring";
-    double hue_start = 5.0;   // Munsell hue100 at u = 0 (5R)
-    double hue_span = 40.0;   // hue100 steps from u = 0 to u = 1 (may be negative)
-    double value_lo = 3.0;    // Munsell Value range
+    double hue_start = 5.0;  // Munsell hue100 at u = 0 (5R)
+    double hue_span = 40.0;  // hue100 steps from u = 0 to u = 1 (may be negative)
+    double value_lo = 3.0;   // Munsell Value range
     double value_hi = 8.0;
     ValueDirection value_direction = ValueDirection::Result;
     ChromaMode chroma_mode = ChromaMode::Fixed;
-    double chroma = 8.0;             // Fixed mode
-    double ellipse_major = 10.0;     // Ellipse mode: semi-axis a (chroma units) along major_hue
-    double ellipse_minor = 6.0;      // semi-axis b (chroma units) across it
-    double ellipse_major_hue = 20.0; // hue100 of the major axis direction θm
+    double chroma = 8.0;                // Fixed mode
+    double ellipse_major = 10.0;        // Ellipse mode: semi-axis a (chroma units) along major_hue
+    double ellipse_minor = 6.0;         // semi-axis b (chroma units) across it
+    double ellipse_major_hue = 20.0;    // hue100 of the major axis direction θm
     double ellipse_value_center = 5.5;  // Vc
     double ellipse_value_height = 0.0;  // h (Value units); 0 = chroma independent of value
     double chroma_min = 0.0;            // floor for the ellipse chroma

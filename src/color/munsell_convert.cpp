@@ -33,8 +33,8 @@ Vec3 lch_grid(int hue40, int scaled_value, int half_chroma, bool dark) {
     const LchEntry& e25 = dark ? t.dark[hue40][scaled_value][25] : t.main[hue40][scaled_value][25];
     const double l = dark ? t.lstar_dark[scaled_value] : t.lstar[scaled_value];
     if (half_chroma <= 25) {
-        const LchEntry& e =
-            dark ? t.dark[hue40][scaled_value][half_chroma] : t.main[hue40][scaled_value][half_chroma];
+        const LchEntry& e = dark ? t.dark[hue40][scaled_value][half_chroma]
+                                 : t.main[hue40][scaled_value][half_chroma];
         return {l, e.cstar, e.hab};
     }
     // Beyond the data: C* grows linearly with chroma at the chroma-50 hue angle.

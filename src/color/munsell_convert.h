@@ -18,9 +18,9 @@
 
 namespace iamatree::color {
 
-Vec3 munsell_to_lchab(double hue100, double value, double chroma);  // (L*, C*ab, hab deg), C
-Vec3 munsell_to_lab(double hue100, double value, double chroma);    // (L*, a*, b*), C
-Vec3 munsell_to_xyz_c(double hue100, double value, double chroma);  // XYZ, illuminant C, Y_w = 1
+Vec3 munsell_to_lchab(double hue100, double value, double chroma);    // (L*, C*ab, hab deg), C
+Vec3 munsell_to_lab(double hue100, double value, double chroma);      // (L*, a*, b*), C
+Vec3 munsell_to_xyz_c(double hue100, double value, double chroma);    // XYZ, illuminant C, Y_w = 1
 Vec3 munsell_to_xyz_d65(double hue100, double value, double chroma);  // Bradford C -> D65
 // Linear Rec.709 (D65) before any gamut mapping: channels may lie outside [0, 1].
 Vec3 munsell_to_linear_srgb(double hue100, double value, double chroma);

@@ -29,7 +29,8 @@ std::vector<std::string_view> split_fields(std::string_view line) {
     std::size_t start = 0;
     while (true) {
         const std::size_t comma = line.find(',', start);
-        fields.push_back(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start));
+        fields.push_back(
+            line.substr(start, comma == std::string_view::npos ? line.npos : comma - start));
         if (comma == std::string_view::npos) break;
         start = comma + 1;
     }
@@ -65,8 +66,9 @@ void for_each_row(const std::string& text, const char* file, std::size_t columns
         }
         auto fields = split_fields(line);
         if (fields.size() != columns)
-            throw_internal_error(std::string("embedded ") + file + " line " + std::to_string(line_no) +
-                                 ": expected " + std::to_string(columns) + " fields");
+            throw_internal_error(std::string("embedded ") + file + " line " +
+                                 std::to_string(line_no) + ": expected " + std::to_string(columns) +
+                                 " fields");
         row(fields, line_no);
     }
 }
@@ -133,8 +135,9 @@ std::unique_ptr<RenotationTables> load_tables() {
                  });
 
     if (count_main != H * V * C || count_dark != H * D * C || count_aux != V + D + H * V + H * D)
-        throw_internal_error("embedded Munsell renotation tables are incomplete (regenerate with "
-                             "tools/munsell/generate.sh)");
+        throw_internal_error(
+            "embedded Munsell renotation tables are incomplete (regenerate with "
+            "tools/munsell/generate.sh)");
     return t;
 }
 

@@ -54,7 +54,8 @@ struct Cursor {
         }
         return false;
     }
-    // Unsigned decimal: digits with an optional fraction ("7", "7.5", ".5", "7."), no sign/exponent.
+    // Unsigned decimal: digits with an optional fraction ("7", "7.5", ".5", "7."), no
+    // sign/exponent.
     std::optional<double> number() {
         const std::size_t start = i;
         std::size_t digits = 0;
@@ -124,14 +125,17 @@ MunsellColor parse_munsell(std::string_view spec) {
     double hue100 = 0.0;
     if (family.empty()) {
         // hue100 form: "37.5 6/8"
-        if (*hue_number > 100.0) bad_spec(spec, "hue100 " + fmt(*hue_number) + " is outside [0, 100]");
+        if (*hue_number > 100.0)
+            bad_spec(spec, "hue100 " + fmt(*hue_number) + " is outside [0, 100]");
         hue100 = *hue_number;
     } else {
         int index = -1;
         for (int k = 0; k < 10; ++k)
             if (family == kHueFamilies[k]) index = k;
-        if (index < 0) bad_spec(spec, "unknown hue family '" + family + "' (R YR Y GY G BG B PB P RP)");
-        if (*hue_number > 10.0) bad_spec(spec, "hue number " + fmt(*hue_number) + " is outside [0, 10]");
+        if (index < 0)
+            bad_spec(spec, "unknown hue family '" + family + "' (R YR Y GY G BG B PB P RP)");
+        if (*hue_number > 10.0)
+            bad_spec(spec, "hue number " + fmt(*hue_number) + " is outside [0, 10]");
         hue100 = 10.0 * index + *hue_number;
     }
     // Kept as written, like munsell.js: 10RP = 100 and 0R = 0 name the same hue.
@@ -192,9 +196,11 @@ double parse_munsell_hue(std::string_view hue) {
     const std::string family = cur.letters();
     cur.skip_spaces();
     auto bad = [&](const std::string& why) {
-        throw_input_error("", 0, "bad Munsell hue '" + std::string(hue) +
-                                     "': expected a hue such as 5R, 7.5GY, 10RP or a hue100 number "
-                                     "such as 37.5 (" + why + ")");
+        throw_input_error("", 0,
+                          "bad Munsell hue '" + std::string(hue) +
+                              "': expected a hue such as 5R, 7.5GY, 10RP or a hue100 number "
+                              "such as 37.5 (" +
+                              why + ")");
     };
     if (!number || !cur.at_end()) bad("not a hue");
     double h = *number;

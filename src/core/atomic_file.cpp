@@ -36,11 +36,13 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
 void write_file_atomically(const fs::path& target, std::string_view contents) {
     write_atomically(target, [&](const fs::path& tmp) {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw Error(ErrorKind::Input, SourceLoc{target.string()},
-                              std::string("cannot open for writing: ") + std::strerror(errno));
+        if (!out)
+            throw Error(ErrorKind::Input, SourceLoc{target.string()},
+                        std::string("cannot open for writing: ") + std::strerror(errno));
         out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
         out.close();
-        if (!out) throw Error(ErrorKind::Input, SourceLoc{target.string()}, "write failed (disk full?)");
+        if (!out)
+            throw Error(ErrorKind::Input, SourceLoc{target.string()}, "write failed (disk full?)");
     });
 }
 
@@ -49,13 +51,15 @@ std::string read_file(const fs::path& path, std::size_t max_bytes) {
     if (fs::is_directory(path, ec))
         throw_input_error(path.string(), 0, "is a directory (expected a file)");
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw_input_error(path.string(), 0, std::string("cannot open: ") + std::strerror(errno));
+    if (!in)
+        throw_input_error(path.string(), 0, std::string("cannot open: ") + std::strerror(errno));
     in.seekg(0, std::ios::end);
     std::streamoff size = in.tellg();
     if (size < 0) throw_input_error(path.string(), 0, "cannot determine file size");
     if (static_cast<std::uintmax_t>(size) > max_bytes)
-        throw_input_error(path.string(), 0, "file too large (" + std::to_string(size) +
-                                                " bytes, limit " + std::to_string(max_bytes) + ")");
+        throw_input_error(path.string(), 0,
+                          "file too large (" + std::to_string(size) + " bytes, limit " +
+                              std::to_string(max_bytes) + ")");
     std::string data(static_cast<std::size_t>(size), '\0');
     in.seekg(0);
     in.read(data.data(), size);

@@ -19,6 +19,7 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 
 // Reads a whole file; throws an input error naming the file if it cannot be opened.
 // Refuses files larger than max_bytes (default 2 GiB) before allocating.
-std::string read_file(const std::filesystem::path& path, std::size_t max_bytes = (std::size_t{2} << 30));
+std::string read_file(const std::filesystem::path& path,
+                      std::size_t max_bytes = (std::size_t{2} << 30));
 
 }  // namespace iamatree

@@ -41,9 +41,9 @@ std::string format_located(const SourceLoc& loc, const std::string& message);
 }  // namespace iamatree
 
 // Programmer errors: always on, abort with file:line and the condition (pbrt check.h).
-#define IAT_CHECK(cond)                                                              \
-    do {                                                                             \
-        if (!(cond)) ::iamatree::detail::check_failed(__FILE__, __LINE__, #cond);   \
+#define IAT_CHECK(cond)                                                           \
+    do {                                                                          \
+        if (!(cond)) ::iamatree::detail::check_failed(__FILE__, __LINE__, #cond); \
     } while (0)
 
 namespace iamatree::detail {

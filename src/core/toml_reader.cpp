@@ -49,9 +49,12 @@ double TomlTable::number(const std::string& key, double default_value, double lo
     const toml::node* n = node(key);
     if (!n) return default_value;
     double v;
-    if (auto f = n->as_floating_point()) v = f->get();
-    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-    else fail(key, "expected a number");
+    if (auto f = n->as_floating_point())
+        v = f->get();
+    else if (auto i = n->as_integer())
+        v = static_cast<double>(i->get());
+    else
+        fail(key, "expected a number");
     if (!std::isfinite(v)) fail(key, "expected a finite number");
     if (v < lo || v > hi)
         fail(key, "value " + fmt_num(v) + " out of range (expected " + fmt_num(lo) + " to " +
@@ -113,9 +116,12 @@ std::vector<double> TomlTable::number_array(const std::string& key) const {
     auto a = n->as_array();
     if (!a) fail(key, "expected an array of numbers");
     for (const auto& e : *a) {
-        if (auto f = e.as_floating_point()) out.push_back(f->get());
-        else if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
-        else fail(key, "expected an array of numbers");
+        if (auto f = e.as_floating_point())
+            out.push_back(f->get());
+        else if (auto i = e.as_integer())
+            out.push_back(static_cast<double>(i->get()));
+        else
+            fail(key, "expected an array of numbers");
         if (!std::isfinite(out.back())) fail(key, "expected finite numbers");
     }
     return out;

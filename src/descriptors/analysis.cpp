@@ -31,12 +31,16 @@ void check_options(const AnalysisOptions& o) {
     if (o.weights != "uniform" && o.weights != "mass")
         bad("unknown weights '" + o.weights + "' (expected uniform or mass)");
     window_align_from_name(o.window);
-    if (o.gaps != "fail" && o.gaps != "skip") bad("unknown gap policy '" + o.gaps + "' (expected fail or skip)");
-    for (double w : {o.flow_window_s, o.time_window_s, o.space_window_s, o.weight_window_s, o.shape_block_s})
+    if (o.gaps != "fail" && o.gaps != "skip")
+        bad("unknown gap policy '" + o.gaps + "' (expected fail or skip)");
+    for (double w :
+         {o.flow_window_s, o.time_window_s, o.space_window_s, o.weight_window_s, o.shape_block_s})
         if (!(w > 0.0 && w <= 60.0)) bad("descriptor windows must be in (0, 60] s");
 }
 
-bool finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool finite(const Vec3& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 // gaps = fail: the first NaN among the points the descriptors read is an error.
 void fail_on_gap(const motion::Motion& m, const std::vector<int>& used, double rate) {
@@ -44,8 +48,8 @@ void fail_on_gap(const motion::Motion& m, const std::vector<int>& used, double r
         for (int i : used)
             if (!finite(m.at(k, i))) {
                 std::ostringstream s;
-                s << "point '" << m.point_names[static_cast<std::size_t>(i)] << "' has a gap at t = "
-                  << k / rate << " s (analysis frame " << k
+                s << "point '" << m.point_names[static_cast<std::size_t>(i)]
+                  << "' has a gap at t = " << k / rate << " s (analysis frame " << k
                   << "); fill it upstream or analyse with --gaps skip";
                 throw_input_error(m.source, 0, s.str());
             }
@@ -55,8 +59,10 @@ std::vector<int> roles_present(const motion::Motion& m, std::initializer_list<Ro
                                std::string* missing) {
     std::vector<int> out;
     for (Role r : roles) {
-        if (m.has(r)) out.push_back(m.role(r));
-        else if (missing) *missing += (missing->empty() ? "" : ", ") + std::string(motion::role_name(r));
+        if (m.has(r))
+            out.push_back(m.role(r));
+        else if (missing)
+            *missing += (missing->empty() ? "" : ", ") + std::string(motion::role_name(r));
     }
     return out;
 }
@@ -72,20 +78,23 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     check_options(o);
     const WindowAlign align = window_align_from_name(o.window);
     if (input.frame_count < 2 || input.point_count() == 0)
-        throw_input_error(input.source, 0, "motion has fewer than 2 frames or no points; nothing to analyse");
+        throw_input_error(input.source, 0,
+                          "motion has fewer than 2 frames or no points; nothing to analyse");
     // Already at the analysis rate: the spline through the samples returns the samples, so skip it
     // (and the copy, unless the low-pass needs a private one).
     motion::Motion owned;
     const motion::Motion* source = &input;
-    if (input.fps != o.rate_hz) owned = motion::resample(input, o.rate_hz);
-    else if (o.lowpass) owned = input;
+    if (input.fps != o.rate_hz)
+        owned = motion::resample(input, o.rate_hz);
+    else if (o.lowpass)
+        owned = input;
     if (input.fps != o.rate_hz || o.lowpass) source = &owned;
     const motion::Motion& m = *source;
     const int n = m.frame_count;
     if (n < kMinAnalysisFrames) {
         std::ostringstream s;
-        s << "motion is too short to analyse: " << n << " frames at " << o.rate_hz << " Hz (need at least "
-          << kMinAnalysisFrames << ")";
+        s << "motion is too short to analyse: " << n << " frames at " << o.rate_hz
+          << " Hz (need at least " << kMinAnalysisFrames << ")";
         throw_input_error(input.source, 0, s.str());
     }
 
@@ -96,8 +105,9 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     JointSet hand_set = hands.empty() ? joints : uniform_joints(hands);
     if (hands.empty()) warn(m.source + ": no hand roles; Shape Directional uses all joints");
     std::vector<int> effectors =
-        roles_present(m, {Role::LeftHand, Role::RightHand, Role::LeftAnkle, Role::RightAnkle,
-                          Role::LeftShoulder, Role::RightShoulder, Role::Head},
+        roles_present(m,
+                      {Role::LeftHand, Role::RightHand, Role::LeftAnkle, Role::RightAnkle,
+                       Role::LeftShoulder, Role::RightShoulder, Role::Head},
                       &missing);
     if (!missing.empty()) warn(m.source + ": Extensiveness without the missing roles " + missing);
     if (effectors.empty()) effectors = joints.index;
@@ -130,7 +140,8 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
         warn(m.source + ": " + e.message() + "; CoM falls back to the mean of the joints");
         com.assign(static_cast<std::size_t>(n), Vec3(0.0));
         for (int k = 0; k < n; ++k)
-            for (int q = 0; q < joints.size(); ++q) com[static_cast<std::size_t>(k)] += joints.alpha[q] * m.at(k, joints.index[q]);
+            for (int q = 0; q < joints.size(); ++q)
+                com[static_cast<std::size_t>(k)] += joints.alpha[q] * m.at(k, joints.index[q]);
     }
     if (o.weights == "mass") reweight(joints, point_weights);
 
@@ -148,7 +159,8 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
 
     std::vector<Vec3> offset;
     com_offset(x, com, root, lhip, rhip, offset);
-    for (const char* c : {"com_x", "com_y", "com_z", "com_offset_x", "com_offset_y", "com_offset_z"})
+    for (const char* c :
+         {"com_x", "com_y", "com_z", "com_offset_x", "com_offset_y", "com_offset_z"})
         col(c).resize(static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k) {
         const std::size_t s = static_cast<std::size_t>(k);
@@ -161,23 +173,29 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     }
     bounding_volume(x, joints, col("bounding_volume"));
     ShapeScratch shape;
-    shape_directional(kin, hand_set, window_frames(o.shape_block_s, o.rate_hz), shape, col("shape_directional"));
+    shape_directional(kin, hand_set, window_frames(o.shape_block_s, o.rate_hz), shape,
+                      col("shape_directional"));
     std::vector<double> per_frame;
     WindowScratch ws;
-    flow_effort(kin, joints, window_frames(o.flow_window_s, o.rate_hz), align, per_frame, ws, col("flow_effort"));
+    flow_effort(kin, joints, window_frames(o.flow_window_s, o.rate_hz), align, per_frame, ws,
+                col("flow_effort"));
     aggregated_acceleration(kin, joints, per_frame);
-    time_effort(kin, per_frame, window_frames(o.time_window_s, o.rate_hz), align, ws, col("time_effort"));
+    time_effort(kin, per_frame, window_frames(o.time_window_s, o.rate_hz), align, ws,
+                col("time_effort"));
     time_effort(kin, per_frame, 1, align, ws, col("time_effort_1"));
     SpaceScratch ss;
-    space_effort(x, joints, window_frames(o.space_window_s, o.rate_hz), align, ss, col("space_effort"));
-    weight_effort(kin, joints, window_frames(o.weight_window_s, o.rate_hz), align, per_frame, col("weight_effort"));
+    space_effort(x, joints, window_frames(o.space_window_s, o.rate_hz), align, ss,
+                 col("space_effort"));
+    weight_effort(kin, joints, window_frames(o.weight_window_s, o.rate_hz), align, per_frame,
+                  col("weight_effort"));
     extensiveness(x, com, effectors, col("extensiveness"));
 
     // gaps = skip: a frame any descriptor could not compute is a NaN row as a whole.
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (int k = 0; k < n; ++k) {
         bool gap = false;
-        for (const auto& [name, v] : t.columns) gap |= !std::isfinite(v[static_cast<std::size_t>(k)]);
+        for (const auto& [name, v] : t.columns)
+            gap |= !std::isfinite(v[static_cast<std::size_t>(k)]);
         if (gap)
             for (auto& [name, v] : t.columns) v[static_cast<std::size_t>(k)] = nan;
     }

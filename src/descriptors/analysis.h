@@ -1,7 +1,7 @@
 #pragma once
-// Motion -> descriptor table: resample to the analysis rate (natural cubic spline, motion::resample),
-// optional zero-phase low-pass, finite differences once, then every descriptor of
-// descriptor_names() (docs/DESCRIPTORS.md; spec ../shared/design/descriptors.md).
+// Motion -> descriptor table: resample to the analysis rate (natural cubic spline,
+// motion::resample), optional zero-phase low-pass, finite differences once, then every descriptor
+// of descriptor_names() (docs/DESCRIPTORS.md; spec ../shared/design/descriptors.md).
 #include <string>
 
 #include "descriptors/descriptor_table.h"
@@ -17,8 +17,8 @@ struct AnalysisOptions {
     double flow_window_s = 0.1, time_window_s = 0.05, space_window_s = 0.05, weight_window_s = 0.1,
            shape_block_s = 0.05;
     bool lowpass = false;
-    double lowpass_hz = 10.0;     // 4th-order Butterworth, forward-backward (zero phase)
-    std::string gaps = "fail";    // "fail" or "skip" (NaN rows for frames touching a gap)
+    double lowpass_hz = 10.0;   // 4th-order Butterworth, forward-backward (zero phase)
+    std::string gaps = "fail";  // "fail" or "skip" (NaN rows for frames touching a gap)
 };
 
 // Throws an input error (naming the motion's source) for bad options, motions without the roles

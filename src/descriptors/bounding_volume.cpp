@@ -9,7 +9,8 @@ namespace iamatree::descriptors {
 void bounding_volume(const SeriesView& x, const JointSet& joints, std::vector<double>& out) {
     out.resize(static_cast<std::size_t>(x.frames));
     for (int k = 0; k < x.frames; ++k) {
-        Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+        Vec3 lo(std::numeric_limits<double>::infinity()),
+            hi(-std::numeric_limits<double>::infinity());
         bool gap = false;
         for (int i : joints.index) {
             const Vec3& p = x.at(k, i);

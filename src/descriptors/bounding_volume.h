@@ -1,6 +1,7 @@
 #pragma once
 // Bounding Volume (descriptors.md §2): volume of the world-axis-aligned box of the joints,
-//   BV(k) = (max_i x_i,x − min_i x_i,x)·(max_i x_i,y − min_i x_i,y)·(max_i x_i,z − min_i x_i,z)  [m³]
+//   BV(k) = (max_i x_i,x − min_i x_i,x)·(max_i x_i,y − min_i x_i,y)·(max_i x_i,z − min_i x_i,z)
+//   [m³]
 // per frame (T = 1), over the skeleton joints (End Sites excluded so files with and without
 // real End Sites compare). NaN if any joint is NaN at that frame.
 #include <vector>

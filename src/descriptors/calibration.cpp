@@ -13,7 +13,8 @@ namespace iamatree::descriptors {
 
 Calibration calibrate(const std::vector<const DescriptorTable*>& tables, const std::string& mode) {
     if (mode != "robust" && mode != "minmax")
-        throw_input_error("", 0, "unknown calibration mode '" + mode + "' (expected robust or minmax)");
+        throw_input_error("", 0,
+                          "unknown calibration mode '" + mode + "' (expected robust or minmax)");
     if (tables.empty()) throw_input_error("", 0, "calibration needs at least one motion");
     Calibration c;
     c.mode = mode;
@@ -27,7 +28,8 @@ Calibration calibrate(const std::vector<const DescriptorTable*>& tables, const s
         for (const DescriptorTable* t : tables)
             for (double v : t->column(name))
                 if (std::isfinite(v)) values.push_back(v);
-        if (values.empty()) throw_input_error("", 0, "no finite values of '" + name + "' to calibrate on");
+        if (values.empty())
+            throw_input_error("", 0, "no finite values of '" + name + "' to calibrate on");
         std::sort(values.begin(), values.end());
         Range r;
         r.min = values.front();
@@ -52,7 +54,8 @@ void save_calibration(const Calibration& c, const std::string& path) {
         auto it = c.ranges.find(name);
         if (it == c.ranges.end()) continue;
         const Range& r = it->second;
-        d[name] = {{"lo", r.lo}, {"hi", r.hi}, {"min", r.min}, {"max", r.max}, {"p1", r.p1}, {"p99", r.p99}};
+        d[name] = {{"lo", r.lo},   {"hi", r.hi}, {"min", r.min},
+                   {"max", r.max}, {"p1", r.p1}, {"p99", r.p99}};
     }
     j["descriptors"] = d;
     j["motions"] = c.motions;
@@ -68,7 +71,8 @@ Calibration load_calibration(const std::string& path) {
         throw_input_error(path, 0, std::string("not valid JSON: ") + e.what());
     }
     auto fail = [&path](const std::string& what) -> void {
-        throw_input_error(path, 0, what + " (expected an iamatree calibration written by `iamatree calibrate`)");
+        throw_input_error(
+            path, 0, what + " (expected an iamatree calibration written by `iamatree calibrate`)");
     };
     if (!j.is_object() || j.value("format", std::string()) != "iamatree-calibration")
         fail("\"format\" is not \"iamatree-calibration\"");
@@ -81,7 +85,8 @@ Calibration load_calibration(const std::string& path) {
     c.rate_hz = j["rate_hz"].get<double>();
     c.mode = j.value("mode", std::string("robust"));
     if (c.mode != "robust" && c.mode != "minmax") fail("\"mode\" must be robust or minmax");
-    if (!j.contains("descriptors") || !j["descriptors"].is_object()) fail("\"descriptors\" object missing");
+    if (!j.contains("descriptors") || !j["descriptors"].is_object())
+        fail("\"descriptors\" object missing");
     for (const auto& [name, v] : j["descriptors"].items()) {
         Range r;
         auto num = [&](const char* key, double& out, bool required) {
@@ -123,7 +128,8 @@ void check_compatible(const Calibration& c, const DescriptorTable& t, const std:
     for (const std::string& name : descriptor_names())
         if (!c.ranges.count(name)) missing += (missing.empty() ? "" : ", ") + name;
     for (const auto& [name, r] : c.ranges)
-        if (std::find(descriptor_names().begin(), descriptor_names().end(), name) == descriptor_names().end())
+        if (std::find(descriptor_names().begin(), descriptor_names().end(), name) ==
+            descriptor_names().end())
             extra += (extra.empty() ? "" : ", ") + name;
     if (!missing.empty() || !extra.empty())
         throw_input_error(file, 0,

@@ -58,7 +58,8 @@ DescriptorTable read_descriptor_csv(const std::string& path, double rate_hz) {
     std::istringstream in(text);
     std::string line;
     if (!std::getline(in, line) || line.rfind(csv_header(false), 0) != 0)
-        throw_input_error(path, 1, "not a descriptor CSV (expected the header '" + csv_header(false) + "')");
+        throw_input_error(path, 1,
+                          "not a descriptor CSV (expected the header '" + csv_header(false) + "')");
     DescriptorTable t;
     t.rate_hz = rate_hz;
     const auto& names = descriptor_names();
@@ -73,7 +74,8 @@ DescriptorTable read_descriptor_csv(const std::string& path, double rate_hz) {
             const std::size_t end = std::min(line.find(',', pos), line.size());
             const std::string cell = line.substr(pos, end - pos);
             double x = 0.0;
-            if (cell == "nan") x = std::nan("");
+            if (cell == "nan")
+                x = std::nan("");
             else {
                 const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), x);
                 if (r.ec != std::errc() || r.ptr != cell.data() + cell.size())

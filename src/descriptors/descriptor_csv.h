@@ -10,7 +10,8 @@ namespace iamatree::descriptors {
 
 std::string csv_header(bool normalised);
 // calibration may be null. Writes atomically.
-void write_descriptor_csv(const DescriptorTable& t, const Calibration* calibration, const std::string& path);
+void write_descriptor_csv(const DescriptorTable& t, const Calibration* calibration,
+                          const std::string& path);
 // Reads a CSV written by write_descriptor_csv (raw columns only; n_* are ignored). Errors name
 // file and line.
 DescriptorTable read_descriptor_csv(const std::string& path, double rate_hz = 200.0);

@@ -8,8 +8,7 @@ namespace iamatree::descriptors {
 
 const std::vector<double>& DescriptorTable::column(const std::string& name) const {
     auto it = columns.find(name);
-    if (it == columns.end())
-        throw_input_error("", 0, "unknown descriptor '" + name + "'");
+    if (it == columns.end()) throw_input_error("", 0, "unknown descriptor '" + name + "'");
     return it->second;
 }
 

@@ -11,15 +11,16 @@ namespace iamatree::descriptors {
 // Column names, in CSV order (after frame, time_s).
 inline const std::vector<std::string>& descriptor_names() {
     static const std::vector<std::string> k = {
-        "com_x", "com_y", "com_z", "com_offset_x", "com_offset_y", "com_offset_z",
-        "bounding_volume", "shape_directional", "flow_effort", "time_effort", "time_effort_1",
-        "space_effort", "weight_effort", "extensiveness"};
+        "com_x",         "com_y",        "com_z",           "com_offset_x",
+        "com_offset_y",  "com_offset_z", "bounding_volume", "shape_directional",
+        "flow_effort",   "time_effort",  "time_effort_1",   "space_effort",
+        "weight_effort", "extensiveness"};
     return k;
 }
 
 struct DescriptorTable {
     double rate_hz = 200.0;
-    std::vector<double> time_s;                         // one per analysis frame
+    std::vector<double> time_s;                          // one per analysis frame
     std::map<std::string, std::vector<double>> columns;  // name -> values (same length as time_s)
     int frame_count() const { return static_cast<int>(time_s.size()); }
     // Throws an input error naming the column if absent.

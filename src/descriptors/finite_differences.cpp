@@ -22,13 +22,14 @@ void central_differences(const SeriesView& x, double dt, Kinematics& out) {
     for (int k = 1; k <= n - 2; ++k)
         for (int i = 0; i < p; ++i) {
             const Vec3 &xm = x.at(k - 1, i), &x0 = x.at(k, i), &xp = x.at(k + 1, i);
-            out.v[idx(k, i)] = (xp - xm) * inv2dt;           // (x(k+1) - x(k-1)) / 2Δt
+            out.v[idx(k, i)] = (xp - xm) * inv2dt;             // (x(k+1) - x(k-1)) / 2Δt
             out.a[idx(k, i)] = (xp - 2.0 * x0 + xm) * invdt2;  // (x(k+1) - 2x(k) + x(k-1)) / Δt²
         }
     for (int k = 2; k <= n - 3; ++k)
         for (int i = 0; i < p; ++i)  // (x(k+2) - 2x(k+1) + 2x(k-1) - x(k-2)) / 2Δt³
-            out.j[idx(k, i)] = (x.at(k + 2, i) - 2.0 * x.at(k + 1, i) + 2.0 * x.at(k - 1, i) -
-                                x.at(k - 2, i)) * inv2dt3;
+            out.j[idx(k, i)] =
+                (x.at(k + 2, i) - 2.0 * x.at(k + 1, i) + 2.0 * x.at(k - 1, i) - x.at(k - 2, i)) *
+                inv2dt3;
     // Ends: nearest valid value.
     auto copy_frame = [&](std::vector<Vec3>& d, int to, int from) {
         std::copy_n(d.begin() + idx(from, 0), p, d.begin() + idx(to, 0));

@@ -13,7 +13,8 @@ std::string lower(std::string s) {
     return s;
 }
 bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 }  // namespace
 
@@ -35,7 +36,8 @@ JointSet uniform_joints(const std::vector<int>& points) {
     JointSet s;
     for (int p : points)
         if (p >= 0) s.index.push_back(p);
-    s.alpha.assign(s.index.size(), s.index.empty() ? 0.0 : 1.0 / static_cast<double>(s.index.size()));
+    s.alpha.assign(s.index.size(),
+                   s.index.empty() ? 0.0 : 1.0 / static_cast<double>(s.index.size()));
     return s;
 }
 
@@ -51,7 +53,8 @@ void reweight(JointSet& set, const std::vector<double>& w) {
     double sum = 0.0;
     for (int i : set.index) sum += w.at(static_cast<std::size_t>(i));
     if (!(sum > 0.0)) throw_input_error("", 0, "mass weights of the joint set sum to zero");
-    for (int q = 0; q < set.size(); ++q) set.alpha[q] = w[static_cast<std::size_t>(set.index[q])] / sum;
+    for (int q = 0; q < set.size(); ++q)
+        set.alpha[q] = w[static_cast<std::size_t>(set.index[q])] / sum;
 }
 
 }  // namespace iamatree::descriptors

@@ -9,7 +9,7 @@
 namespace iamatree::descriptors {
 
 struct JointSet {
-    std::vector<int> index;    // point indices into the motion
+    std::vector<int> index;     // point indices into the motion
     std::vector<double> alpha;  // same length, sums to 1
     int size() const { return static_cast<int>(index.size()); }
 };

@@ -35,14 +35,15 @@ void run(const Biquad& f, std::vector<double>& x) {
     }
 }
 
-void filtfilt(const Biquad (&sections)[2], const double* in, int n, int pad, std::vector<double>& buf,
-              double* out) {
+void filtfilt(const Biquad (&sections)[2], const double* in, int n, int pad,
+              std::vector<double>& buf, double* out) {
     // Odd reflection: x(-m) = 2x(0) - x(m), x(n-1+m) = 2x(n-1) - x(n-1-m).
     pad = std::min(pad, n - 1);
     buf.resize(static_cast<std::size_t>(n + 2 * pad));
     for (int m = pad; m >= 1; --m) buf[static_cast<std::size_t>(pad - m)] = 2.0 * in[0] - in[m];
     for (int k = 0; k < n; ++k) buf[static_cast<std::size_t>(pad + k)] = in[k];
-    for (int m = 1; m <= pad; ++m) buf[static_cast<std::size_t>(pad + n - 1 + m)] = 2.0 * in[n - 1] - in[n - 1 - m];
+    for (int m = 1; m <= pad; ++m)
+        buf[static_cast<std::size_t>(pad + n - 1 + m)] = 2.0 * in[n - 1] - in[n - 1 - m];
     for (const Biquad& s : sections) run(s, buf);
     std::reverse(buf.begin(), buf.end());
     for (const Biquad& s : sections) run(s, buf);
@@ -56,29 +57,33 @@ void lowpass_positions(std::vector<Vec3>& positions, int frames, int points, dou
                        double cutoff_hz) {
     if (!(cutoff_hz > 0.0 && cutoff_hz < 0.5 * rate_hz)) {
         std::ostringstream m;
-        m << "low-pass cutoff " << cutoff_hz << " Hz must be above 0 and below half the analysis rate ("
-          << 0.5 * rate_hz << " Hz)";
+        m << "low-pass cutoff " << cutoff_hz
+          << " Hz must be above 0 and below half the analysis rate (" << 0.5 * rate_hz << " Hz)";
         throw_input_error("", 0, m.str());
     }
-    const Biquad sections[2] = {lowpass_biquad(cutoff_hz, rate_hz, 1.0 / (2.0 * std::cos(kPi / 8.0))),
-                                lowpass_biquad(cutoff_hz, rate_hz, 1.0 / (2.0 * std::cos(3.0 * kPi / 8.0)))};
+    const Biquad sections[2] = {
+        lowpass_biquad(cutoff_hz, rate_hz, 1.0 / (2.0 * std::cos(kPi / 8.0))),
+        lowpass_biquad(cutoff_hz, rate_hz, 1.0 / (2.0 * std::cos(3.0 * kPi / 8.0)))};
     const int pad = static_cast<int>(std::ceil(3.0 * rate_hz / cutoff_hz));
     std::vector<double> series(static_cast<std::size_t>(frames)), filtered(series.size()), buf;
     for (int i = 0; i < points; ++i)
         for (int c = 0; c < 3; ++c) {
             for (int k = 0; k < frames; ++k)
-                series[static_cast<std::size_t>(k)] = positions[static_cast<std::size_t>(k) * points + i][c];
+                series[static_cast<std::size_t>(k)] =
+                    positions[static_cast<std::size_t>(k) * points + i][c];
             filtered = series;
             int k = 0;
             while (k < frames) {  // finite runs
                 while (k < frames && std::isnan(series[static_cast<std::size_t>(k)])) ++k;
                 const int start = k;
                 while (k < frames && !std::isnan(series[static_cast<std::size_t>(k)])) ++k;
-                if (k - start >= 2) filtfilt(sections, &series[static_cast<std::size_t>(start)], k - start, pad, buf,
-                                             &filtered[static_cast<std::size_t>(start)]);
+                if (k - start >= 2)
+                    filtfilt(sections, &series[static_cast<std::size_t>(start)], k - start, pad,
+                             buf, &filtered[static_cast<std::size_t>(start)]);
             }
             for (int q = 0; q < frames; ++q)
-                positions[static_cast<std::size_t>(q) * points + i][c] = filtered[static_cast<std::size_t>(q)];
+                positions[static_cast<std::size_t>(q) * points + i][c] =
+                    filtered[static_cast<std::size_t>(q)];
         }
 }
 

@@ -30,9 +30,12 @@ void shape_directional(const Kinematics& kin, const JointSet& joints, int block_
                 den += speed * speed * speed;          // ‖v‖³
             }
             double r;
-            if (std::isnan(num) || std::isnan(den)) r = nan;
-            else if (den < kMinSpeed3 * (k1 - k0)) r = kSlow;
-            else r = num / den;
+            if (std::isnan(num) || std::isnan(den))
+                r = nan;
+            else if (den < kMinSpeed3 * (k1 - k0))
+                r = kSlow;
+            else
+                r = num / den;
             s.ratio[static_cast<std::size_t>(b) * p + q] = r;
         }
     }
@@ -49,13 +52,16 @@ void shape_directional(const Kinematics& kin, const JointSet& joints, int block_
         double prev = first;
         for (int b = 0; b < blocks; ++b) {
             double& r = s.ratio[static_cast<std::size_t>(b) * p + q];
-            if (r == kSlow) r = prev;
-            else if (!std::isnan(r)) prev = r;
+            if (r == kSlow)
+                r = prev;
+            else if (!std::isnan(r))
+                prev = r;
         }
     }
     for (int b = 0; b < blocks; ++b) {
         double sd = 0.0;  // Σ_i α_i ratio_i
-        for (int q = 0; q < p; ++q) sd += joints.alpha[q] * s.ratio[static_cast<std::size_t>(b) * p + q];
+        for (int q = 0; q < p; ++q)
+            sd += joints.alpha[q] * s.ratio[static_cast<std::size_t>(b) * p + q];
         s.block[static_cast<std::size_t>(b)] = sd;
     }
     // Linear interpolation between block centres, constant beyond the first/last centre.
@@ -69,7 +75,8 @@ void shape_directional(const Kinematics& kin, const JointSet& joints, int block_
         }
         const double c1 = s.centre[static_cast<std::size_t>(b) + 1];
         const double t = (k - c0) / (c1 - c0);
-        const double y0 = s.block[static_cast<std::size_t>(b)], y1 = s.block[static_cast<std::size_t>(b) + 1];
+        const double y0 = s.block[static_cast<std::size_t>(b)],
+                     y1 = s.block[static_cast<std::size_t>(b) + 1];
         out[static_cast<std::size_t>(k)] = y0 + t * (y1 - y0);
     }
 }

@@ -18,8 +18,8 @@ namespace iamatree::descriptors {
 inline constexpr double kShapeMinSpeed_mps = 0.05;
 
 struct ShapeScratch {
-    std::vector<double> ratio;  // per block and joint
-    std::vector<double> block;  // per block: SD(b)
+    std::vector<double> ratio;   // per block and joint
+    std::vector<double> block;   // per block: SD(b)
     std::vector<double> centre;  // per block: centre frame
 };
 void shape_directional(const Kinematics& kin, const JointSet& joints, int block_frames,

@@ -38,7 +38,7 @@ void space_effort(const SeriesView& x, const JointSet& joints, int T, WindowAlig
         double sum = 0.0;
         for (int q = 0; q < p; ++q) {
             const int i = joints.index[q];
-            const double len = c_hi[q] - c_lo[q];                       // L_i
+            const double len = c_hi[q] - c_lo[q];                            // L_i
             const double disp = glm::length(x.at(w.hi, i) - x.at(w.lo, i));  // D_i
             sum += joints.alpha[q] * (len + kSpaceEpsilon_m) / (disp + kSpaceEpsilon_m);
         }

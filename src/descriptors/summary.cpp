@@ -39,7 +39,8 @@ Stats stats_of(const std::vector<double>& values) {
     return st;
 }
 
-std::string summary_json(const DescriptorTable& t, const std::string& source, const AnalysisOptions& o) {
+std::string summary_json(const DescriptorTable& t, const std::string& source,
+                         const AnalysisOptions& o) {
     nlohmann::ordered_json j;
     j["format"] = "iamatree-descriptor-summary";
     j["version"] = 1;
@@ -56,17 +57,21 @@ std::string summary_json(const DescriptorTable& t, const std::string& source, co
                     {"weight_window_s", o.weight_window_s},
                     {"shape_block_s", o.shape_block_s},
                     {"shape_joints", "hands"},
-                    {"lowpass", o.lowpass ? nlohmann::ordered_json(o.lowpass_hz) : nlohmann::ordered_json(nullptr)},
+                    {"lowpass", o.lowpass ? nlohmann::ordered_json(o.lowpass_hz)
+                                          : nlohmann::ordered_json(nullptr)},
                     {"gaps", o.gaps},
                     {"com_model", "de Leva male"}};
     nlohmann::ordered_json d = nlohmann::ordered_json::object();
-    auto num = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+    auto num = [](double v) {
+        return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+    };
     for (const std::string& name : descriptor_names()) {
         auto it = t.columns.find(name);
         if (it == t.columns.end()) continue;
         const Stats s = stats_of(it->second);
-        d[name] = {{"mean", num(s.mean)}, {"std", num(s.std)}, {"min", num(s.min)}, {"max", num(s.max)},
-                   {"p5", num(s.p5)},     {"p95", num(s.p95)}, {"finite_frames", s.count}};
+        d[name] = {{"mean", num(s.mean)},     {"std", num(s.std)}, {"min", num(s.min)},
+                   {"max", num(s.max)},       {"p5", num(s.p5)},   {"p95", num(s.p95)},
+                   {"finite_frames", s.count}};
     }
     j["descriptors"] = d;
     return j.dump(2) + "\n";

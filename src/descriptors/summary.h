@@ -20,6 +20,7 @@ Stats stats_of(const std::vector<double>& values);  // NaN and ±inf skipped
 
 // JSON text: {"format":"iamatree-descriptor-summary","version":1,"source","rate_hz","frames",
 // "interpolant":"natural cubic spline","options":{...},"descriptors":{name:{mean,std,...}}}
-std::string summary_json(const DescriptorTable& t, const std::string& source, const AnalysisOptions& o);
+std::string summary_json(const DescriptorTable& t, const std::string& source,
+                         const AnalysisOptions& o);
 
 }  // namespace iamatree::descriptors

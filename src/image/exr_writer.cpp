@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "image/image_output_oiio.h"
 #include "core/error.h"
+#include "image/image_output_oiio.h"
 
 namespace iamatree::image {
 namespace {
@@ -14,8 +14,8 @@ constexpr int kZChannel = 10;
 }  // namespace
 
 std::vector<std::string> exr_channel_names() {
-    return {"R", "G", "B", "A", "albedo.R", "albedo.G", "albedo.B",
-            "N.X", "N.Y", "N.Z", "Z", "sampleCount"};
+    return {"R",        "G",   "B",   "A",   "albedo.R", "albedo.G",
+            "albedo.B", "N.X", "N.Y", "N.Z", "Z",        "sampleCount"};
 }
 
 void write_exr(const Film& film, const std::filesystem::path& path, const ExrMetadata& md) {
@@ -23,7 +23,7 @@ void write_exr(const Film& film, const std::filesystem::path& path, const ExrMet
     OIIO::ImageSpec spec(film.width, film.height, kChannels, OIIO::TypeDesc::HALF);
     spec.channelnames = exr_channel_names();
     spec.channelformats.assign(kChannels, OIIO::TypeDesc::HALF);
-    spec.channelformats[kZChannel] = OIIO::TypeDesc::FLOAT;      // measurement channels in float
+    spec.channelformats[kZChannel] = OIIO::TypeDesc::FLOAT;  // measurement channels in float
     spec.channelformats[kZChannel + 1] = OIIO::TypeDesc::FLOAT;
     spec.alpha_channel = 3;
     spec.z_channel = kZChannel;
@@ -45,9 +45,16 @@ void write_exr(const Film& film, const std::filesystem::path& path, const ExrMet
     for (std::size_t i = 0; i < film.pixel_count(); ++i) {
         float* p = &pixels[i * kChannels];
         const Vec4f& c = film.beauty[i];
-        p[0] = c.r; p[1] = c.g; p[2] = c.b; p[3] = c.a;
-        p[4] = film.albedo[i].r; p[5] = film.albedo[i].g; p[6] = film.albedo[i].b;
-        p[7] = film.normal[i].x; p[8] = film.normal[i].y; p[9] = film.normal[i].z;
+        p[0] = c.r;
+        p[1] = c.g;
+        p[2] = c.b;
+        p[3] = c.a;
+        p[4] = film.albedo[i].r;
+        p[5] = film.albedo[i].g;
+        p[6] = film.albedo[i].b;
+        p[7] = film.normal[i].x;
+        p[8] = film.normal[i].y;
+        p[9] = film.normal[i].z;
         p[10] = film.depth[i];
         p[11] = film.sample_count[i];
     }

@@ -9,7 +9,8 @@ namespace iamatree::image {
 void Film::reset(int w, int h) {
     if (w <= 0 || h <= 0 || static_cast<long long>(w) * h > (1LL << 28))
         throw_input_error(SourceLoc{}, "film resolution " + std::to_string(w) + "x" +
-                                           std::to_string(h) + " out of range (expected 1..16384 each)");
+                                           std::to_string(h) +
+                                           " out of range (expected 1..16384 each)");
     width = w;
     height = h;
     const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);

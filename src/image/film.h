@@ -11,18 +11,19 @@ namespace iamatree::image {
 
 struct Film {
     int width = 0, height = 0;
-    std::vector<Vec4f> beauty;       // R,G,B scene-linear Rec.709; A = primary-ray coverage
-    std::vector<Vec3f> albedo;       // first-hit reflectance (0 where the camera sees the sky)
-    std::vector<Vec3f> normal;       // first-hit world-space unit normal facing the camera (0 on sky)
-    std::vector<float> depth;        // camera-space distance along the view axis; +inf on sky
-    std::vector<float> sample_count; // samples accepted into the pixel (non-finite ones rejected)
+    std::vector<Vec4f> beauty;  // R,G,B scene-linear Rec.709; A = primary-ray coverage
+    std::vector<Vec3f> albedo;  // first-hit reflectance (0 where the camera sees the sky)
+    std::vector<Vec3f> normal;  // first-hit world-space unit normal facing the camera (0 on sky)
+    std::vector<float> depth;   // camera-space distance along the view axis; +inf on sky
+    std::vector<float> sample_count;  // samples accepted into the pixel (non-finite ones rejected)
 
     Film() = default;
     Film(int w, int h) { reset(w, h); }
     // Resizes and clears every channel.
     void reset(int w, int h);
     std::size_t index(int x, int y) const {
-        return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+        return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+               static_cast<std::size_t>(x);
     }
     std::size_t pixel_count() const { return beauty.size(); }
 };

@@ -43,10 +43,14 @@ FilterKind filter_from_name(const std::string& name) {
 
 const char* filter_name(FilterKind kind) {
     switch (kind) {
-        case FilterKind::Box: return "box";
-        case FilterKind::Triangle: return "triangle";
-        case FilterKind::Gaussian: return "gaussian";
-        case FilterKind::BlackmanHarris: return "blackman-harris";
+        case FilterKind::Box:
+            return "box";
+        case FilterKind::Triangle:
+            return "triangle";
+        case FilterKind::Gaussian:
+            return "gaussian";
+        case FilterKind::BlackmanHarris:
+            return "blackman-harris";
     }
     return "?";
 }

@@ -12,6 +12,7 @@ namespace iamatree::image::detail {
 // `format` is an OIIO format name ("openexr", "png", "tiff", "jpeg"): the temporary name's
 // extension must not decide it.
 void write_oiio_atomically(const std::filesystem::path& path, const std::string& format,
-                           const OIIO::ImageSpec& spec, OIIO::TypeDesc pixel_type, const void* pixels);
+                           const OIIO::ImageSpec& spec, OIIO::TypeDesc pixel_type,
+                           const void* pixels);
 
 }  // namespace iamatree::image::detail

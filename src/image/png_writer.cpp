@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "image/image_output_oiio.h"
 #include "core/error.h"
+#include "image/image_output_oiio.h"
 
 namespace iamatree::image {
 

@@ -33,16 +33,18 @@ Vec3f ViewTransform::apply(const Vec3f& linear) const {
 
 std::string ViewTransform::describe() const {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%s, exposure %+.2f EV",
-                  kind == ViewKind::Filmic ? "filmic (Narkowicz ACES fit) + sRGB OETF" : "sRGB OETF",
-                  exposure_ev);
+    std::snprintf(
+        buf, sizeof buf, "%s, exposure %+.2f EV",
+        kind == ViewKind::Filmic ? "filmic (Narkowicz ACES fit) + sRGB OETF" : "sRGB OETF",
+        exposure_ev);
     return buf;
 }
 
 ViewKind view_from_name(const std::string& name) {
     if (name == "srgb") return ViewKind::Srgb;
     if (name == "filmic") return ViewKind::Filmic;
-    throw_input_error(SourceLoc{}, "unknown view transform '" + name + "' (expected srgb or filmic)");
+    throw_input_error(SourceLoc{},
+                      "unknown view transform '" + name + "' (expected srgb or filmic)");
 }
 
 }  // namespace iamatree::image

@@ -24,17 +24,21 @@ ControlSample lerp(const ControlSample& a, const ControlSample& b, double t) {
     return s;
 }
 
-Controls::Controls(double rate_hz, std::vector<ControlSample> samples, double leaf_velocity_unit_m_s)
+Controls::Controls(double rate_hz, std::vector<ControlSample> samples,
+                   double leaf_velocity_unit_m_s)
     : m_rate_hz(rate_hz), m_samples(std::move(samples)), m_velocity_unit(leaf_velocity_unit_m_s) {
     if (m_samples.empty()) m_samples.emplace_back();
 }
 
 Controls Controls::constant(const ControlSample& s, double rate_hz, int frames, double unit) {
-    return Controls(rate_hz, std::vector<ControlSample>(static_cast<std::size_t>(std::max(frames, 1)), s),
+    return Controls(rate_hz,
+                    std::vector<ControlSample>(static_cast<std::size_t>(std::max(frames, 1)), s),
                     unit);
 }
 
-double Controls::duration_s() const { return static_cast<double>(m_samples.size() - 1) / m_rate_hz; }
+double Controls::duration_s() const {
+    return static_cast<double>(m_samples.size() - 1) / m_rate_hz;
+}
 
 ControlSample Controls::at(long long k, double frac) const {
     const long long last = static_cast<long long>(m_samples.size()) - 1;
@@ -55,9 +59,9 @@ namespace {
 
 // The window (frames at 200 Hz) `iamatree analyze` computes each column with (paper windows).
 int native_window(const std::string& column) {
-    static const std::map<std::string, int> k = {{"flow_effort", 20},      {"time_effort", 10},
-                                                 {"time_effort_1", 1},     {"space_effort", 10},
-                                                 {"weight_effort", 20},    {"shape_directional", 10}};
+    static const std::map<std::string, int> k = {{"flow_effort", 20},   {"time_effort", 10},
+                                                 {"time_effort_1", 1},  {"space_effort", 10},
+                                                 {"weight_effort", 20}, {"shape_directional", 10}};
     auto it = k.find(column);
     return it == k.end() ? 1 : it->second;
 }
@@ -70,10 +74,11 @@ ColumnSource resolve_column(const MappingRow& row, const std::string& base, doub
     // A different window is built from the per-frame column by a trailing mean in the mapping.
     std::string per_frame = base == "time_effort" ? "time_effort_1" : (native == 1 ? base : "");
     if (per_frame.empty())
-        throw_input_error(row.file, row.line,
-                          "descriptor " + base + " is computed by analyze with a window of " +
-                              std::to_string(native) + " frames; window " + std::to_string(row.window) +
-                              " is not available (expected window = " + std::to_string(native) + ")");
+        throw_input_error(
+            row.file, row.line,
+            "descriptor " + base + " is computed by analyze with a window of " +
+                std::to_string(native) + " frames; window " + std::to_string(row.window) +
+                " is not available (expected window = " + std::to_string(native) + ")");
     const int extra = std::max(1, static_cast<int>(std::lround(row.window * rate_hz / 200.0)));
     return {per_frame, extra};
 }
@@ -128,15 +133,33 @@ double apply_row(const MappingRow& row, const descriptors::Range& r, double x) {
 
 void assign(ControlSample& s, Parameter p, int component, double v) {
     switch (p) {
-        case Parameter::CenterOffset: s.center_offset[component] = v; break;
-        case Parameter::RestLengthScale: s.rest_length_scale = v; break;
-        case Parameter::SpringFactor: s.spring_factor = v; break;
-        case Parameter::M1Z: s.m1_z = v; break;
-        case Parameter::LeafRate: s.leaf_rate = v; break;
-        case Parameter::LeafVz: s.leaf_vz = v; break;
-        case Parameter::LeafSpread: s.leaf_spread = v; break;
-        case Parameter::LeafHue: s.leaf_hue = v; break;
-        case Parameter::LeafValue: s.leaf_value = v; break;
+        case Parameter::CenterOffset:
+            s.center_offset[component] = v;
+            break;
+        case Parameter::RestLengthScale:
+            s.rest_length_scale = v;
+            break;
+        case Parameter::SpringFactor:
+            s.spring_factor = v;
+            break;
+        case Parameter::M1Z:
+            s.m1_z = v;
+            break;
+        case Parameter::LeafRate:
+            s.leaf_rate = v;
+            break;
+        case Parameter::LeafVz:
+            s.leaf_vz = v;
+            break;
+        case Parameter::LeafSpread:
+            s.leaf_spread = v;
+            break;
+        case Parameter::LeafHue:
+            s.leaf_hue = v;
+            break;
+        case Parameter::LeafValue:
+            s.leaf_value = v;
+            break;
     }
 }
 

@@ -10,13 +10,15 @@
 namespace iamatree::mapping {
 
 const std::vector<std::string>& parameter_names() {
-    static const std::vector<std::string> k = {"center_offset", "rest_length_scale", "spring_factor",
-                                               "m1_z",          "leaf_rate",         "leaf_vz",
-                                               "leaf_spread",   "leaf_hue",          "leaf_value"};
+    static const std::vector<std::string> k = {
+        "center_offset", "rest_length_scale", "spring_factor", "m1_z",      "leaf_rate",
+        "leaf_vz",       "leaf_spread",       "leaf_hue",      "leaf_value"};
     return k;
 }
 
-std::string parameter_name(Parameter p) { return parameter_names().at(static_cast<std::size_t>(p)); }
+std::string parameter_name(Parameter p) {
+    return parameter_names().at(static_cast<std::size_t>(p));
+}
 
 const std::string& default_mapping_text() {
     static const std::string k =
@@ -44,9 +46,11 @@ MappingRow parse_row(const TomlTable& t) {
     r.file = t.file();
     r.line = t.line();
     const std::string param = t.choice("parameter", "", parameter_names());
-    if (param.empty()) t.fail("parameter", "missing (expected one of the parameters of docs/MAPPING.md)");
+    if (param.empty())
+        t.fail("parameter", "missing (expected one of the parameters of docs/MAPPING.md)");
     r.parameter = static_cast<Parameter>(
-        std::find(parameter_names().begin(), parameter_names().end(), param) - parameter_names().begin());
+        std::find(parameter_names().begin(), parameter_names().end(), param) -
+        parameter_names().begin());
     r.descriptor = t.required_string("descriptor");
     const bool vector = r.parameter == Parameter::CenterOffset;
     const bool ok = vector ? is_column(r.descriptor + "_x") && is_column(r.descriptor + "_y") &&
@@ -56,8 +60,9 @@ MappingRow parse_row(const TomlTable& t) {
         t.fail("descriptor", "unknown descriptor '" + r.descriptor + "' for " + param +
                                  " (expected one of: " + known_descriptors(vector) + ")");
     r.window = static_cast<int>(t.integer("window", 1, 1, 2000));
-    r.scaling = t.choice("scaling", "calibrated", {"calibrated", "raw"}) == "raw" ? Scaling::Raw
-                                                                                   : Scaling::Calibrated;
+    r.scaling = t.choice("scaling", "calibrated", {"calibrated", "raw"}) == "raw"
+                    ? Scaling::Raw
+                    : Scaling::Calibrated;
     const auto range = t.number_array("range");
     if (range.size() != 2) t.fail("range", "expected [lo, hi] (2 numbers)");
     r.range_lo = range[0];
@@ -69,9 +74,13 @@ MappingRow parse_row(const TomlTable& t) {
     r.effect = t.string("effect", "");
     if (r.scaling == Scaling::Raw) {
         if (!(r.range_lo < r.range_hi))
-            t.fail("range", "raw scaling needs range = [min, max] with min < max (the limits of the parameter)");
-        if (r.decreasing) t.fail("direction", "direction applies to calibrated scaling (use a negative scale)");
-        if (!t.has("scale")) t.fail("scale", "missing (raw scaling: parameter = scale * descriptor)");
+            t.fail("range",
+                   "raw scaling needs range = [min, max] with min < max (the limits of the "
+                   "parameter)");
+        if (r.decreasing)
+            t.fail("direction", "direction applies to calibrated scaling (use a negative scale)");
+        if (!t.has("scale"))
+            t.fail("scale", "missing (raw scaling: parameter = scale * descriptor)");
     } else if (t.has("scale")) {
         t.fail("scale", "scale applies to raw scaling only (calibrated rows use range)");
     }
@@ -120,7 +129,8 @@ Mapping load_mapping(const std::string& path) {
 }
 
 Mapping default_mapping() {
-    static const TomlDocument doc = parse_toml_string(default_mapping_text(), "table1.toml (embedded)");
+    static const TomlDocument doc =
+        parse_toml_string(default_mapping_text(), "table1.toml (embedded)");
     Mapping m = parse_mapping(doc.root());
     m.source = "table1";
     return m;

@@ -27,16 +27,16 @@ std::string parameter_name(Parameter p);
 enum class Scaling { Calibrated, Raw };
 
 struct MappingRow {
-    std::string descriptor;   // column of the descriptor table ("com_offset" -> _x/_y/_z)
-    int window = 1;           // frames at 200 Hz (the paper's windows)
+    std::string descriptor;  // column of the descriptor table ("com_offset" -> _x/_y/_z)
+    int window = 1;          // frames at 200 Hz (the paper's windows)
     Parameter parameter = Parameter::RestLengthScale;
     Scaling scaling = Scaling::Calibrated;
     double range_lo = 0.0, range_hi = 1.0;
     bool decreasing = false;  // calibrated: param = hi - n (hi - lo)
     bool clamp = true;
-    double scale = 1.0;       // raw: param = scale * x
+    double scale = 1.0;  // raw: param = scale * x
     std::string effect;
-    std::string file;         // where the row was read, for messages
+    std::string file;  // where the row was read, for messages
     int line = 0;
 };
 

@@ -17,9 +17,7 @@ std::string lower(std::string s) {
     return s;
 }
 
-bool zero_length_end_site(const BvhJoint& j) {
-    return j.end_site && glm::length(j.offset) <= 1e-9;
-}
+bool zero_length_end_site(const BvhJoint& j) { return j.end_site && glm::length(j.offset) <= 1e-9; }
 
 // Sum of local bone lengths from `from` up to (not including) ancestor `to`; -1 if `to` is
 // not an ancestor.
@@ -100,7 +98,8 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
     m.source = bvh.source;
     m.format = "bvh";
     m.fps = 1.0 / snap_frame_time(bvh.frame_time_s);
-    if (std::abs(m.fps - std::round(m.fps)) <= 1e-9 * m.fps) m.fps = std::round(m.fps);  // 30, not 30.000000000000004
+    if (std::abs(m.fps - std::round(m.fps)) <= 1e-9 * m.fps)
+        m.fps = std::round(m.fps);  // 30, not 30.000000000000004
     m.frame_count = bvh.frame_count;
     m.up_axis_in = options.up_axis.empty() ? "y" : lower(options.up_axis);
 
@@ -114,9 +113,11 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
     const int np = m.point_count();
     // Memory guard for hierarchies with many channel-less joints (positions are 24 B each).
     if (static_cast<double>(bvh.frame_count) * np > kMaxPointFrames)
-        throw_input_error(bvh.source, 0, "motion too large: " + std::to_string(bvh.frame_count) + " frames x " +
-                                             std::to_string(np) + " points (limit " +
-                                             std::to_string(static_cast<long long>(kMaxPointFrames)) + " point-frames)");
+        throw_input_error(bvh.source, 0,
+                          "motion too large: " + std::to_string(bvh.frame_count) + " frames x " +
+                              std::to_string(np) + " points (limit " +
+                              std::to_string(static_cast<long long>(kMaxPointFrames)) +
+                              " point-frames)");
     // World positions in file units, project axes; scaled once the unit is known.
     m.positions.resize(static_cast<std::size_t>(bvh.frame_count) * np);
     for (int f = 0; f < bvh.frame_count; ++f) {
@@ -126,8 +127,10 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
                 const Vec3 p = axes.apply(frame[i]);
                 if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
                     std::abs(p.x) + std::abs(p.y) + std::abs(p.z) > 1e12)
-                    throw_input_error(bvh.source, 0, "forward kinematics overflowed at frame " + std::to_string(f) +
-                                                         " (implausible OFFSET or position values)");
+                    throw_input_error(bvh.source, 0,
+                                      "forward kinematics overflowed at frame " +
+                                          std::to_string(f) +
+                                          " (implausible OFFSET or position values)");
                 m.positions[static_cast<std::size_t>(f) * np + point_of[i]] = p;
             }
     }
@@ -148,14 +151,16 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
             extent.push_back(hi - lo);
         }
         const std::size_t k = std::min(extent.size() * 95 / 100, extent.size() - 1);
-        std::nth_element(extent.begin(), extent.begin() + static_cast<std::ptrdiff_t>(k), extent.end());
+        std::nth_element(extent.begin(), extent.begin() + static_cast<std::ptrdiff_t>(k),
+                         extent.end());
         raw_height = extent[k];
     }
     m.units_in = options.units.empty() ? infer_units_from_stature(raw_height) : options.units;
     const double scale = metres_per_unit(m.units_in, bvh.source);
     m.stature_m = raw_height * scale;
     for (Vec3& p : m.positions) p *= scale;
-    for (int r = 0; r < kRoleCount; ++r) m.roles[r] = node_roles[r] >= 0 ? point_of[node_roles[r]] : -1;
+    for (int r = 0; r < kRoleCount; ++r)
+        m.roles[r] = node_roles[r] >= 0 ? point_of[node_roles[r]] : -1;
     return m;
 }
 

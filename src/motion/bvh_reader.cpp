@@ -12,7 +12,9 @@
 namespace iamatree::motion {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
 
 bool iequals(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
@@ -68,7 +70,8 @@ public:
         while (m_pos < m_text.size() && (m_text[m_pos] == ' ' || m_text[m_pos] == '\t')) ++m_pos;
         m_token_line = m_line;
         const std::size_t start = m_pos;
-        while (m_pos < m_text.size() && m_text[m_pos] != '\n' && m_text[m_pos] != '\r' && m_text[m_pos] != '{')
+        while (m_pos < m_text.size() && m_text[m_pos] != '\n' && m_text[m_pos] != '\r' &&
+               m_text[m_pos] != '{')
             ++m_pos;
         std::string_view s = m_text.substr(start, m_pos - start);
         while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
@@ -94,9 +97,9 @@ public:
         std::size_t n = 0;
         m_token_line = m_line;
         for (;;) {
-            while (m_pos < m_text.size() && (m_text[m_pos] == ' ' || m_text[m_pos] == '\t' ||
-                                              m_text[m_pos] == '\r' || m_text[m_pos] == '\v' ||
-                                              m_text[m_pos] == '\f'))
+            while (m_pos < m_text.size() &&
+                   (m_text[m_pos] == ' ' || m_text[m_pos] == '\t' || m_text[m_pos] == '\r' ||
+                    m_text[m_pos] == '\v' || m_text[m_pos] == '\f'))
                 ++m_pos;
             if (m_pos >= m_text.size()) break;
             if (m_text[m_pos] == '\n') {
@@ -126,7 +129,8 @@ public:
             }
             if (!std::isfinite(v) || std::abs(v) > 1e9)
                 fail("value '" + printable(m_text.substr(m_pos, end - m_pos)) + "' is " +
-                     (std::isfinite(v) ? "implausibly large" : "not finite") + " (" + std::string(what) + ")");
+                     (std::isfinite(v) ? "implausibly large" : "not finite") + " (" +
+                     std::string(what) + ")");
             out.push_back(v);
             ++n;
             m_pos = end;
@@ -140,8 +144,12 @@ public:
     std::size_t remaining_bytes() const { return m_text.size() - m_pos; }
     int line() const { return m_token_line; }
     int current_line() const { return m_line; }
-    [[noreturn]] void fail(const std::string& message) const { throw_input_error(m_file, m_token_line, message); }
-    [[noreturn]] void fail_at(int line, const std::string& message) const { throw_input_error(m_file, line, message); }
+    [[noreturn]] void fail(const std::string& message) const {
+        throw_input_error(m_file, m_token_line, message);
+    }
+    [[noreturn]] void fail_at(int line, const std::string& message) const {
+        throw_input_error(m_file, line, message);
+    }
 
 private:
     void skip_space() {
@@ -231,7 +239,8 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
 
     // ROOT blocks (several ROOTs are read as a forest; their channels follow in file order).
     std::string_view t = tok.expect("ROOT");
-    if (!iequals(t, "ROOT")) tok.fail("expected ROOT after HIERARCHY, found '" + printable(t) + "'");
+    if (!iequals(t, "ROOT"))
+        tok.fail("expected ROOT after HIERARCHY, found '" + printable(t) + "'");
     for (;;) {
         if (stack.empty()) {
             // Between roots: another ROOT or MOTION.
@@ -249,7 +258,8 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
             BvhJoint& cur = bvh.joints[stack.back()];
             if (iequals(t, "CHANNELS")) {
                 if (cur.end_site) tok.fail("End Site cannot have CHANNELS");
-                if (!cur.channels.empty()) tok.fail("second CHANNELS line for joint '" + printable(cur.name) + "'");
+                if (!cur.channels.empty())
+                    tok.fail("second CHANNELS line for joint '" + printable(cur.name) + "'");
                 const double n = tok.number("channel count");
                 if (n != std::floor(n) || n < 0 || n > 6)
                     tok.fail("channel count must be an integer 0..6, found " + std::to_string(n));
@@ -259,7 +269,8 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
                     BvhChannel ch{};
                     if (!channel_from_name(cn, ch))
                         tok.fail("unknown channel '" + printable(cn) +
-                                 "' (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation)");
+                                 "' (expected Xposition, Yposition, Zposition, Xrotation, "
+                                 "Yrotation or Zrotation)");
                     const unsigned bit = 1u << static_cast<unsigned>(ch);
                     if (seen & bit) tok.fail("channel '" + printable(cn) + "' listed twice");
                     seen |= bit;
@@ -285,7 +296,8 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
             } else if (iequals(t, "OFFSET")) {
                 tok.fail("second OFFSET for joint '" + printable(cur.name) + "'");
             } else {
-                tok.fail("unknown keyword '" + printable(t) + "' in HIERARCHY (expected CHANNELS, JOINT, End Site or '}')");
+                tok.fail("unknown keyword '" + printable(t) +
+                         "' in HIERARCHY (expected CHANNELS, JOINT, End Site or '}')");
             }
         }
         t = tok.next();
@@ -308,7 +320,8 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
     std::string_view frames_tok = tok.expect("the frame count");
     std::int64_t declared = 0;
     {
-        auto [ptr, ec] = std::from_chars(frames_tok.data(), frames_tok.data() + frames_tok.size(), declared);
+        auto [ptr, ec] =
+            std::from_chars(frames_tok.data(), frames_tok.data() + frames_tok.size(), declared);
         if (ec != std::errc() || ptr != frames_tok.data() + frames_tok.size() || declared < 0)
             tok.fail("expected a non-negative integer frame count after 'Frames:', found '" +
                      printable(frames_tok) + "'");
@@ -325,7 +338,8 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
     }
     bvh.frame_time_s = tok.number("frame time");
     if (!(bvh.frame_time_s > 1e-6) || bvh.frame_time_s > 60.0)
-        tok.fail("frame time must be in (1e-6, 60] seconds, found " + std::to_string(bvh.frame_time_s));
+        tok.fail("frame time must be in (1e-6, 60] seconds, found " +
+                 std::to_string(bvh.frame_time_s));
     const int frame_time_line = tok.line();
     // Rest of the Frame Time line must be empty.
     {
@@ -339,7 +353,8 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
     const std::size_t per_frame = static_cast<std::size_t>(channel_total);
     {
         const std::size_t by_bytes = tok.remaining_bytes() / (2 * per_frame) + 1;
-        const std::size_t hint = std::min<std::size_t>(by_bytes, static_cast<std::size_t>(declared));
+        const std::size_t hint =
+            std::min<std::size_t>(by_bytes, static_cast<std::size_t>(declared));
         bvh.values.reserve(hint * per_frame);
     }
     std::int64_t frames = 0;
@@ -351,12 +366,13 @@ BvhFile parse_bvh(std::string_view text, std::string name) {
         if (n == 0) continue;
         if (n != per_frame)
             tok.fail_at(line, "frame line has " + std::to_string(n) + " values, expected " +
-                                  std::to_string(per_frame) + " (the total of the CHANNELS counts)");
+                                  std::to_string(per_frame) +
+                                  " (the total of the CHANNELS counts)");
         (void)before;
         ++frames;
         if (frames > declared)
-            tok.fail_at(line, "more frame lines than 'Frames: " + std::to_string(declared) + "' (line " +
-                                  std::to_string(frames_line) + ")");
+            tok.fail_at(line, "more frame lines than 'Frames: " + std::to_string(declared) +
+                                  "' (line " + std::to_string(frames_line) + ")");
         if (frames > (std::int64_t{1} << 30)) tok.fail_at(line, "too many frames");
     }
     if (frames != declared)
@@ -371,8 +387,10 @@ BvhFile read_bvh_file(const std::string& path) {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
     if (!ec && size > kBvhMaxFileBytes)
-        throw_input_error(path, 0, "file is " + std::to_string(size >> 20) + " MiB; BVH input is limited to " +
-                                       std::to_string(kBvhMaxFileBytes >> 20) + " MiB");
+        throw_input_error(path, 0,
+                          "file is " + std::to_string(size >> 20) +
+                              " MiB; BVH input is limited to " +
+                              std::to_string(kBvhMaxFileBytes >> 20) + " MiB");
     const std::string text = read_file(path, kBvhMaxFileBytes);
     return parse_bvh(text, path);
 }

@@ -13,25 +13,32 @@
 
 namespace iamatree::motion {
 
-enum class BvhChannel : std::uint8_t { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
+enum class BvhChannel : std::uint8_t {
+    Xposition,
+    Yposition,
+    Zposition,
+    Xrotation,
+    Yrotation,
+    Zrotation
+};
 
 struct BvhJoint {
-    std::string name;       // End Sites are named "<parent>_end"
-    int parent = -1;        // index into BvhFile::joints; -1 for a ROOT
-    Vec3 offset{0.0};       // OFFSET, file units, file axes
+    std::string name;                  // End Sites are named "<parent>_end"
+    int parent = -1;                   // index into BvhFile::joints; -1 for a ROOT
+    Vec3 offset{0.0};                  // OFFSET, file units, file axes
     std::vector<BvhChannel> channels;  // in file order (rotation order = this order)
-    int first_channel = 0;  // index of channels[0] within a frame's values
+    int first_channel = 0;             // index of channels[0] within a frame's values
     bool end_site = false;
-    int line = 0;           // line of the ROOT/JOINT/End Site keyword
+    int line = 0;  // line of the ROOT/JOINT/End Site keyword
 };
 
 struct BvhFile {
-    std::string source;             // file name used in messages
-    std::vector<BvhJoint> joints;   // depth-first file order: parents before children
-    int channel_count = 0;          // values per frame
+    std::string source;            // file name used in messages
+    std::vector<BvhJoint> joints;  // depth-first file order: parents before children
+    int channel_count = 0;         // values per frame
     int frame_count = 0;
-    double frame_time_s = 0.0;      // as written (not snapped)
-    std::vector<double> values;     // frame-major, frame_count * channel_count
+    double frame_time_s = 0.0;   // as written (not snapped)
+    std::vector<double> values;  // frame-major, frame_count * channel_count
     double value(int frame, int channel) const {
         return values[static_cast<std::size_t>(frame) * channel_count + channel];
     }

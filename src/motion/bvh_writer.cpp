@@ -12,12 +12,18 @@ namespace {
 
 std::string_view channel_name(BvhChannel c) {
     switch (c) {
-        case BvhChannel::Xposition: return "Xposition";
-        case BvhChannel::Yposition: return "Yposition";
-        case BvhChannel::Zposition: return "Zposition";
-        case BvhChannel::Xrotation: return "Xrotation";
-        case BvhChannel::Yrotation: return "Yrotation";
-        case BvhChannel::Zrotation: return "Zrotation";
+        case BvhChannel::Xposition:
+            return "Xposition";
+        case BvhChannel::Yposition:
+            return "Yposition";
+        case BvhChannel::Zposition:
+            return "Zposition";
+        case BvhChannel::Xrotation:
+            return "Xrotation";
+        case BvhChannel::Yrotation:
+            return "Yrotation";
+        case BvhChannel::Zrotation:
+            return "Zrotation";
     }
     return "?";
 }
@@ -77,8 +83,8 @@ void validate(const BvhDocument& doc) {
     const std::size_t expected =
         static_cast<std::size_t>(doc.frame_count) * static_cast<std::size_t>(doc.channel_count());
     if (doc.values.size() != expected)
-        throw_internal_error("BVH writer: " + std::to_string(doc.values.size()) + " values, expected " +
-                             std::to_string(expected));
+        throw_internal_error("BVH writer: " + std::to_string(doc.values.size()) +
+                             " values, expected " + std::to_string(expected));
     for (double v : doc.values)
         if (!std::isfinite(v)) throw_internal_error("BVH writer: non-finite channel value");
 }

@@ -14,10 +14,10 @@ enum class BvhChannel { Xposition, Yposition, Zposition, Xrotation, Yrotation, Z
 
 struct BvhJointDef {
     std::string name;
-    int parent = -1;                // index of the parent joint; -1 for the ROOT
-    Vec3 offset{0.0};               // from the parent joint, in the file's units
+    int parent = -1;   // index of the parent joint; -1 for the ROOT
+    Vec3 offset{0.0};  // from the parent joint, in the file's units
     std::vector<BvhChannel> channels;
-    std::optional<Vec3> end_site;   // End Site OFFSET, for leaf joints that have one
+    std::optional<Vec3> end_site;  // End Site OFFSET, for leaf joints that have one
 };
 
 struct BvhDocument {

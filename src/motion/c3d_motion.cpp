@@ -28,7 +28,8 @@ double metres_per_unit(const C3dFile& f, const LoadOptions& o, std::string& unit
     if (u == "in" || u == "inch" || u == "inches") return 0.0254;
     if (!o.units.empty())
         throw_input_error(SourceLoc{}, "--units '" + o.units + "' (expected mm, cm, m or in)");
-    if (!u.empty()) warn(f.name + ": POINT:UNITS '" + f.units + "' is not mm/cm/m/in; assuming millimetres");
+    if (!u.empty())
+        warn(f.name + ": POINT:UNITS '" + f.units + "' is not mm/cm/m/in; assuming millimetres");
     units_in = "mm";
     return 0.001;
 }
@@ -41,18 +42,20 @@ Vec3 to_z_up(const Vec3& p, char up) {
     return p;
 }
 
-MarkerSetMatch select_marker_set(const C3dFile& f, const LoadOptions& o, std::vector<MarkerSet>& owned) {
+MarkerSetMatch select_marker_set(const C3dFile& f, const LoadOptions& o,
+                                 std::vector<MarkerSet>& owned) {
     const auto& builtin = builtin_marker_sets();
     if (o.markerset == "none") return {};
     if (o.markerset.empty()) {
         MarkerSetMatch m = choose_marker_set(builtin, f.labels);
         if (!m.set) {
             if (f.point_count > 0)
-                warn(f.name + ": no marker set matches the labels; no body roles assigned (missing: " +
+                warn(f.name +
+                     ": no marker set matches the labels; no body roles assigned (missing: " +
                      role_list(required_roles()) + "; give --markerset FILE)");
         } else if (!m.complete()) {
-            warn(f.name + ": no marker set supplies every required role; best match '" + m.set->name +
-                 "' is missing: " + role_list(m.missing_required));
+            warn(f.name + ": no marker set supplies every required role; best match '" +
+                 m.set->name + "' is missing: " + role_list(m.missing_required));
         }
         return m;
     }
@@ -64,19 +67,22 @@ MarkerSetMatch select_marker_set(const C3dFile& f, const LoadOptions& o, std::ve
         if (!std::filesystem::is_regular_file(o.markerset, ec)) {
             std::string names;
             for (const auto& s : builtin) names += (names.empty() ? "" : ", ") + s.name;
-            throw_input_error(SourceLoc{}, "--markerset '" + o.markerset + "': no such marker set (expected one of " +
-                                               names + ", none, or a .toml file)");
+            throw_input_error(SourceLoc{}, "--markerset '" + o.markerset +
+                                               "': no such marker set (expected one of " + names +
+                                               ", none, or a .toml file)");
         }
         owned.push_back(load_marker_set_file(o.markerset));
         set = &owned.back();
     }
     MarkerSetMatch m = match_marker_set(*set, f.labels);
     if (m.roles.empty())
-        throw_input_error(SourceLoc{f.name, 0, -1}, "marker set '" + set->name +
-                                                        "' matches none of the labels (missing roles: " +
-                                                        role_list(m.missing_required) + ")");
+        throw_input_error(SourceLoc{f.name, 0, -1},
+                          "marker set '" + set->name +
+                              "' matches none of the labels (missing roles: " +
+                              role_list(m.missing_required) + ")");
     if (!m.complete())
-        warn(f.name + ": marker set '" + set->name + "' is missing required roles: " + role_list(m.missing_required));
+        warn(f.name + ": marker set '" + set->name +
+             "' is missing required roles: " + role_list(m.missing_required));
     return m;
 }
 
@@ -114,21 +120,25 @@ Motion c3d_to_motion(const C3dFile& f, const LoadOptions& o, C3dLoadReport* repo
     m.point_names = f.labels;
     for (const auto& rm : match.roles) {
         std::string name(role_name(rm.role));
-        while (std::find(m.point_names.begin(), m.point_names.end(), name) != m.point_names.end()) name += "*";
+        while (std::find(m.point_names.begin(), m.point_names.end(), name) != m.point_names.end())
+            name += "*";
         m.point_names.push_back(name);
     }
-    m.positions.assign(static_cast<std::size_t>(frames) * total, Vec3(std::numeric_limits<double>::quiet_NaN()));
+    m.positions.assign(static_cast<std::size_t>(frames) * total,
+                       Vec3(std::numeric_limits<double>::quiet_NaN()));
     const double k = rep.metres_per_unit;
     for (int fr = 0; fr < frames; ++fr)
         for (int p = 0; p < raw; ++p) {
             const float* s = &f.xyz[3 * (static_cast<std::size_t>(fr) * raw + p)];
-            m.positions[static_cast<std::size_t>(fr) * total + p] = to_z_up(Vec3(s[0], s[1], s[2]) * k, up_c);
+            m.positions[static_cast<std::size_t>(fr) * total + p] =
+                to_z_up(Vec3(s[0], s[1], s[2]) * k, up_c);
         }
 
     // Gaps of the raw markers first, so role points are built from filled trajectories.
-    rep.max_gap_frames = o.gap_fill_s > 0.0 && std::isfinite(o.gap_fill_s)
-                             ? static_cast<int>(std::floor(std::min(o.gap_fill_s * m.fps, 1e9) + 1e-9))
-                             : 0;
+    rep.max_gap_frames =
+        o.gap_fill_s > 0.0 && std::isfinite(o.gap_fill_s)
+            ? static_cast<int>(std::floor(std::min(o.gap_fill_s * m.fps, 1e9) + 1e-9))
+            : 0;
     rep.filled_samples = fill_gaps(m.positions, frames, total, rep.max_gap_frames);
 
     // Role points: weighted mean of the valid markers (all markers for affine combinations).
@@ -157,7 +167,8 @@ Motion c3d_to_motion(const C3dFile& f, const LoadOptions& o, C3dLoadReport* repo
         for (int mi : rm.markers) used.markers.push_back(f.labels[mi]);
         rep.roles.push_back(std::move(used));
     }
-    if (!m.has(Role::Root) && m.has(Role::Pelvis)) m.roles[static_cast<int>(Role::Root)] = m.role(Role::Pelvis);
+    if (!m.has(Role::Root) && m.has(Role::Pelvis))
+        m.roles[static_cast<int>(Role::Root)] = m.role(Role::Pelvis);
 
     if (match.set) {
         rep.markerset = match.set->name;

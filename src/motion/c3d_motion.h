@@ -20,8 +20,8 @@ struct C3dLoadReport {
         std::vector<std::string> markers;  // labels combined into the role's point
     };
     std::vector<RoleMarkers> roles;
-    std::vector<GapStats> gaps;       // per point of the Motion, after filling
-    int max_gap_frames = 0;           // fill limit used
+    std::vector<GapStats> gaps;  // per point of the Motion, after filling
+    int max_gap_frames = 0;      // fill limit used
     int filled_samples = 0;
     double metres_per_unit = 0.001;
 };
@@ -30,6 +30,7 @@ Motion load_c3d_motion(const std::string& path, const LoadOptions& options);
 
 // The conversion behind load_c3d_motion, on an already parsed file (also used by the fuzzer):
 // units -> metres, optional up-axis change, gap filling, marker-set roles as virtual points.
-Motion c3d_to_motion(const C3dFile& file, const LoadOptions& options, C3dLoadReport* report = nullptr);
+Motion c3d_to_motion(const C3dFile& file, const LoadOptions& options,
+                     C3dLoadReport* report = nullptr);
 
 }  // namespace iamatree::motion

@@ -25,8 +25,10 @@ std::string trim_right(std::string s) {
 // 128) and the high fraction in the first word; value = (-1)^s * 0.1f * 2^(e-128) with a hidden
 // leading 1 after the binary point. Exponent 0 is zero (or a reserved operand): return 0.
 float dec_to_float(const unsigned char* p) {
-    const std::uint32_t hi = static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8);
-    const std::uint32_t lo = static_cast<std::uint32_t>(p[2]) | (static_cast<std::uint32_t>(p[3]) << 8);
+    const std::uint32_t hi =
+        static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8);
+    const std::uint32_t lo =
+        static_cast<std::uint32_t>(p[2]) | (static_cast<std::uint32_t>(p[3]) << 8);
     const std::uint32_t bits = (hi << 16) | lo;
     const int exponent = static_cast<int>((bits >> 23) & 0xFF);
     if (exponent == 0) return 0.0f;
@@ -45,9 +47,12 @@ void fail_at(const std::string& file, std::size_t offset, const std::string& mes
 
 std::string_view processor_name(C3dProcessor p) {
     switch (p) {
-        case C3dProcessor::Intel: return "intel";
-        case C3dProcessor::Dec: return "dec";
-        case C3dProcessor::Mips: return "mips";
+        case C3dProcessor::Intel:
+            return "intel";
+        case C3dProcessor::Dec:
+            return "dec";
+        case C3dProcessor::Mips:
+            return "mips";
     }
     return "intel";
 }
@@ -65,13 +70,16 @@ float C3dDecoder::float32(const unsigned char* p) const {
     switch (processor) {
         case C3dProcessor::Intel:
             bits = static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
-                   (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+                   (static_cast<std::uint32_t>(p[2]) << 16) |
+                   (static_cast<std::uint32_t>(p[3]) << 24);
             break;
         case C3dProcessor::Mips:
-            bits = (static_cast<std::uint32_t>(p[0]) << 24) | (static_cast<std::uint32_t>(p[1]) << 16) |
+            bits = (static_cast<std::uint32_t>(p[0]) << 24) |
+                   (static_cast<std::uint32_t>(p[1]) << 16) |
                    (static_cast<std::uint32_t>(p[2]) << 8) | static_cast<std::uint32_t>(p[3]);
             break;
-        case C3dProcessor::Dec: return dec_to_float(p);
+        case C3dProcessor::Dec:
+            return dec_to_float(p);
     }
     float f;
     std::memcpy(&f, &bits, sizeof f);
@@ -107,7 +115,8 @@ std::vector<std::string> C3dParameter::strings() const {
     const std::size_t n = count();
     out.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
-        std::string s = (len == 0 || i * len >= chars.size()) ? std::string() : chars.substr(i * len, len);
+        std::string s =
+            (len == 0 || i * len >= chars.size()) ? std::string() : chars.substr(i * len, len);
         // Leading blanks are kept out too: some writers pad on the left.
         std::size_t b = 0;
         while (b < s.size() && s[b] == ' ') ++b;
@@ -164,19 +173,21 @@ C3dParameterSection parse_c3d_parameters(std::string_view bytes, std::size_t sta
         const std::size_t name_len = static_cast<std::size_t>(std::abs(name_len_signed));
         pos += 2;
         if (pos + name_len + 2 > size)
-            fail(record, "parameter record name: truncated (name length " + std::to_string(name_len) +
-                             ", file has " + std::to_string(size) + " bytes)");
+            fail(record, "parameter record name: truncated (name length " +
+                             std::to_string(name_len) + ", file has " + std::to_string(size) +
+                             " bytes)");
         std::string name = upper(trim_right(std::string(bytes.substr(pos, name_len))));
         pos += name_len;
         const std::size_t offset_field = pos;
         const int next_offset = dec.uint16(data + pos);
         pos += 2;
         // The record's own end, used only to bound its fields.
-        const std::size_t next = next_offset == 0 ? size : offset_field + static_cast<std::size_t>(next_offset);
+        const std::size_t next =
+            next_offset == 0 ? size : offset_field + static_cast<std::size_t>(next_offset);
         if (next_offset != 0 && next > size)
-            fail(offset_field, "parameter '" + name + "' next-record offset " +
-                                   std::to_string(next_offset) + " points past the end of the file (" +
-                                   std::to_string(size) + " bytes)");
+            fail(offset_field,
+                 "parameter '" + name + "' next-record offset " + std::to_string(next_offset) +
+                     " points past the end of the file (" + std::to_string(size) + " bytes)");
         if (id < 0) {
             C3dGroup g;
             g.id = -id;
@@ -184,7 +195,8 @@ C3dParameterSection parse_c3d_parameters(std::string_view bytes, std::size_t sta
             g.locked = locked;
             if (pos < size) {
                 const std::size_t dl = data[pos];
-                if (pos + 1 + dl <= size) g.description = trim_right(std::string(bytes.substr(pos + 1, dl)));
+                if (pos + 1 + dl <= size)
+                    g.description = trim_right(std::string(bytes.substr(pos + 1, dl)));
             }
             group_names[g.id] = g.name;
             section.groups.push_back(std::move(g));
@@ -222,7 +234,8 @@ C3dParameterSection parse_c3d_parameters(std::string_view bytes, std::size_t sta
                 p.numbers.resize(n);
                 p.raw.resize(n);
                 for (std::size_t i = 0; i < n; ++i) {
-                    const unsigned char* q = data + pos + i * static_cast<std::size_t>(std::abs(p.type));
+                    const unsigned char* q =
+                        data + pos + i * static_cast<std::size_t>(std::abs(p.type));
                     if (p.type == 1) {
                         p.raw[i] = static_cast<std::int8_t>(q[0]);
                         p.numbers[i] = p.raw[i];
@@ -238,7 +251,8 @@ C3dParameterSection parse_c3d_parameters(std::string_view bytes, std::size_t sta
             pos += static_cast<std::size_t>(nbytes);
             if (pos < size) {
                 const std::size_t dl = data[pos];
-                if (pos + 1 + dl <= size) p.description = trim_right(std::string(bytes.substr(pos + 1, dl)));
+                if (pos + 1 + dl <= size)
+                    p.description = trim_right(std::string(bytes.substr(pos + 1, dl)));
             }
             param_group_ids.push_back(id);
             section.parameters.push_back(std::move(p));

@@ -22,7 +22,9 @@ std::string_view processor_name(C3dProcessor p);  // "intel", "dec", "mips"
 struct C3dDecoder {
     C3dProcessor processor = C3dProcessor::Intel;
     std::int16_t int16(const unsigned char* p) const;
-    std::uint16_t uint16(const unsigned char* p) const { return static_cast<std::uint16_t>(int16(p)); }
+    std::uint16_t uint16(const unsigned char* p) const {
+        return static_cast<std::uint16_t>(int16(p));
+    }
     float float32(const unsigned char* p) const;
 };
 
@@ -30,15 +32,15 @@ struct C3dParameter {
     std::string group;  // upper-case group name
     std::string name;   // upper-case parameter name
     std::string description;
-    int type = 0;                  // -1 char, 1 byte, 2 int16, 4 float
-    std::vector<int> dims;         // empty = scalar
-    std::vector<double> numbers;   // numeric types, decoded (int16 signed, byte signed)
-    std::vector<std::int32_t> raw; // int16 as stored (for unsigned reinterpretation)
-    std::string chars;             // type -1: all characters, first dimension fastest
+    int type = 0;                   // -1 char, 1 byte, 2 int16, 4 float
+    std::vector<int> dims;          // empty = scalar
+    std::vector<double> numbers;    // numeric types, decoded (int16 signed, byte signed)
+    std::vector<std::int32_t> raw;  // int16 as stored (for unsigned reinterpretation)
+    std::string chars;              // type -1: all characters, first dimension fastest
     bool locked = false;
-    std::int64_t offset = 0;       // byte offset of the record in the file
+    std::int64_t offset = 0;  // byte offset of the record in the file
 
-    std::size_t count() const;     // number of elements (strings: number of strings)
+    std::size_t count() const;  // number of elements (strings: number of strings)
     // Element i as a number; int16 read as unsigned when `as_unsigned` (counts above 32767).
     double number(std::size_t i = 0, bool as_unsigned = false) const;
     // Type -1: the strings (dims[0] characters each), trailing blanks and NULs trimmed.

@@ -22,10 +22,10 @@ struct C3dFile {
     int point_count = 0;         // points per frame (POINT:USED)
     int first_frame = 1;         // 1-based frame number of the first sample
     int frame_count = 0;
-    std::string units;           // POINT:UNITS as stored ("mm", "m", ...), "" if absent
-    std::vector<std::string> labels;      // point_count unique labels
-    std::vector<std::string> label_notes; // what was changed to make them unique / non-empty
-    std::string x_screen, y_screen;       // POINT:X_SCREEN / Y_SCREEN ("" if absent)
+    std::string units;                     // POINT:UNITS as stored ("mm", "m", ...), "" if absent
+    std::vector<std::string> labels;       // point_count unique labels
+    std::vector<std::string> label_notes;  // what was changed to make them unique / non-empty
+    std::string x_screen, y_screen;        // POINT:X_SCREEN / Y_SCREEN ("" if absent)
 
     int analog_channels = 0;
     double analog_rate_hz = 0.0;
@@ -45,7 +45,9 @@ struct C3dFile {
 
     C3dParameterSection parameters;
 
-    float x(int frame, int point) const { return xyz[3 * (static_cast<std::size_t>(frame) * point_count + point)]; }
+    float x(int frame, int point) const {
+        return xyz[3 * (static_cast<std::size_t>(frame) * point_count + point)];
+    }
     bool valid(int frame, int point) const { return !std::isnan(x(frame, point)); }
 };
 

@@ -20,13 +20,15 @@ constexpr BodyTable kMale{{0.0694, 0.5002}, {0.4346, 0.5138}, {0.0271, 0.5772}, 
 constexpr BodyTable kFemale{{0.0668, 0.4841}, {0.4257, 0.4964}, {0.0255, 0.5754}, {0.0138, 0.4559},
                             {0.0056, 0.7474}, {0.1478, 0.3612}, {0.0481, 0.4352}, {0.0129, 0.50}};
 
-const BodyTable& table(BodyModel model) { return model == BodyModel::DeLevaFemale ? kFemale : kMale; }
+const BodyTable& table(BodyModel model) {
+    return model == BodyModel::DeLevaFemale ? kFemale : kMale;
+}
 
 void require_roles(const Motion& m) {
     static constexpr Role kRequired[] = {
-        Role::Neck, Role::Head, Role::LeftShoulder, Role::RightShoulder, Role::LeftElbow,
-        Role::RightElbow, Role::LeftHand, Role::RightHand, Role::LeftHip, Role::RightHip,
-        Role::LeftKnee, Role::RightKnee, Role::LeftAnkle, Role::RightAnkle};
+        Role::Neck,       Role::Head,      Role::LeftShoulder, Role::RightShoulder, Role::LeftElbow,
+        Role::RightElbow, Role::LeftHand,  Role::RightHand,    Role::LeftHip,       Role::RightHip,
+        Role::LeftKnee,   Role::RightKnee, Role::LeftAnkle,    Role::RightAnkle};
     std::string missing;
     for (Role r : kRequired)
         if (!m.has(r)) missing += (missing.empty() ? "" : ", ") + std::string(role_name(r));
@@ -41,7 +43,8 @@ void require_roles(const Motion& m) {
 std::vector<Vec3> center_of_mass(const Motion& m, BodyModel model) {
     require_roles(m);
     const BodyTable& t = table(model);
-    const int neck = m.role(Role::Neck), head = m.role(Role::Head), head_top = m.role(Role::HeadTop);
+    const int neck = m.role(Role::Neck), head = m.role(Role::Head),
+              head_top = m.role(Role::HeadTop);
     std::vector<Vec3> com(static_cast<std::size_t>(m.frame_count));
     // Segment CoM c = p_prox + r (p_dist - p_prox); CoM = sum m_s c_s / sum m_s (§1).
     auto seg = [](const Vec3& prox, const Vec3& dist, const SegmentParams& s) {
@@ -70,7 +73,8 @@ std::vector<Vec3> center_of_mass(const Motion& m, BodyModel model) {
             const Vec3 sh = m.at(f, s.shoulder), el = m.at(f, s.elbow), ha = m.at(f, s.hand);
             const Vec3 tip = s.hand_tip >= 0 ? m.at(f, s.hand_tip) : ha + 0.3 * (ha - el);
             const Vec3 hi = m.at(f, s.hip), kn = m.at(f, s.knee), an = m.at(f, s.ankle);
-            const Vec3 toe = s.toe >= 0 ? m.at(f, s.toe) : (s.toe_tip >= 0 ? m.at(f, s.toe_tip) : an);
+            const Vec3 toe =
+                s.toe >= 0 ? m.at(f, s.toe) : (s.toe_tip >= 0 ? m.at(f, s.toe_tip) : an);
             sum += seg(sh, el, t.upper_arm) + seg(el, ha, t.forearm) + seg(ha, tip, t.hand) +
                    seg(hi, kn, t.thigh) + seg(kn, an, t.shank) + seg(an, toe, t.foot);
         }

@@ -10,9 +10,12 @@ Mat3 rotation(BvhChannel axis, double degrees) {
     const double a = degrees * (kPi / 180.0);
     const double c = std::cos(a), s = std::sin(a);
     switch (axis) {
-        case BvhChannel::Xrotation: return Mat3(1, 0, 0, 0, c, s, 0, -s, c);
-        case BvhChannel::Yrotation: return Mat3(c, 0, -s, 0, 1, 0, s, 0, c);
-        default: return Mat3(c, s, 0, -s, c, 0, 0, 0, 1);  // Zrotation
+        case BvhChannel::Xrotation:
+            return Mat3(1, 0, 0, 0, c, s, 0, -s, c);
+        case BvhChannel::Yrotation:
+            return Mat3(c, 0, -s, 0, 1, 0, s, 0, c);
+        default:
+            return Mat3(c, s, 0, -s, c, 0, 0, 0, 1);  // Zrotation
     }
 }
 
@@ -28,13 +31,21 @@ struct WorldTransform {
 Vec3 bvh_local_translation(const BvhFile& bvh, const BvhJoint& j, int frame) {
     Vec3 t = j.offset;
     if (frame < 0) return t;
-    const double* v = bvh.values.data() + static_cast<std::size_t>(frame) * bvh.channel_count + j.first_channel;
+    const double* v =
+        bvh.values.data() + static_cast<std::size_t>(frame) * bvh.channel_count + j.first_channel;
     for (std::size_t c = 0; c < j.channels.size(); ++c) {
         switch (j.channels[c]) {
-            case BvhChannel::Xposition: t.x = v[c]; break;
-            case BvhChannel::Yposition: t.y = v[c]; break;
-            case BvhChannel::Zposition: t.z = v[c]; break;
-            default: break;
+            case BvhChannel::Xposition:
+                t.x = v[c];
+                break;
+            case BvhChannel::Yposition:
+                t.y = v[c];
+                break;
+            case BvhChannel::Zposition:
+                t.z = v[c];
+                break;
+            default:
+                break;
         }
     }
     return t;
@@ -50,7 +61,9 @@ void bvh_frame_positions(const BvhFile& bvh, int frame, Vec3* out) {
         heap.resize(bvh.joints.size());
         world = heap.data();
     }
-    const double* v = frame >= 0 ? bvh.values.data() + static_cast<std::size_t>(frame) * bvh.channel_count : nullptr;
+    const double* v = frame >= 0
+                          ? bvh.values.data() + static_cast<std::size_t>(frame) * bvh.channel_count
+                          : nullptr;
     for (std::size_t i = 0; i < bvh.joints.size(); ++i) {
         const BvhJoint& j = bvh.joints[i];
         Vec3 t = j.offset;
@@ -85,7 +98,8 @@ void bvh_frame_positions(const BvhFile& bvh, int frame, Vec3* out) {
 std::vector<Vec3> bvh_world_positions(const BvhFile& bvh) {
     const std::size_t n = bvh.joints.size();
     std::vector<Vec3> out(static_cast<std::size_t>(bvh.frame_count) * n);
-    for (int f = 0; f < bvh.frame_count; ++f) bvh_frame_positions(bvh, f, out.data() + static_cast<std::size_t>(f) * n);
+    for (int f = 0; f < bvh.frame_count; ++f)
+        bvh_frame_positions(bvh, f, out.data() + static_cast<std::size_t>(f) * n);
     return out;
 }
 

@@ -15,7 +15,9 @@ bool valid(const Vec3& p) { return !std::isnan(p.x) && !std::isnan(p.y) && !std:
 int fill_gaps(std::vector<Vec3>& positions, int frames, int points, int max_gap_frames) {
     if (max_gap_frames <= 0 || points <= 0) return 0;
     int filled = 0;
-    auto at = [&](int f, int p) -> Vec3& { return positions[static_cast<std::size_t>(f) * points + p]; };
+    auto at = [&](int f, int p) -> Vec3& {
+        return positions[static_cast<std::size_t>(f) * points + p];
+    };
     auto ok = [&](int f, int p) { return f >= 0 && f < frames && valid(at(f, p)); };
     // last_valid[p]: the last valid frame seen for point p (-1 = none yet).
     std::vector<int> last_valid(static_cast<std::size_t>(points), -1);
@@ -34,12 +36,14 @@ int fill_gaps(std::vector<Vec3>& positions, int frames, int points, int max_gap_
             const Vec3 pa = at(a, p), pb = at(b, p);
             const double span = b - a;
             const Vec3 chord = (pb - pa) / span;
-            const Vec3 ma = ok(a - 1, p) && ok(a - 2, p) ? (3.0 * pa - 4.0 * at(a - 1, p) + at(a - 2, p)) / 2.0
-                            : ok(a - 1, p)               ? pa - at(a - 1, p)
-                                                         : chord;
-            const Vec3 mb = ok(b + 1, p) && ok(b + 2, p) ? (-3.0 * pb + 4.0 * at(b + 1, p) - at(b + 2, p)) / 2.0
-                            : ok(b + 1, p)               ? at(b + 1, p) - pb
-                                                         : chord;
+            const Vec3 ma = ok(a - 1, p) && ok(a - 2, p)
+                                ? (3.0 * pa - 4.0 * at(a - 1, p) + at(a - 2, p)) / 2.0
+                            : ok(a - 1, p) ? pa - at(a - 1, p)
+                                           : chord;
+            const Vec3 mb = ok(b + 1, p) && ok(b + 2, p)
+                                ? (-3.0 * pb + 4.0 * at(b + 1, p) - at(b + 2, p)) / 2.0
+                            : ok(b + 1, p) ? at(b + 1, p) - pb
+                                           : chord;
             for (int g = a + 1; g < b; ++g) {
                 const double t = (g - a) / span;
                 const double t2 = t * t, t3 = t2 * t;
@@ -59,7 +63,8 @@ std::vector<GapStats> gap_stats(const std::vector<Vec3>& positions, int frames, 
     std::vector<int> run(stats.size(), 0);
     for (int f = 0; f <= frames; ++f) {
         for (int p = 0; p < points; ++p) {
-            const bool missing = f < frames && !valid(positions[static_cast<std::size_t>(f) * points + p]);
+            const bool missing =
+                f < frames && !valid(positions[static_cast<std::size_t>(f) * points + p]);
             GapStats& s = stats[p];
             if (missing) {
                 ++run[p];

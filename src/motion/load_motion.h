@@ -13,7 +13,7 @@ struct LoadOptions {
     std::string up_axis;     // "" = the format's convention (BVH y, C3D as stored z); "x","y","z"
     std::string roles_file;  // BVH: TOML override of joint -> role for unusual skeletons
     std::string markerset;   // C3D: marker-set name or TOML file; "" = choose by label match
-    double gap_fill_s = 0.1; // C3D: fill gaps up to this long by cubic interpolation
+    double gap_fill_s = 0.1;  // C3D: fill gaps up to this long by cubic interpolation
 };
 
 Motion load_motion(const std::string& path, const LoadOptions& options = {});

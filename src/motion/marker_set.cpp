@@ -59,10 +59,10 @@ std::vector<std::string> split_alternatives(const std::string& s) {
 
 const std::vector<Role>& required_roles() {
     static const std::vector<Role> roles = {
-        Role::Pelvis,       Role::Neck,          Role::Head,          Role::LeftShoulder, Role::RightShoulder,
-        Role::LeftElbow,    Role::RightElbow,    Role::LeftHand,      Role::RightHand,    Role::LeftHip,
-        Role::RightHip,     Role::LeftKnee,      Role::RightKnee,     Role::LeftAnkle,    Role::RightAnkle,
-        Role::LeftToe,      Role::RightToe};
+        Role::Pelvis,    Role::Neck,       Role::Head,      Role::LeftShoulder, Role::RightShoulder,
+        Role::LeftElbow, Role::RightElbow, Role::LeftHand,  Role::RightHand,    Role::LeftHip,
+        Role::RightHip,  Role::LeftKnee,   Role::RightKnee, Role::LeftAnkle,    Role::RightAnkle,
+        Role::LeftToe,   Role::RightToe};
     return roles;
 }
 
@@ -94,7 +94,9 @@ MarkerSet parse_marker_set(const TomlDocument& doc, const std::string& source) {
     for (const auto& [key, node] : roles.raw()) {
         const std::string k(key.str());
         const auto role = role_from_name(k);
-        if (!role) roles.fail(k, "unknown role (expected a role name such as pelvis, left_hand, head_top)");
+        if (!role)
+            roles.fail(k,
+                       "unknown role (expected a role name such as pelvis, left_hand, head_top)");
         RoleDefinition def;
         def.role = *role;
         def.line = roles.line_of(k);
@@ -107,11 +109,13 @@ MarkerSet parse_marker_set(const TomlDocument& doc, const std::string& source) {
             t.reject_unknown();
             if (!weights.empty() && weights.size() != markers.size())
                 roles.fail(k, "has " + std::to_string(weights.size()) + " weights for " +
-                                  std::to_string(markers.size()) + " markers (expected one per marker)");
+                                  std::to_string(markers.size()) +
+                                  " markers (expected one per marker)");
         } else {
             markers = roles.string_array(k);
         }
-        if (markers.empty()) roles.fail(k, "lists no markers (expected an array of label patterns)");
+        if (markers.empty())
+            roles.fail(k, "lists no markers (expected an array of label patterns)");
         double sum = 0.0;
         for (std::size_t i = 0; i < markers.size(); ++i) {
             MarkerTerm term;
@@ -149,7 +153,8 @@ const std::vector<MarkerSet>& builtin_marker_sets() {
             const std::string name = std::string("motions/markersets/") + e.stem + ".toml";
             v.push_back(parse_marker_set(parse_toml_string(e.text, name), "builtin"));
         }
-        std::sort(v.begin(), v.end(), [](const MarkerSet& a, const MarkerSet& b) { return a.name < b.name; });
+        std::sort(v.begin(), v.end(),
+                  [](const MarkerSet& a, const MarkerSet& b) { return a.name < b.name; });
         return v;
     }();
     return sets;
@@ -187,10 +192,12 @@ MarkerSetMatch match_marker_set(const MarkerSet& set, const std::vector<std::str
     return m;
 }
 
-MarkerSetMatch choose_marker_set(const std::vector<MarkerSet>& sets, const std::vector<std::string>& labels) {
+MarkerSetMatch choose_marker_set(const std::vector<MarkerSet>& sets,
+                                 const std::vector<std::string>& labels) {
     MarkerSetMatch best;
     auto better = [](const MarkerSetMatch& a, const MarkerSetMatch& b) {
-        // Complete beats partial; then coverage; then more roles; ties keep the earlier (name order).
+        // Complete beats partial; then coverage; then more roles; ties keep the earlier (name
+        // order).
         if (!b.set) return true;
         if (a.complete() != b.complete()) return a.complete();
         if (a.coverage() != b.coverage()) return a.coverage() > b.coverage();

@@ -54,7 +54,9 @@ struct MarkerSetMatch {
     std::vector<RoleMarkers> roles;  // roles whose every term matched a label
     std::vector<Role> missing_required;
     int terms_total = 0, terms_matched = 0;
-    double coverage() const { return terms_total ? static_cast<double>(terms_matched) / terms_total : 0.0; }
+    double coverage() const {
+        return terms_total ? static_cast<double>(terms_matched) / terms_total : 0.0;
+    }
     bool complete() const { return missing_required.empty(); }
 };
 
@@ -62,7 +64,8 @@ MarkerSetMatch match_marker_set(const MarkerSet& set, const std::vector<std::str
 
 // Auto choice: among `sets`, the best coverage that supplies every required role; if none
 // does, the best partial match (complete() == false). set == nullptr when nothing matched.
-MarkerSetMatch choose_marker_set(const std::vector<MarkerSet>& sets, const std::vector<std::string>& labels);
+MarkerSetMatch choose_marker_set(const std::vector<MarkerSet>& sets,
+                                 const std::vector<std::string>& labels);
 
 // "a, b, c" of role names.
 std::string role_list(const std::vector<Role>& roles);

@@ -3,11 +3,12 @@
 namespace iamatree::motion {
 namespace {
 constexpr std::array<std::string_view, kRoleCount> kRoleNames = {
-    "root", "pelvis", "spine", "chest", "neck", "head", "head_top",
-    "left_clavicle", "right_clavicle", "left_shoulder", "right_shoulder", "left_elbow", "right_elbow",
-    "left_hand", "right_hand", "left_hand_tip", "right_hand_tip",
-    "left_hip", "right_hip", "left_knee", "right_knee", "left_ankle", "right_ankle", "left_toe",
-    "right_toe", "left_toe_tip", "right_toe_tip"};
+    "root",           "pelvis",         "spine",         "chest",          "neck",
+    "head",           "head_top",       "left_clavicle", "right_clavicle", "left_shoulder",
+    "right_shoulder", "left_elbow",     "right_elbow",   "left_hand",      "right_hand",
+    "left_hand_tip",  "right_hand_tip", "left_hip",      "right_hip",      "left_knee",
+    "right_knee",     "left_ankle",     "right_ankle",   "left_toe",       "right_toe",
+    "left_toe_tip",   "right_toe_tip"};
 }  // namespace
 
 std::string_view role_name(Role role) { return kRoleNames[static_cast<int>(role)]; }

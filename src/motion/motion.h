@@ -16,11 +16,33 @@ namespace iamatree::motion {
 // Semantic body roles. "shoulder" is the glenohumeral joint centre (CMU LeftArm), "clavicle"
 // the shoulder girdle (CMU LeftShoulder); "hand" the wrist/hand joint, "*_tip" End Sites.
 enum class Role : int {
-    Root, Pelvis, Spine, Chest, Neck, Head, HeadTop,
-    LeftClavicle, RightClavicle, LeftShoulder, RightShoulder, LeftElbow, RightElbow,
-    LeftHand, RightHand, LeftHandTip, RightHandTip,
-    LeftHip, RightHip, LeftKnee, RightKnee, LeftAnkle, RightAnkle, LeftToe, RightToe,
-    LeftToeTip, RightToeTip,
+    Root,
+    Pelvis,
+    Spine,
+    Chest,
+    Neck,
+    Head,
+    HeadTop,
+    LeftClavicle,
+    RightClavicle,
+    LeftShoulder,
+    RightShoulder,
+    LeftElbow,
+    RightElbow,
+    LeftHand,
+    RightHand,
+    LeftHandTip,
+    RightHandTip,
+    LeftHip,
+    RightHip,
+    LeftKnee,
+    RightKnee,
+    LeftAnkle,
+    RightAnkle,
+    LeftToe,
+    RightToe,
+    LeftToeTip,
+    RightToeTip,
     Count
 };
 inline constexpr int kRoleCount = static_cast<int>(Role::Count);

@@ -27,8 +27,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // and on [t_i, t_i+1] with a = (t_i+1 - t)/h, b = 1 - a:
 //   S(t) = a y_i + b y_i+1 + ((a^3 - a) M_i + (b^3 - b) M_i+1) h^2 / 6.
 struct RunSpline {
-    std::vector<Vec3> m;      // second derivatives
-    std::vector<Vec3> c;      // Thomas scratch (modified super-diagonal)
+    std::vector<Vec3> m;  // second derivatives
+    std::vector<Vec3> c;  // Thomas scratch (modified super-diagonal)
     std::vector<double> cp;
 };
 
@@ -46,7 +46,8 @@ void spline_run(const Motion& in, int point, int first, int count, double dt, do
     if (j0 > j1) return;
     auto y = [&](int i) { return in.at(first + i, point); };
     if (count == 1) {
-        for (int j = j0; j <= j1; ++j) out.positions[static_cast<std::size_t>(j) * n_out_points + point] = y(0);
+        for (int j = j0; j <= j1; ++j)
+            out.positions[static_cast<std::size_t>(j) * n_out_points + point] = y(0);
         return;
     }
     s.m.assign(count, Vec3(0.0));
@@ -74,20 +75,25 @@ void spline_run(const Motion& in, int point, int first, int count, double dt, do
         if (i > count - 2) i = count - 2;
         const double b = u - i;
         const double a = 1.0 - b;
-        Vec3 v = a * y(i) + b * y(i + 1) + ((a * a * a - a) * s.m[i] + (b * b * b - b) * s.m[i + 1]) * h2_6;
+        Vec3 v = a * y(i) + b * y(i + 1) +
+                 ((a * a * a - a) * s.m[i] + (b * b * b - b) * s.m[i + 1]) * h2_6;
         out.positions[static_cast<std::size_t>(j) * n_out_points + point] = v;
     }
 }
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace
 
 Motion resample(const Motion& m, double rate_hz) {
     if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
-        throw_input_error(m.source, 0, "resampling rate must be > 0 Hz (got " + std::to_string(rate_hz) + ")");
+        throw_input_error(m.source, 0,
+                          "resampling rate must be > 0 Hz (got " + std::to_string(rate_hz) + ")");
     if (!(m.fps > 0.0) || !std::isfinite(m.fps))
-        throw_input_error(m.source, 0, "motion has no valid frame rate (fps " + std::to_string(m.fps) + ")");
+        throw_input_error(m.source, 0,
+                          "motion has no valid frame rate (fps " + std::to_string(m.fps) + ")");
     Motion out;
     out.source = m.source;
     out.format = m.format;
@@ -107,7 +113,8 @@ Motion resample(const Motion& m, double rate_hz) {
     const double jmax = std::floor(last_t * rate_hz + 1e-6);
     if (jmax > 5e8) throw_input_error(m.source, 0, "resampled motion would be too long");
     out.frame_count = static_cast<int>(jmax) + 1;
-    out.positions.assign(static_cast<std::size_t>(out.frame_count) * m.point_names.size(), Vec3(kNaN));
+    out.positions.assign(static_cast<std::size_t>(out.frame_count) * m.point_names.size(),
+                         Vec3(kNaN));
     RunSpline scratch;
     for (int p = 0; p < m.point_count(); ++p) {
         int f = 0;

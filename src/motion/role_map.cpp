@@ -11,26 +11,40 @@ namespace iamatree::motion {
 namespace {
 
 // Limb kinds a side-qualified name can denote.
-enum class Limb { None, Clavicle, ShoulderAmbiguous, Shoulder, Elbow, Hand, Hip, Knee, Ankle, Toe, ToeTip };
+enum class Limb {
+    None,
+    Clavicle,
+    ShoulderAmbiguous,
+    Shoulder,
+    Elbow,
+    Hand,
+    Hip,
+    Knee,
+    Ankle,
+    Toe,
+    ToeTip
+};
 
 Limb limb_of(const std::string& base) {
     static const std::pair<const char*, Limb> kAliases[] = {
-        {"collar", Limb::Clavicle},      {"clavicle", Limb::Clavicle},   {"clav", Limb::Clavicle},
-        {"shoulder", Limb::ShoulderAmbiguous},
-        {"arm", Limb::Shoulder},         {"upperarm", Limb::Shoulder},   {"uparm", Limb::Shoulder},
-        {"humerus", Limb::Shoulder},
-        {"forearm", Limb::Elbow},        {"lowerarm", Limb::Elbow},      {"lowarm", Limb::Elbow},
-        {"elbow", Limb::Elbow},
-        {"hand", Limb::Hand},            {"wrist", Limb::Hand},
-        {"upleg", Limb::Hip},            {"upperleg", Limb::Hip},        {"thigh", Limb::Hip},
-        {"hip", Limb::Hip},              {"femur", Limb::Hip},
-        {"leg", Limb::Knee},             {"lowerleg", Limb::Knee},       {"lowleg", Limb::Knee},
-        {"shin", Limb::Knee},            {"knee", Limb::Knee},           {"calf", Limb::Knee},
-        {"tibia", Limb::Knee},
-        {"foot", Limb::Ankle},           {"ankle", Limb::Ankle},
-        {"toebase", Limb::Toe},          {"toes", Limb::Toe},            {"toe", Limb::Toe},
-        {"ball", Limb::Toe},
-        {"toeend", Limb::ToeTip},        {"toetip", Limb::ToeTip},       {"toesend", Limb::ToeTip}};
+        {"collar", Limb::Clavicle}, {"clavicle", Limb::Clavicle},
+        {"clav", Limb::Clavicle},   {"shoulder", Limb::ShoulderAmbiguous},
+        {"arm", Limb::Shoulder},    {"upperarm", Limb::Shoulder},
+        {"uparm", Limb::Shoulder},  {"humerus", Limb::Shoulder},
+        {"forearm", Limb::Elbow},   {"lowerarm", Limb::Elbow},
+        {"lowarm", Limb::Elbow},    {"elbow", Limb::Elbow},
+        {"hand", Limb::Hand},       {"wrist", Limb::Hand},
+        {"upleg", Limb::Hip},       {"upperleg", Limb::Hip},
+        {"thigh", Limb::Hip},       {"hip", Limb::Hip},
+        {"femur", Limb::Hip},       {"leg", Limb::Knee},
+        {"lowerleg", Limb::Knee},   {"lowleg", Limb::Knee},
+        {"shin", Limb::Knee},       {"knee", Limb::Knee},
+        {"calf", Limb::Knee},       {"tibia", Limb::Knee},
+        {"foot", Limb::Ankle},      {"ankle", Limb::Ankle},
+        {"toebase", Limb::Toe},     {"toes", Limb::Toe},
+        {"toe", Limb::Toe},         {"ball", Limb::Toe},
+        {"toeend", Limb::ToeTip},   {"toetip", Limb::ToeTip},
+        {"toesend", Limb::ToeTip}};
     for (const auto& [alias, limb] : kAliases)
         if (base == alias) return limb;
     return Limb::None;
@@ -119,16 +133,26 @@ void set_role(RoleArray& roles, Role r, int node) {
 Role side_role(Limb limb, char side) {
     const bool left = side == 'L';
     switch (limb) {
-        case Limb::Clavicle: return left ? Role::LeftClavicle : Role::RightClavicle;
-        case Limb::Shoulder: return left ? Role::LeftShoulder : Role::RightShoulder;
-        case Limb::Elbow: return left ? Role::LeftElbow : Role::RightElbow;
-        case Limb::Hand: return left ? Role::LeftHand : Role::RightHand;
-        case Limb::Hip: return left ? Role::LeftHip : Role::RightHip;
-        case Limb::Knee: return left ? Role::LeftKnee : Role::RightKnee;
-        case Limb::Ankle: return left ? Role::LeftAnkle : Role::RightAnkle;
-        case Limb::Toe: return left ? Role::LeftToe : Role::RightToe;
-        case Limb::ToeTip: return left ? Role::LeftToeTip : Role::RightToeTip;
-        default: return Role::Count;
+        case Limb::Clavicle:
+            return left ? Role::LeftClavicle : Role::RightClavicle;
+        case Limb::Shoulder:
+            return left ? Role::LeftShoulder : Role::RightShoulder;
+        case Limb::Elbow:
+            return left ? Role::LeftElbow : Role::RightElbow;
+        case Limb::Hand:
+            return left ? Role::LeftHand : Role::RightHand;
+        case Limb::Hip:
+            return left ? Role::LeftHip : Role::RightHip;
+        case Limb::Knee:
+            return left ? Role::LeftKnee : Role::RightKnee;
+        case Limb::Ankle:
+            return left ? Role::LeftAnkle : Role::RightAnkle;
+        case Limb::Toe:
+            return left ? Role::LeftToe : Role::RightToe;
+        case Limb::ToeTip:
+            return left ? Role::LeftToeTip : Role::RightToeTip;
+        default:
+            return Role::Count;
     }
 }
 
@@ -154,7 +178,8 @@ void map_by_name(const Tree& nodes, RoleArray& roles) {
     for (const char* alias : {"chest", "upperchest", "thorax", "chest1", "spine2"})
         for (int i : order)
             if (parts[i].side == 0 && parts[i].base == alias) set_role(roles, Role::Chest, i);
-    for (const char* alias : {"lowerback", "spine", "abdomen", "spine0", "spine1", "torso", "waist"})
+    for (const char* alias :
+         {"lowerback", "spine", "abdomen", "spine0", "spine1", "torso", "waist"})
         for (int i : order)
             if (parts[i].side == 0 && parts[i].base == alias) set_role(roles, Role::Spine, i);
     // Sides. "shoulder" is the clavicle when the same side also has an arm/upper-arm joint
@@ -288,9 +313,10 @@ void map_by_shape(const Tree& nodes, const std::vector<Vec3>& pose, RoleArray& r
     static constexpr Role kLeg[2][5] = {
         {Role::LeftHip, Role::LeftKnee, Role::LeftAnkle, Role::LeftToe, Role::LeftToeTip},
         {Role::RightHip, Role::RightKnee, Role::RightAnkle, Role::RightToe, Role::RightToeTip}};
-    static constexpr Role kArm[2][5] = {
-        {Role::LeftClavicle, Role::LeftShoulder, Role::LeftElbow, Role::LeftHand, Role::LeftHandTip},
-        {Role::RightClavicle, Role::RightShoulder, Role::RightElbow, Role::RightHand, Role::RightHandTip}};
+    static constexpr Role kArm[2][5] = {{Role::LeftClavicle, Role::LeftShoulder, Role::LeftElbow,
+                                         Role::LeftHand, Role::LeftHandTip},
+                                        {Role::RightClavicle, Role::RightShoulder, Role::RightElbow,
+                                         Role::RightHand, Role::RightHandTip}};
     for (int s = 0; s < 2; ++s) {
         const auto& c = leg_chains[s];
         const bool tip = nodes[c.back()].end_site;
@@ -327,7 +353,8 @@ void complete_structurally(const Tree& nodes, RoleArray& roles) {
     const int pelvis = role(Role::Pelvis), neck = role(Role::Neck);
     if (pelvis >= 0 && neck >= 0 && is_ancestor(nodes, pelvis, neck)) {
         std::vector<int> path;  // pelvis (exclusive) .. neck (exclusive)
-        for (int p = nodes[neck].parent; p >= 0 && p != pelvis; p = nodes[p].parent) path.insert(path.begin(), p);
+        for (int p = nodes[neck].parent; p >= 0 && p != pelvis; p = nodes[p].parent)
+            path.insert(path.begin(), p);
         if (!path.empty()) set_role(roles, Role::Spine, path.front());
         if (path.size() >= 2) set_role(roles, Role::Chest, path.back());
     }
@@ -341,8 +368,9 @@ void complete_structurally(const Tree& nodes, RoleArray& roles) {
     tip_of(Role::LeftHand, Role::LeftHandTip);
     tip_of(Role::RightHand, Role::RightHandTip);
     // Toe: the ankle's only joint child when not named; toe tip below the toe (or the ankle).
-    for (auto [ankle, toe, tip] : {std::tuple{Role::LeftAnkle, Role::LeftToe, Role::LeftToeTip},
-                                   std::tuple{Role::RightAnkle, Role::RightToe, Role::RightToeTip}}) {
+    for (auto [ankle, toe, tip] :
+         {std::tuple{Role::LeftAnkle, Role::LeftToe, Role::LeftToeTip},
+          std::tuple{Role::RightAnkle, Role::RightToe, Role::RightToeTip}}) {
         const int a = role(ankle);
         if (a < 0) continue;
         if (role(toe) < 0) {
@@ -362,7 +390,8 @@ NameParts split_joint_name(const std::string& raw) {
     if (const auto colon = s.rfind(':'); colon != std::string::npos) s = s.substr(colon + 1);
     s = lower(s);
     for (const char* prefix : {"bip01", "bip001", "b_", "def_", "j_", "jnt_", "joint_"})
-        if (starts_with(s, prefix) && s.size() > std::string(prefix).size()) s = s.substr(std::string(prefix).size());
+        if (starts_with(s, prefix) && s.size() > std::string(prefix).size())
+            s = s.substr(std::string(prefix).size());
     while (!s.empty() && is_separator(s.front())) s.erase(s.begin());
     while (!s.empty() && is_separator(s.back())) s.pop_back();
     NameParts out;
@@ -370,7 +399,8 @@ NameParts split_joint_name(const std::string& raw) {
     if (s.size() > 2 && (s[0] == 'l' || s[0] == 'r') && is_separator(s[1])) {
         out.side = s[0] == 'l' ? 'L' : 'R';
         s = s.substr(2);
-    } else if (s.size() > 2 && (s.back() == 'l' || s.back() == 'r') && is_separator(s[s.size() - 2])) {
+    } else if (s.size() > 2 && (s.back() == 'l' || s.back() == 'r') &&
+               is_separator(s[s.size() - 2])) {
         out.side = s.back() == 'l' ? 'L' : 'R';
         s = s.substr(0, s.size() - 2);
     }
@@ -388,7 +418,8 @@ NameParts split_joint_name(const std::string& raw) {
         } else if (ends_with(base, "right")) {
             out.side = 'R';
             base = base.substr(0, base.size() - 5);
-        } else if (base.size() > 1 && (base[0] == 'l' || base[0] == 'r') && limb_of(base.substr(1)) != Limb::None) {
+        } else if (base.size() > 1 && (base[0] == 'l' || base[0] == 'r') &&
+                   limb_of(base.substr(1)) != Limb::None) {
             // "lshoulder", "rhand", "lthigh" (but not "leg" or "root").
             out.side = base[0] == 'l' ? 'L' : 'R';
             base = base.substr(1);
@@ -404,10 +435,10 @@ RoleArray map_roles(const std::vector<SkeletonNode>& nodes, const std::vector<Ve
     const Tree tree(nodes);
     map_by_name(tree, roles);
     complete_structurally(tree, roles);
-    static constexpr Role kCore[] = {Role::Neck, Role::Head, Role::LeftShoulder, Role::RightShoulder,
-                                     Role::LeftElbow, Role::RightElbow, Role::LeftHand, Role::RightHand,
-                                     Role::LeftHip, Role::RightHip, Role::LeftKnee, Role::RightKnee,
-                                     Role::LeftAnkle, Role::RightAnkle};
+    static constexpr Role kCore[] = {
+        Role::Neck,       Role::Head,      Role::LeftShoulder, Role::RightShoulder, Role::LeftElbow,
+        Role::RightElbow, Role::LeftHand,  Role::RightHand,    Role::LeftHip,       Role::RightHip,
+        Role::LeftKnee,   Role::RightKnee, Role::LeftAnkle,    Role::RightAnkle};
     bool complete = true;
     for (Role r : kCore) complete = complete && roles[static_cast<int>(r)] >= 0;
     if (!complete) {
@@ -417,7 +448,8 @@ RoleArray map_roles(const std::vector<SkeletonNode>& nodes, const std::vector<Ve
     return roles;
 }
 
-void apply_role_overrides(const std::string& toml_path, const std::vector<SkeletonNode>& nodes, RoleArray& roles) {
+void apply_role_overrides(const std::string& toml_path, const std::vector<SkeletonNode>& nodes,
+                          RoleArray& roles) {
     const TomlDocument doc = parse_toml_file(toml_path);
     const TomlTable root = doc.root();
     const TomlTable table = root.required_table("roles");
@@ -425,7 +457,10 @@ void apply_role_overrides(const std::string& toml_path, const std::vector<Skelet
     for (const auto& [key, value] : table.raw()) {
         const std::string k(key.str());
         const auto role = role_from_name(k);
-        if (!role) table.fail(k, "unknown role '" + k + "' (expected one of the role names in docs/MOTION.md, e.g. left_hand)");
+        if (!role)
+            table.fail(k,
+                       "unknown role '" + k +
+                           "' (expected one of the role names in docs/MOTION.md, e.g. left_hand)");
         const std::string target = table.required_string(k);
         if (target.empty()) {
             roles[static_cast<int>(*role)] = -1;
@@ -436,7 +471,8 @@ void apply_role_overrides(const std::string& toml_path, const std::vector<Skelet
             if (nodes[i].name == target) found = i;
         if (found < 0) table.fail(k, "no joint or End Site named '" + target + "' in the motion");
         if (!nodes[found].is_point)
-            table.fail(k, "'" + target + "' is not a body point (a dummy root or a zero-length End Site)");
+            table.fail(
+                k, "'" + target + "' is not a body point (a dummy root or a zero-length End Site)");
         // A point keeps one role per override: clear any other role that pointed at it by name.
         roles[static_cast<int>(*role)] = found;
     }

@@ -27,10 +27,12 @@ RoleArray map_roles(const std::vector<SkeletonNode>& nodes, const std::vector<Ve
 // Applies a TOML override file:   [roles]  left_hand = "LHand"   head_top = "Head_end"
 // (role names as motion.h's role_name; value = a node name, or "" to clear the role).
 // Unknown roles, unknown names or non-point nodes are input errors with file:line.
-void apply_role_overrides(const std::string& toml_path, const std::vector<SkeletonNode>& nodes, RoleArray& roles);
+void apply_role_overrides(const std::string& toml_path, const std::vector<SkeletonNode>& nodes,
+                          RoleArray& roles);
 
 // Lower-cased name without namespace prefix ("mixamorig:") and separators, with the side
-// split off: "Shoulder_L" -> {'L', "shoulder"}, "LeftUpLeg" -> {'L', "upleg"}, "Hips" -> {0, "hips"}.
+// split off: "Shoulder_L" -> {'L', "shoulder"}, "LeftUpLeg" -> {'L', "upleg"}, "Hips" -> {0,
+// "hips"}.
 struct NameParts {
     char side = 0;  // 'L', 'R' or 0
     std::string base;

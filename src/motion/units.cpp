@@ -12,13 +12,15 @@ struct UnitEntry {
 };
 // "cmu": the CMU mocap ASF/BVH conversions measure in inches / 0.45 (1 unit = 5.644 cm; a
 // standing subject is about 30 units tall).
-constexpr UnitEntry kUnits[] = {{"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"cmu", 0.0254 / 0.45}};
+constexpr UnitEntry kUnits[] = {
+    {"m", 1.0}, {"cm", 0.01}, {"mm", 0.001}, {"in", 0.0254}, {"cmu", 0.0254 / 0.45}};
 }  // namespace
 
 double metres_per_unit(const std::string& unit, const std::string& context) {
     for (const auto& u : kUnits)
         if (unit == u.name) return u.metres;
-    throw_input_error(context, 0, "unknown length unit '" + unit + "' (expected m, cm, mm, in or cmu)");
+    throw_input_error(context, 0,
+                      "unknown length unit '" + unit + "' (expected m, cm, mm, in or cmu)");
 }
 
 std::string infer_units_from_stature(double raw) {

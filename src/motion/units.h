@@ -24,9 +24,12 @@ struct AxisMap {
     char up = 'y';
     Vec3 apply(const Vec3& v) const {
         switch (up) {
-            case 'z': return v;
-            case 'x': return Vec3(v.y, v.z, v.x);
-            default: return Vec3(v.x, -v.z, v.y);
+            case 'z':
+                return v;
+            case 'x':
+                return Vec3(v.y, v.z, v.x);
+            default:
+                return Vec3(v.x, -v.z, v.y);
         }
     }
 };

@@ -33,7 +33,8 @@ std::int64_t step_of_frame(int frame, double rate_hz, double fps) {
 SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& trees,
                                         const AnimationOptions& options) {
     if (!(options.fps > 0.0 && options.fps <= 1000.0))
-        throw_input_error(SourceLoc{}, "fps must be in (0, 1000], got " + std::to_string(options.fps));
+        throw_input_error(SourceLoc{},
+                          "fps must be in (0, 1000], got " + std::to_string(options.fps));
     if (trees.empty()) throw_input_error(SourceLoc{}, "the scene has no [[tree]]");
     const descriptors::AnalysisOptions analysis;
 
@@ -51,7 +52,8 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
         if (spec.calibration == "scene" && !scene_calibration) {
             std::vector<const descriptors::DescriptorTable*> all;
             for (const auto& t : tables) all.push_back(&t);
-            scene_calibration = std::make_unique<descriptors::Calibration>(descriptors::calibrate(all, "robust"));
+            scene_calibration =
+                std::make_unique<descriptors::Calibration>(descriptors::calibrate(all, "robust"));
         }
 
     // 3. Mapping -> controls -> simulations.
@@ -70,9 +72,12 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
         }
         if (tables[i].rate_hz != rate)
             throw_internal_error("descriptor tables of one scene have different rates");
-        const mapping::Mapping map = spec.mapping.empty() ? mapping::default_mapping() : mapping::load_mapping(spec.mapping);
-        sims.emplace_back(tree_params(spec, static_cast<int>(i)), mapping::compute_controls(map, tables[i], cal));
-        palettes.push_back(spec.palette.empty() ? color::default_leaf_palette() : color::load_leaf_palette(spec.palette));
+        const mapping::Mapping map =
+            spec.mapping.empty() ? mapping::default_mapping() : mapping::load_mapping(spec.mapping);
+        sims.emplace_back(tree_params(spec, static_cast<int>(i)),
+                          mapping::compute_controls(map, tables[i], cal));
+        palettes.push_back(spec.palette.empty() ? color::default_leaf_palette()
+                                                : color::load_leaf_palette(spec.palette));
         infos.push_back(tree_info(spec));
     }
 
@@ -80,7 +85,9 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     // ones hold their last controls.
     std::int64_t total_steps = 0;
     for (const auto& s : sims) total_steps = std::max(total_steps, s.natural_steps());
-    const int frames = static_cast<int>(std::floor(static_cast<double>(total_steps) * options.fps / rate + 1e-9)) + 1;
+    const int frames =
+        static_cast<int>(std::floor(static_cast<double>(total_steps) * options.fps / rate + 1e-9)) +
+        1;
     std::vector<sim::FrameState> states;
     states.reserve(static_cast<std::size_t>(frames));
     for (int f = 0; f < frames; ++f) {
@@ -93,8 +100,9 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
             try {
                 while (sims[i].step_index() < target) sims[i].step();
             } catch (const Error& e) {
-                throw_input_error(SourceLoc{}, "output frame " + std::to_string(f) + ": " + e.message() +
-                                                   " (scene line " + std::to_string(trees[i].source_line) + ")");
+                throw_input_error(SourceLoc{}, "output frame " + std::to_string(f) + ": " +
+                                                   e.message() + " (scene line " +
+                                                   std::to_string(trees[i].source_line) + ")");
             }
             sim::TreeState ts = sims[i].state();
             for (sim::LeafState& l : ts.leaves)
@@ -102,14 +110,15 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
             fs.trees.push_back(std::move(ts));
         }
         if (!sim::all_finite(fs))
-            throw_internal_error("frame " + std::to_string(f) + " has non-finite values after the stability guard");
+            throw_internal_error("frame " + std::to_string(f) +
+                                 " has non-finite values after the stability guard");
         states.push_back(std::move(fs));
     }
     std::size_t peak = 0;
     for (const auto& s : sims) peak += s.leaves().peak_live();
-    inform("simulated " + std::to_string(trees.size()) + " tree(s), " + std::to_string(total_steps) +
-           " steps at " + std::to_string(static_cast<int>(rate)) + " Hz, " + std::to_string(frames) +
-           " frames; peak live leaves " + std::to_string(peak));
+    inform("simulated " + std::to_string(trees.size()) + " tree(s), " +
+           std::to_string(total_steps) + " steps at " + std::to_string(static_cast<int>(rate)) +
+           " Hz, " + std::to_string(frames) + " frames; peak live leaves " + std::to_string(peak));
     return SceneAnimation(options.fps, rate, std::move(infos), std::move(states));
 }
 
@@ -140,7 +149,8 @@ void SceneAnimation::write_cache_json(const std::string& path) const {
 
 const sim::FrameState& SceneAnimation::state(int frame) const {
     if (frame < 0 || frame >= frame_count())
-        throw_input_error(SourceLoc{}, "frame " + std::to_string(frame) + " out of range (the animation has " +
+        throw_input_error(SourceLoc{}, "frame " + std::to_string(frame) +
+                                           " out of range (the animation has " +
                                            std::to_string(frame_count()) + " frames, 0.." +
                                            std::to_string(frame_count() - 1) + ")");
     return m_frames[static_cast<std::size_t>(frame)];

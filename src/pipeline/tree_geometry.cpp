@@ -4,10 +4,11 @@
 
 namespace iamatree::pipeline {
 
-scene::FrameGeometry to_frame_geometry(const std::vector<sim::TreeInfo>& trees, const sim::FrameState& state) {
+scene::FrameGeometry to_frame_geometry(const std::vector<sim::TreeInfo>& trees,
+                                       const sim::FrameState& state) {
     if (state.trees.size() != trees.size())
-        throw_internal_error("frame state has " + std::to_string(state.trees.size()) + " trees, expected " +
-                             std::to_string(trees.size()));
+        throw_internal_error("frame state has " + std::to_string(state.trees.size()) +
+                             " trees, expected " + std::to_string(trees.size()));
     scene::FrameGeometry g;
     g.frame = state.frame;
     g.time_s = state.time_s;

@@ -9,6 +9,7 @@
 
 namespace iamatree::pipeline {
 
-scene::FrameGeometry to_frame_geometry(const std::vector<sim::TreeInfo>& trees, const sim::FrameState& state);
+scene::FrameGeometry to_frame_geometry(const std::vector<sim::TreeInfo>& trees,
+                                       const sim::FrameState& state);
 
 }  // namespace iamatree::pipeline

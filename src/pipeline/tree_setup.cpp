@@ -6,8 +6,8 @@ namespace iamatree::pipeline {
 
 sim::TreeParams tree_params(const scene::TreeSpec& spec, int tree_index) {
     if (spec.branches.size() != static_cast<std::size_t>(sim::kBranchCount))
-        throw_internal_error("tree '" + spec.name + "' has " + std::to_string(spec.branches.size()) +
-                             " branches (expected 3)");
+        throw_internal_error("tree '" + spec.name + "' has " +
+                             std::to_string(spec.branches.size()) + " branches (expected 3)");
     sim::TreeParams p;
     p.name = spec.name;
     p.tree_index = tree_index;

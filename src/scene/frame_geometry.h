@@ -33,7 +33,7 @@ struct LeafGeometry {
     int tree = 0;          // index into FrameGeometry::trees (and the scene's [[tree]] list)
     Vec3f position{0.0f};
     Vec3f velocity{0.0f};
-    float size = 0.05f;        // edge length of the quad [m]
+    float size = 0.05f;              // edge length of the quad [m]
     Vec3f albedo{0.3f, 0.5f, 0.1f};  // linear Rec.709 reflectance, each channel in [0, 1]
 };
 

@@ -14,16 +14,18 @@ public:
     Parser(const std::string& text, const std::string& what) : m_text(text), m_what(what) {}
 
     [[noreturn]] void fail(const std::string& message) const {
-        throw_input_error("", 0,
-                          m_what + " '" + m_text + "': " + message +
-                              " (expected e.g. 12, 1-100, 1-100x2, 1-100:2, 1..40, 1-10y3, 1,5,10-20)");
+        throw_input_error(
+            "", 0,
+            m_what + " '" + m_text + "': " + message +
+                " (expected e.g. 12, 1-100, 1-100x2, 1-100:2, 1..40, 1-10y3, 1,5,10-20)");
     }
     bool done() const { return m_pos >= m_text.size(); }
     char peek(std::size_t ahead = 0) const {
         return m_pos + ahead < m_text.size() ? m_text[m_pos + ahead] : '\0';
     }
     void skip_separators() {
-        while (!done() && (peek() == ',' || std::isspace(static_cast<unsigned char>(peek())))) ++m_pos;
+        while (!done() && (peek() == ',' || std::isspace(static_cast<unsigned char>(peek()))))
+            ++m_pos;
     }
     bool at_item_end() const {
         return done() || peek() == ',' || std::isspace(static_cast<unsigned char>(peek()));
@@ -34,8 +36,9 @@ public:
         bool negative = false;
         if (peek() == '-' || peek() == '+') negative = (m_text[m_pos++] == '-');
         if (!std::isdigit(static_cast<unsigned char>(peek())))
-            fail(start == m_pos ? "expected a frame number at position " + std::to_string(start + 1)
-                                : "expected digits after the sign at position " + std::to_string(m_pos + 1));
+            fail(start == m_pos
+                     ? "expected a frame number at position " + std::to_string(start + 1)
+                     : "expected digits after the sign at position " + std::to_string(m_pos + 1));
         std::int64_t v = 0;
         while (std::isdigit(static_cast<unsigned char>(peek()))) {
             v = v * 10 + (m_text[m_pos++] - '0');
@@ -75,26 +78,34 @@ std::vector<int> parse_frame_range(const std::string& expression, const std::str
             p.skip_separators();
             continue;
         }
-        if (p.peek() == '.' && p.peek(1) == '.') p.advance(2);
-        else if (p.peek() == '-') p.advance(1);
-        else p.fail("unexpected '" + std::string(1, p.peek()) + "' at position " + std::to_string(p.pos() + 1));
+        if (p.peek() == '.' && p.peek(1) == '.')
+            p.advance(2);
+        else if (p.peek() == '-')
+            p.advance(1);
+        else
+            p.fail("unexpected '" + std::string(1, p.peek()) + "' at position " +
+                   std::to_string(p.pos() + 1));
         const std::int64_t b = p.number();
-        if (b < a) p.fail("range " + std::to_string(a) + " to " + std::to_string(b) + " ends before it starts");
+        if (b < a)
+            p.fail("range " + std::to_string(a) + " to " + std::to_string(b) +
+                   " ends before it starts");
         std::int64_t step = 1;
         bool inverse = false;
         if (!p.at_item_end()) {
             const char c = p.peek();
             if (c != 'x' && c != ':' && c != 'y')
-                p.fail("unexpected '" + std::string(1, c) + "' at position " + std::to_string(p.pos() + 1) +
-                       " (a step is written x N, :N or yN)");
+                p.fail("unexpected '" + std::string(1, c) + "' at position " +
+                       std::to_string(p.pos() + 1) + " (a step is written x N, :N or yN)");
             inverse = (c == 'y');
             p.advance(1);
             step = p.number();
             if (step < 1) p.fail("step must be at least 1");
             if (!p.at_item_end())
-                p.fail("unexpected '" + std::string(1, p.peek()) + "' at position " + std::to_string(p.pos() + 1));
+                p.fail("unexpected '" + std::string(1, p.peek()) + "' at position " +
+                       std::to_string(p.pos() + 1));
         }
-        if (static_cast<std::uint64_t>(b - a) / static_cast<std::uint64_t>(inverse ? 1 : step) > max_frames)
+        if (static_cast<std::uint64_t>(b - a) / static_cast<std::uint64_t>(inverse ? 1 : step) >
+            max_frames)
             p.fail("more than " + std::to_string(max_frames) + " frames");
         for (std::int64_t f = a; f <= b; f += inverse ? 1 : step) {
             const bool on_step = (f - a) % step == 0;
@@ -115,7 +126,9 @@ std::string format_frame_range(const std::vector<int>& frames) {
         std::int64_t step = 0;
         if (j < frames.size() && frames[j] > frames[i]) {
             step = static_cast<std::int64_t>(frames[j]) - frames[i];
-            while (j + 1 < frames.size() && static_cast<std::int64_t>(frames[j + 1]) - frames[j] == step) ++j;
+            while (j + 1 < frames.size() &&
+                   static_cast<std::int64_t>(frames[j + 1]) - frames[j] == step)
+                ++j;
         } else {
             j = i;
         }

@@ -14,7 +14,8 @@ namespace iamatree::scene {
 
 // Expands `expression`; throws an input error naming `what` (e.g. "--frames") on bad syntax,
 // an empty result, a step < 1, start > end, or more than `max_frames` frames.
-std::vector<int> parse_frame_range(const std::string& expression, const std::string& what = "frames",
+std::vector<int> parse_frame_range(const std::string& expression,
+                                   const std::string& what = "frames",
                                    std::size_t max_frames = 1000000);
 
 // Canonical compact form: runs of consecutive frames as "a-b", steps as "a-bxN", joined by ",".

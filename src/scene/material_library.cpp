@@ -28,28 +28,36 @@ void warn_unrendered(const TomlTable& t, const Material& m) {
         return format_located(SourceLoc{t.file(), t.line_of(t.has(key) ? key : alt)}, "");
     };
     const bool solid_keys = t.has("geometry_thin_walled");
-    if (!m.geometry_thin_walled && m.subsurface_weight > 0.0 && (t.has("subsurface_weight") || solid_keys))
+    if (!m.geometry_thin_walled && m.subsurface_weight > 0.0 &&
+        (t.has("subsurface_weight") || solid_keys))
         warn(at("subsurface_weight", "geometry_thin_walled") +
              "subsurface_weight on a solid (not thin-walled) material is approximated by diffuse "
-             "reflection in subsurface_color (no volumetric scattering; subsurface_radius is ignored)");
-    if (!m.geometry_thin_walled && m.transmission_weight > 0.0 && (t.has("transmission_weight") || solid_keys))
+             "reflection in subsurface_color (no volumetric scattering; subsurface_radius is "
+             "ignored)");
+    if (!m.geometry_thin_walled && m.transmission_weight > 0.0 &&
+        (t.has("transmission_weight") || solid_keys))
         warn(at("transmission_weight", "geometry_thin_walled") +
-             "transmission_weight on a solid (not thin-walled) material is not rendered (no refraction); "
+             "transmission_weight on a solid (not thin-walled) material is not rendered (no "
+             "refraction); "
              "set geometry_thin_walled = true for diffuse translucency");
-    if (!m.geometry_thin_walled && m.geometry_opacity < 1.0 && (t.has("geometry_opacity") || solid_keys))
+    if (!m.geometry_thin_walled && m.geometry_opacity < 1.0 &&
+        (t.has("geometry_opacity") || solid_keys))
         warn(at("geometry_opacity", "geometry_thin_walled") +
-             "geometry_opacity < 1 is rendered on thin-walled (leaf) materials only; this solid surface stays "
+             "geometry_opacity < 1 is rendered on thin-walled (leaf) materials only; this solid "
+             "surface stays "
              "opaque");
 }
 
 }  // namespace
 
-Material parse_material(const TomlTable& t, Material m, const std::string& dir, bool mask_optional) {
+Material parse_material(const TomlTable& t, Material m, const std::string& dir,
+                        bool mask_optional) {
     t.string("description", "");
     m.base_weight = t.number("base_weight", m.base_weight, 0.0, 1.0);
     m.base_color = color3(t, "base_color", m.base_color);
     m.base_metalness = t.number("base_metalness", m.base_metalness, 0.0, 1.0);
-    m.base_diffuse_roughness = t.number("base_diffuse_roughness", m.base_diffuse_roughness, 0.0, 1.0);
+    m.base_diffuse_roughness =
+        t.number("base_diffuse_roughness", m.base_diffuse_roughness, 0.0, 1.0);
     m.specular_weight = t.number("specular_weight", m.specular_weight, 0.0, 1.0);
     m.specular_color = color3(t, "specular_color", m.specular_color);
     m.specular_roughness = t.number("specular_roughness", m.specular_roughness, 0.0, 1.0);
@@ -69,9 +77,12 @@ Material parse_material(const TomlTable& t, Material m, const std::string& dir, 
             fs::path p(mask);
             if (p.is_relative()) p = fs::path(dir) / p;
             p = p.lexically_normal();
-            if (fs::exists(p)) m.opacity_mask = p.string();
-            else if (mask_optional) m.opacity_mask.clear();
-            else t.fail("opacity_mask", "file not found: " + p.string());
+            if (fs::exists(p))
+                m.opacity_mask = p.string();
+            else if (mask_optional)
+                m.opacity_mask.clear();
+            else
+                t.fail("opacity_mask", "file not found: " + p.string());
         }
     }
     t.reject_unknown();
@@ -87,13 +98,16 @@ Material load_material_file(const std::string& path) {
     return parse_material(doc.root(), m, fs::path(m.file).parent_path().string());
 }
 
-MaterialLibrary::MaterialLibrary(std::vector<std::string> search_dirs) : m_dirs(std::move(search_dirs)) {}
+MaterialLibrary::MaterialLibrary(std::vector<std::string> search_dirs)
+    : m_dirs(std::move(search_dirs)) {}
 
 const Material& MaterialLibrary::get(const std::string& name, const std::string& file, int line) {
     if (auto it = m_cache.find(name); it != m_cache.end()) return it->second;
-    const bool plain = !name.empty() && name.find('/') == std::string::npos && name.find('\\') == std::string::npos &&
-                       name != "." && name != "..";
-    if (!plain) throw_input_error(file, line, "material name '" + name + "' must be a plain name (no path)");
+    const bool plain = !name.empty() && name.find('/') == std::string::npos &&
+                       name.find('\\') == std::string::npos && name != "." && name != "..";
+    if (!plain)
+        throw_input_error(file, line,
+                          "material name '" + name + "' must be a plain name (no path)");
     for (const auto& dir : m_dirs) {
         const fs::path p = fs::path(dir) / (name + ".toml");
         std::error_code ec;
@@ -101,19 +115,22 @@ const Material& MaterialLibrary::get(const std::string& name, const std::string&
     }
     for (const auto& e : embedded_materials()) {
         if (name == e.name) {
-            const TomlDocument doc = parse_toml_string(e.text, "<embedded>/materials/" + name + ".toml");
+            const TomlDocument doc =
+                parse_toml_string(e.text, "<embedded>/materials/" + name + ".toml");
             Material m;
             m.name = name;
             m.file = doc.file;
-            return m_cache[name] = parse_material(doc.root(), m, e.source_dir, /*mask_optional=*/true);
+            return m_cache[name] =
+                       parse_material(doc.root(), m, e.source_dir, /*mask_optional=*/true);
         }
     }
     std::string searched;
     for (const auto& dir : m_dirs) searched += " " + dir;
     std::string builtin;
     for (const auto& n : embedded_material_names()) builtin += (builtin.empty() ? "" : ", ") + n;
-    throw_input_error(file, line,
-                      "unknown material '" + name + "' (searched" + searched + "; built in: " + builtin + ")");
+    throw_input_error(
+        file, line,
+        "unknown material '" + name + "' (searched" + searched + "; built in: " + builtin + ")");
 }
 
 std::vector<std::string> embedded_material_names() {

@@ -17,91 +17,91 @@ struct Camera {
     Vec3 position{0.0, -6.0, 1.2};
     Vec3 look_at{0.0, 0.0, 1.0};
     Vec3 up{0.0, 0.0, 1.0};
-    double fov_deg = 40.0;          // vertical field of view
-    double aperture_radius = 0.0;   // thin lens radius [m]; 0 = pinhole
-    double focus_distance = 0.0;    // [m]; 0 = distance from position to look_at
+    double fov_deg = 40.0;         // vertical field of view
+    double aperture_radius = 0.0;  // thin lens radius [m]; 0 = pinhole
+    double focus_distance = 0.0;   // [m]; 0 = distance from position to look_at
 };
 
 // A distant disc light.
 struct Sun {
     bool enabled = true;
-    Vec3 direction{0.0, 0.0, 1.0};    // from the scene towards the sun, normalised
+    Vec3 direction{0.0, 0.0, 1.0};  // from the scene towards the sun, normalised
     double angular_diameter_deg = 0.53;
-    Vec3 irradiance{3.0, 3.0, 3.0};   // on a plane facing the sun, per channel [W/m²]
+    Vec3 irradiance{3.0, 3.0, 3.0};  // on a plane facing the sun, per channel [W/m²]
 };
 
 // Radiance arriving from infinitely far away (every direction the sun disc does not cover).
 struct Sky {
-    std::string type = "gradient";     // "gradient" | "constant" | "environment"
+    std::string type = "gradient";  // "gradient" | "constant" | "environment"
     // gradient: radiance blends horizon -> zenith with the elevation (sin of it) above the
     // horizon; every direction below the horizon sees `ground`.
     Vec3 zenith{0.25, 0.45, 0.9};
     Vec3 horizon{0.8, 0.9, 1.0};
     Vec3 ground{0.3, 0.28, 0.25};
-    Vec3 constant{1.0, 1.0, 1.0};      // constant: the same radiance everywhere
-    std::string environment;           // environment: equirectangular EXR (absolute path)
-    double intensity = 1.0;            // multiplies every type
-    double rotation_deg = 0.0;         // environment: rotation about +Z
+    Vec3 constant{1.0, 1.0, 1.0};  // constant: the same radiance everywhere
+    std::string environment;       // environment: equirectangular EXR (absolute path)
+    double intensity = 1.0;        // multiplies every type
+    double rotation_deg = 0.0;     // environment: rotation about +Z
 };
 
 // A square ground plane z = height, centred under the origin.
 struct Ground {
     bool enabled = true;
     double height = 0.0;
-    double size = 50.0;                // half-extent [m]
-    std::string material = "ground";   // name in Scene::materials
+    double size = 50.0;               // half-extent [m]
+    std::string material = "ground";  // name in Scene::materials
 };
 
 // A subset of OpenPBR (names as in the OpenPBR spec / Arnold / MaterialX), enough for bark,
 // leaves and ground. Leaves use the per-leaf albedo of LeafGeometry in place of base_color.
 struct Material {
     std::string name;
-    std::string file;                   // where it was loaded from ("<embedded>/x.toml" if built in)
+    std::string file;  // where it was loaded from ("<embedded>/x.toml" if built in)
     double base_weight = 1.0;
-    Vec3 base_color{0.8, 0.8, 0.8};     // linear Rec.709 reflectance
+    Vec3 base_color{0.8, 0.8, 0.8};  // linear Rec.709 reflectance
     double base_metalness = 0.0;
     double base_diffuse_roughness = 0.0;
-    double specular_weight = 0.0;       // GGX specular layer (dielectric) over the base
+    double specular_weight = 0.0;  // GGX specular layer (dielectric) over the base
     Vec3 specular_color{1.0, 1.0, 1.0};
     double specular_roughness = 0.5;
     double specular_ior = 1.5;
-    double transmission_weight = 0.0;   // with geometry_thin_walled: diffuse transmission
+    double transmission_weight = 0.0;        // with geometry_thin_walled: diffuse transmission
     Vec3 transmission_color{1.0, 1.0, 1.0};  // multiplies the transmitted part (tint)
     double subsurface_weight = 0.0;
     Vec3 subsurface_color{0.8, 0.8, 0.8};
     double subsurface_radius = 1.0;
     bool geometry_thin_walled = false;  // a two-sided sheet (leaves), no interior
     double geometry_opacity = 1.0;      // uniform opacity, times the mask
-    std::string opacity_mask;           // leaf-shape alpha mask image (absolute); "" = analytic leaf
+    std::string opacity_mask;  // leaf-shape alpha mask image (absolute); "" = analytic leaf
 };
 
 struct RenderSettings {
     int width = 1280, height = 720;
-    int spp = 64;                       // samples per pixel
-    int max_depth = 8;                  // path vertices after the camera
+    int spp = 64;                            // samples per pixel
+    int max_depth = 8;                       // path vertices after the camera
     std::string filter = "blackman-harris";  // "box" | "triangle" | "gaussian" | "blackman-harris"
     double filter_radius_px = 1.5;
     std::uint64_t seed = 0;
-    bool lock_seed = false;             // same noise pattern every frame
-    int threads = 0;                    // 0 = all available
-    double exposure_ev = 0.0;           // applied in the PNG view transform only
-    std::string view = "filmic";        // PNG view transform: "filmic" | "srgb"
-    std::string frames;                 // RANGE (scene/frame_range.h); "" = the scene's default frame
-    double fps = 25.0;                  // output frame rate
+    bool lock_seed = false;       // same noise pattern every frame
+    int threads = 0;              // 0 = all available
+    double exposure_ev = 0.0;     // applied in the PNG view transform only
+    std::string view = "filmic";  // PNG view transform: "filmic" | "srgb"
+    std::string frames;           // RANGE (scene/frame_range.h); "" = the scene's default frame
+    double fps = 25.0;            // output frame rate
 };
 
 struct Scene {
-    std::string file;                   // absolute path of the scene file
-    std::string dir;                    // its directory
-    std::string hash;                   // 16 hex digits over the file text and -D overrides
+    std::string file;  // absolute path of the scene file
+    std::string dir;   // its directory
+    std::string hash;  // 16 hex digits over the file text and -D overrides
     std::vector<TreeSpec> trees;
     Camera camera;
     Sun sun;
     Sky sky;
     Ground ground;
-    std::vector<Material> materials;    // every material the scene names, loaded once
+    std::vector<Material> materials;  // every material the scene names, loaded once
     RenderSettings render;
-    std::string output;                 // output pattern (scene/output_pattern.h), absolute
+    std::string output;  // output pattern (scene/output_pattern.h), absolute
 
     // Index into `materials`, or -1 if there is no material of that name.
     int material_index(const std::string& name) const;

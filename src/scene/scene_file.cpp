@@ -56,15 +56,18 @@ void apply_define(toml::table& root, const std::string& define) {
         std::string part = key.substr(start, dot - start);
         int index = -1;
         if (auto lb = part.find('['); lb != std::string::npos) {
-            if (part.back() != ']' || lb + 2 > part.size() - 1) define_error(define, "bad index in '" + part + "'");
+            if (part.back() != ']' || lb + 2 > part.size() - 1)
+                define_error(define, "bad index in '" + part + "'");
             const std::string digits = part.substr(lb + 1, part.size() - lb - 2);
-            if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 6)
+            if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos ||
+                digits.size() > 6)
                 define_error(define, "bad index in '" + part + "' (expected name[N])");
             index = std::stoi(digits);
             part = part.substr(0, lb);
         }
         if (part.empty() || part.find_first_of(" \t[]\"'") != std::string::npos)
-            define_error(define, "bad key '" + key + "' (expected e.g. render.spp or tree[0].seed)");
+            define_error(define,
+                         "bad key '" + key + "' (expected e.g. render.spp or tree[0].seed)");
         parts.emplace_back(part, index);
         start = dot + 1;
     }
@@ -89,7 +92,8 @@ void apply_define(toml::table& root, const std::string& define) {
             toml::array* arr = table->get_as<toml::array>(name);
             if (!arr) define_error(define, "the scene has no [[" + name + "]] tables");
             if (index >= static_cast<int>(arr->size()))
-                define_error(define, "the scene has " + std::to_string(arr->size()) + " [[" + name + "]] table(s)");
+                define_error(define, "the scene has " + std::to_string(arr->size()) + " [[" + name +
+                                         "]] table(s)");
             if (last) define_error(define, "cannot replace a whole table; set one of its keys");
             toml::table* element = (*arr)[index].as_table();
             if (!element) define_error(define, "'" + name + "' is not an array of tables");
@@ -223,7 +227,8 @@ RenderSettings parse_render_settings(const TomlTable& t) {
 }
 
 std::string resolve_output_path(const std::string& pattern, const std::string& scene_dir) {
-    if (pattern.rfind("//", 0) == 0) return (fs::path(scene_dir) / pattern.substr(2)).lexically_normal().string();
+    if (pattern.rfind("//", 0) == 0)
+        return (fs::path(scene_dir) / pattern.substr(2)).lexically_normal().string();
     fs::path p(pattern);
     if (p.is_relative()) p = fs::current_path() / p;
     return p.lexically_normal().string();
@@ -256,7 +261,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
     const TomlTable root = doc.root();
     root.string("title", "");
     root.string("description", "");
-    for (const auto& tree : root.table_array("tree")) scene.trees.push_back(parse_tree_spec(tree, scene.dir));
+    for (const auto& tree : root.table_array("tree"))
+        scene.trees.push_back(parse_tree_spec(tree, scene.dir));
     if (auto t = root.table("camera")) scene.camera = parse_camera(*t);
     if (auto t = root.table("sun")) scene.sun = parse_sun(*t);
     if (auto t = root.table("sky")) scene.sky = parse_sky(*t, scene.dir);
@@ -267,11 +273,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
 
     // Materials: inline [[material]] tables first (optionally `from` a library material), then
     // every name the trees and the ground refer to, from the library.
-    MaterialLibrary library({scene.dir, (fs::path(scene.dir) / "materials").string(),
-                             (fs::path(scene.dir).parent_path() / "materials").lexically_normal().string()});
+    MaterialLibrary library(
+        {scene.dir, (fs::path(scene.dir) / "materials").string(),
+         (fs::path(scene.dir).parent_path() / "materials").lexically_normal().string()});
     for (const auto& t : root.table_array("material")) {
         const std::string name = t.required_string("name");
-        if (scene.material_index(name) >= 0) t.fail("name", "material '" + name + "' is defined twice");
+        if (scene.material_index(name) >= 0)
+            t.fail("name", "material '" + name + "' is defined twice");
         Material base;
         if (t.has("from")) base = library.get(t.string("from", ""), t.file(), t.line_of("from"));
         base.name = name;
@@ -279,7 +287,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
         scene.materials.push_back(parse_material(t, base, scene.dir));
     }
     auto need = [&](const std::string& name, int line) {
-        if (scene.material_index(name) < 0) scene.materials.push_back(library.get(name, scene.file, line));
+        if (scene.material_index(name) < 0)
+            scene.materials.push_back(library.get(name, scene.file, line));
     };
     for (const auto& tree : scene.trees) {
         need(tree.bark_material, tree.source_line);

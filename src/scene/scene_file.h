@@ -1,10 +1,10 @@
 #pragma once
 // Scene-file mechanics behind load_scene (scene/scene.h): "-D key=value" overrides applied to
 // the parsed TOML before validation, and the parts of the file this half owns.
+#include <toml++/toml.h>
+
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "core/toml_reader.h"
 #include "scene/scene.h"

@@ -33,7 +33,9 @@ void tube(const std::vector<Vec3f>& centres, const std::vector<Vec3f>& tangents,
             mesh.normals.push_back(dir);
         }
     }
-    auto idx = [&](int r, int s) { return base + static_cast<std::uint32_t>(r * sides + (s % sides)); };
+    auto idx = [&](int r, int s) {
+        return base + static_cast<std::uint32_t>(r * sides + (s % sides));
+    };
     for (int r = 0; r + 1 < rings; ++r)
         for (int s = 0; s < sides; ++s) {
             // (t, n, b) is right-handed, so increasing s turns counter-clockwise about t and
@@ -82,7 +84,8 @@ void tessellate_branch(const BranchGeometry& br, const TessellationOptions& o, M
 
 LeafQuad leaf_quad(const LeafGeometry& leaf, const Camera& camera) {
     const Vec3f eye(camera.position);
-    Vec3f w = safe_normalize(leaf.position - eye, Vec3f(glm::normalize(camera.look_at - camera.position)));
+    Vec3f w = safe_normalize(leaf.position - eye,
+                             Vec3f(glm::normalize(camera.look_at - camera.position)));
     Vec3f up = Vec3f(camera.up);
     Vec3f right = glm::cross(w, up);
     right = safe_normalize(right, any_orthogonal(w));

@@ -14,8 +14,8 @@ namespace iamatree::scene {
 
 struct Mesh {
     std::vector<Vec3f> positions;
-    std::vector<Vec3f> normals;           // one per position (smooth)
-    std::vector<glm::uvec3> triangles;    // counter-clockwise seen from outside
+    std::vector<Vec3f> normals;         // one per position (smooth)
+    std::vector<glm::uvec3> triangles;  // counter-clockwise seen from outside
 };
 
 struct TessellationOptions {
@@ -28,7 +28,8 @@ struct TessellationOptions {
 // oriented by a rotation-minimising frame (projection of the previous normal onto the new
 // ring plane), so the tube does not twist.
 void tessellate_trunk(const TrunkGeometry& trunk, const TessellationOptions& options, Mesh& mesh);
-void tessellate_branch(const BranchGeometry& branch, const TessellationOptions& options, Mesh& mesh);
+void tessellate_branch(const BranchGeometry& branch, const TessellationOptions& options,
+                       Mesh& mesh);
 
 // A leaf billboard's corners (counter-clockwise as seen from the camera) and its uvs
 // (0,0),(1,0),(1,1),(0,1). The quad lies in the plane through the leaf centre orthogonal to the

@@ -32,7 +32,8 @@ std::vector<BranchSpec> default_branches() {
     std::vector<BranchSpec> b(3);
     for (int i = 0; i < 3; ++i) {
         const double a = 2.0 * kPi * i / 3.0;
-        b[static_cast<std::size_t>(i)].direction = glm::normalize(Vec3(std::cos(a), std::sin(a), 0.6));
+        b[static_cast<std::size_t>(i)].direction =
+            glm::normalize(Vec3(std::cos(a), std::sin(a), 0.6));
     }
     return b;
 }
@@ -80,7 +81,8 @@ TreeSpec parse_tree_spec(const TomlTable& t, const std::string& scene_dir) {
         s.trunk_radius_top = trunk->number("radius_top", s.trunk_radius_top, 1e-4, 10.0);
         if (s.trunk_radius_top > s.trunk_radius_base)
             trunk->fail("radius_top", "must not exceed radius_base");
-        if (s.trunk_radius_base >= s.trunk_height) trunk->fail("radius_base", "must be smaller than the height");
+        if (s.trunk_radius_base >= s.trunk_height)
+            trunk->fail("radius_base", "must be smaller than the height");
         trunk->reject_unknown();
     }
     const auto branches = t.table_array("branch");
@@ -88,8 +90,9 @@ TreeSpec parse_tree_spec(const TomlTable& t, const std::string& scene_dir) {
         s.branches = default_branches();
     } else {
         if (branches.size() != 3)
-            t.fail("branch", "expected exactly 3 [[tree.branch]] tables (the paper's three branches), got " +
-                                 std::to_string(branches.size()));
+            t.fail("branch",
+                   "expected exactly 3 [[tree.branch]] tables (the paper's three branches), got " +
+                       std::to_string(branches.size()));
         for (const auto& b : branches) s.branches.push_back(parse_branch(b));
     }
     if (auto leaves = t.table("leaves")) {
@@ -101,7 +104,8 @@ TreeSpec parse_tree_spec(const TomlTable& t, const std::string& scene_dir) {
     }
     // Tips must stay above the ground, or leaves are born dead.
     for (std::size_t i = 0; i < s.branches.size(); ++i) {
-        const Vec3 tip = Vec3(0.0, 0.0, s.trunk_height) + s.branches[i].direction * s.branches[i].length;
+        const Vec3 tip =
+            Vec3(0.0, 0.0, s.trunk_height) + s.branches[i].direction * s.branches[i].length;
         if (tip.z <= 0.0)
             throw_input_error(t.file(), branches.empty() ? s.source_line : branches[i].line(),
                               "branch " + std::to_string(i) + " ends below the ground (tip z = " +

@@ -13,7 +13,7 @@ namespace iamatree::scene {
 
 struct BranchSpec {
     Vec3 direction{1.0, 0.0, 0.6};  // from the trunk top towards the tip (normalised on load)
-    double length = 0.6;             // trunk top -> tip distance [m]
+    double length = 0.6;            // trunk top -> tip distance [m]
     double radius_base = 0.035, radius_tip = 0.012;
 };
 
@@ -26,11 +26,11 @@ struct LeafSpec {
 
 struct TreeSpec {
     std::string name;
-    std::string motion;          // motion file (BVH/C3D), absolute after loading
-    std::string calibration;     // "scene" (over all trees' motions, the paper) or a JSON file
-    std::string mapping;         // mapping TOML (Table 1 by default)
-    std::string palette;         // leaf palette TOML (materials/leaves.toml by default)
-    Vec3 position{0.0};          // trunk base on the ground
+    std::string motion;       // motion file (BVH/C3D), absolute after loading
+    std::string calibration;  // "scene" (over all trees' motions, the paper) or a JSON file
+    std::string mapping;      // mapping TOML (Table 1 by default)
+    std::string palette;      // leaf palette TOML (materials/leaves.toml by default)
+    Vec3 position{0.0};       // trunk base on the ground
     double trunk_height = 1.0;
     double trunk_radius_base = 0.07, trunk_radius_top = 0.045;
     std::vector<BranchSpec> branches;  // exactly three
@@ -38,7 +38,7 @@ struct TreeSpec {
     std::uint64_t seed = 1;
     std::string bark_material = "bark";
     std::string leaf_material = "leaf";
-    int source_line = 0;         // line of the [[tree]] table, for messages
+    int source_line = 0;  // line of the [[tree]] table, for messages
 };
 
 // Reads one [[tree]] table; unknown keys and out-of-range values are errors with file:line.

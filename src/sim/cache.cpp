@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -85,7 +84,8 @@ public:
     }
     std::size_t pos() const { return m_pos; }
     void seek(std::size_t p) {
-        if (p > m_b.size()) fail("frame offset " + std::to_string(p) + " beyond the end of the file");
+        if (p > m_b.size())
+            fail("frame offset " + std::to_string(p) + " beyond the end of the file");
         m_pos = p;
     }
     [[noreturn]] void fail(const std::string& msg) const { throw_input_error(m_name, 0, msg); }
@@ -127,7 +127,8 @@ void put_frame(Writer& w, const FrameState& f) {
             w.put(static_cast<std::int32_t>(l.emitter));
             w.vec(l.position);
             w.vec(l.velocity);
-            for (double v : {l.age_s, l.lifetime_s, l.size, l.hue_control, l.value_control}) w.put(v);
+            for (double v : {l.age_s, l.lifetime_s, l.size, l.hue_control, l.value_control})
+                w.put(v);
             w.vecf(l.albedo);
         }
     }
@@ -193,7 +194,8 @@ std::string encode_cache(const CacheData& d) {
         const std::uint64_t off = w.out().size();
         std::memcpy(w.out().data() + index_pos + 8 * i, &off, 8);
         if (d.frames[i].trees.size() != d.trees.size())
-            throw_internal_error("cache frame " + std::to_string(i) + " has the wrong number of trees");
+            throw_internal_error("cache frame " + std::to_string(i) +
+                                 " has the wrong number of trees");
         put_frame(w, d.frames[i]);
     }
     const std::uint64_t sum = fnv1a(w.out().data(), w.out().size());
@@ -207,8 +209,9 @@ CacheData decode_cache(const std::string& bytes, const std::string& name) {
     r.need(8);
     if (std::memcmp(bytes.data(), kMagic, 8) != 0) {
         if (!bytes.empty() && bytes[0] == '{')
-            r.fail("this is a JSON cache (for inspection only); write a binary cache with "
-                   "'iamatree simulate SCENE' (--format binary)");
+            r.fail(
+                "this is a JSON cache (for inspection only); write a binary cache with "
+                "'iamatree simulate SCENE' (--format binary)");
         r.fail("not an iamatree cache (expected the magic IATCACHE)");
     }
     r.seek(8);
@@ -283,11 +286,13 @@ void write_cache_json(const CacheData& d, const std::string& path) {
     for (const FrameState& f : d.frames) {
         json jt = json::array();
         for (const TreeState& t : f.trees) {
-            json parts = json::array(), vels = json::array(), splines = json::array(), leaves = json::array();
+            json parts = json::array(), vels = json::array(), splines = json::array(),
+                 leaves = json::array();
             for (const Vec3& p : t.particles) parts.push_back(j3(p));
             for (const Vec3& v : t.velocities) vels.push_back(j3(v));
             for (const SplineState& s : t.splines)
-                splines.push_back({{"p0", j3(s.p0)}, {"m0", j3(s.m0)}, {"p1", j3(s.p1)}, {"m1", j3(s.m1)}});
+                splines.push_back(
+                    {{"p0", j3(s.p0)}, {"m0", j3(s.m0)}, {"p1", j3(s.p1)}, {"m1", j3(s.m1)}});
             for (const LeafState& l : t.leaves)
                 leaves.push_back({{"id", l.id},
                                   {"emitter", l.emitter},
@@ -315,7 +320,8 @@ void write_cache_json(const CacheData& d, const std::string& path) {
                             {"leaf_value", c.leaf_value}}},
                           {"leaves", leaves}});
         }
-        frames.push_back({{"frame", f.frame}, {"time_s", f.time_s}, {"step", f.step}, {"trees", jt}});
+        frames.push_back(
+            {{"frame", f.frame}, {"time_s", f.time_s}, {"step", f.step}, {"trees", jt}});
     }
     root["frames"] = frames;
     write_file_atomically(path, root.dump(1) + "\n");
@@ -324,13 +330,20 @@ void write_cache_json(const CacheData& d, const std::string& path) {
 CacheData read_cache(const std::string& path) { return decode_cache(read_file(path), path); }
 
 bool all_finite(const FrameState& f) {
-    auto ok = [](const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+    auto ok = [](const Vec3& v) {
+        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
     for (const TreeState& t : f.trees) {
-        for (const Vec3& p : t.particles) if (!ok(p)) return false;
-        for (const Vec3& v : t.velocities) if (!ok(v)) return false;
-        for (const SplineState& s : t.splines) if (!ok(s.p0) || !ok(s.m0) || !ok(s.p1) || !ok(s.m1)) return false;
+        for (const Vec3& p : t.particles)
+            if (!ok(p)) return false;
+        for (const Vec3& v : t.velocities)
+            if (!ok(v)) return false;
+        for (const SplineState& s : t.splines)
+            if (!ok(s.p0) || !ok(s.m0) || !ok(s.p1) || !ok(s.m1)) return false;
         for (const LeafState& l : t.leaves)
-            if (!ok(l.position) || !ok(l.velocity) || !std::isfinite(l.size) || !std::isfinite(l.age_s)) return false;
+            if (!ok(l.position) || !ok(l.velocity) || !std::isfinite(l.size) ||
+                !std::isfinite(l.age_s))
+                return false;
     }
     return true;
 }

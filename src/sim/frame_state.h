@@ -29,12 +29,13 @@ struct LeafState {
     std::uint64_t id = 0;  // (tree << 48) | (emitter << 40) | index: stable across frames
     int emitter = 0;       // branch tip 0..2
     Vec3 position{0.0};
-    Vec3 velocity{0.0};    // m/s, constant after birth
+    Vec3 velocity{0.0};  // m/s, constant after birth
     double age_s = 0.0;
-    double lifetime_s = 0.0;  // fixed at birth: the tree's lifetime, or the time to reach the ground
-    double size = 0.0;     // quad edge [m] (shrinks with age)
+    double lifetime_s =
+        0.0;            // fixed at birth: the tree's lifetime, or the time to reach the ground
+    double size = 0.0;  // quad edge [m] (shrinks with age)
     double hue_control = 0.5, value_control = 0.5;  // colour controls recorded at birth, [0, 1]
-    Vec3f albedo{0.0f};    // linear Rec.709, filled by pipeline/ from the tree's palette
+    Vec3f albedo{0.0f};  // linear Rec.709, filled by pipeline/ from the tree's palette
 };
 
 // Controls in effect at the frame (informative: lets a cache reader see why the tree looks so).

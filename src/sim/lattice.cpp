@@ -17,10 +17,12 @@ std::string spring_name(int s) {
     return particle_name(d.a) + "-" + particle_name(d.b);
 }
 
-Lattice::Lattice(const std::array<Vec3, kBranchCount>& tips_rest) : m_x(tips_rest), m_x0(tips_rest) {
+Lattice::Lattice(const std::array<Vec3, kBranchCount>& tips_rest)
+    : m_x(tips_rest), m_x0(tips_rest) {
     // Centre of mass of the tree: centroid of the apex (origin) and the three tips.
     m_centre_rest = (tips_rest[0] + tips_rest[1] + tips_rest[2]) * 0.25;
-    for (int s = 0; s < kSpringCount; ++s) m_rest[static_cast<std::size_t>(s)] = spring_length(s, m_centre_rest);
+    for (int s = 0; s < kSpringCount; ++s)
+        m_rest[static_cast<std::size_t>(s)] = spring_length(s, m_centre_rest);
 }
 
 std::array<Vec3, kParticleCount> Lattice::particles(const Vec3& centre) const {

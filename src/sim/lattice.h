@@ -53,7 +53,7 @@ std::string spring_name(int s);    // "apex-tip0", ...
 
 // Inputs to one RK4 stage: the kinematic centre and the spring parameters at that time.
 struct StageInputs {
-    Vec3 centre{0.0};      // apex-relative
+    Vec3 centre{0.0};  // apex-relative
     Vec3 centre_velocity{0.0};
     double rest_scale = 1.0;
     double ks = 0.0, kd = 0.0;  // SI
@@ -70,21 +70,26 @@ public:
     const Vec3& centre_rest() const { return m_centre_rest; }
     double rest_length(int spring) const { return m_rest[static_cast<std::size_t>(spring)]; }
     // The centre's position for breathing scale s and CoM offset d: s * c0 + d.
-    Vec3 centre_at(double rest_scale, const Vec3& offset) const { return m_centre_rest * rest_scale + offset; }
+    Vec3 centre_at(double rest_scale, const Vec3& offset) const {
+        return m_centre_rest * rest_scale + offset;
+    }
 
     // One classic RK4 step of length dt; in0/in_half/in1 are the inputs at t, t + dt/2, t + dt.
-    void step_rk4(double dt, const StageInputs& in0, const StageInputs& in_half, const StageInputs& in1);
+    void step_rk4(double dt, const StageInputs& in0, const StageInputs& in_half,
+                  const StageInputs& in1);
 
     // Accelerations of the tips for positions x, velocities v (no allocation).
-    void accelerations(const std::array<Vec3, kBranchCount>& x, const std::array<Vec3, kBranchCount>& v,
-                       const StageInputs& in, std::array<Vec3, kBranchCount>& acc) const;
+    void accelerations(const std::array<Vec3, kBranchCount>& x,
+                       const std::array<Vec3, kBranchCount>& v, const StageInputs& in,
+                       std::array<Vec3, kBranchCount>& acc) const;
 
     // Positions of all 5 particles (apex-relative) for centre position c.
     std::array<Vec3, kParticleCount> particles(const Vec3& centre) const;
     double spring_length(int spring, const Vec3& centre) const;
 
     // Replace the state (tests).
-    void set_state(const std::array<Vec3, kBranchCount>& x, const std::array<Vec3, kBranchCount>& v) {
+    void set_state(const std::array<Vec3, kBranchCount>& x,
+                   const std::array<Vec3, kBranchCount>& v) {
         m_x = x;
         m_v = v;
     }

@@ -64,7 +64,9 @@ double LeafSystem::leaf_size(double age_s, double lifetime_s) const {
 void LeafSystem::emit(std::int64_t step, const mapping::ControlSample& c, double unit,
                       const std::array<Vec3, kBranchCount>& tips_world) {
     const std::size_t ring = m_deaths.size();
-    auto slot = [ring](std::int64_t s) { return static_cast<std::size_t>(s % static_cast<std::int64_t>(ring)); };
+    auto slot = [ring](std::int64_t s) {
+        return static_cast<std::size_t>(s % static_cast<std::int64_t>(ring));
+    };
     // Leaves whose death step is `step` are gone now.
     m_live -= m_deaths[slot(step)];
     m_deaths[slot(step)] = 0;
@@ -86,9 +88,10 @@ void LeafSystem::emit(std::int64_t step, const mapping::ControlSample& c, double
     m_peak = std::max(m_peak, m_live);
     // Amortised compaction of the dead (order kept).
     if (step % 64 == 0)
-        m_particles.erase(std::remove_if(m_particles.begin(), m_particles.end(),
-                                         [step](const Particle& p) { return p.death_step <= step; }),
-                          m_particles.end());
+        m_particles.erase(
+            std::remove_if(m_particles.begin(), m_particles.end(),
+                           [step](const Particle& p) { return p.death_step <= step; }),
+            m_particles.end());
 }
 
 std::vector<LeafState> LeafSystem::snapshot(std::int64_t step) const {

@@ -35,7 +35,8 @@ inline constexpr double kLeafShrink = 0.5;  // size at the end of the lifetime =
 
 // Leaf id = (tree << 48) | (emitter << 40) | index.
 constexpr std::uint64_t leaf_id(int tree, int emitter, std::uint64_t index) {
-    return (static_cast<std::uint64_t>(tree) << 48) | (static_cast<std::uint64_t>(emitter) << 40) | index;
+    return (static_cast<std::uint64_t>(tree) << 48) | (static_cast<std::uint64_t>(emitter) << 40) |
+           index;
 }
 
 class LeafSystem {
@@ -57,8 +58,8 @@ public:
 
     // The leaf born as `index` of `emitter` at `tip` under controls c (pure function of its key),
     // at age 0; and the number of steps it lives (it is gone at birth step + steps_to_live).
-    LeafState make_leaf(int emitter, std::uint64_t index, const Vec3& tip, const mapping::ControlSample& c,
-                        double velocity_unit_m_s) const;
+    LeafState make_leaf(int emitter, std::uint64_t index, const Vec3& tip,
+                        const mapping::ControlSample& c, double velocity_unit_m_s) const;
     std::int64_t steps_to_live(const LeafState& born) const;
     double leaf_size(double age_s, double lifetime_s) const;
 
@@ -73,8 +74,8 @@ private:
     int m_tree = 0;
     std::array<double, kBranchCount> m_accumulator{};
     std::array<std::uint64_t, kBranchCount> m_count{};
-    std::vector<Particle> m_particles;      // may still hold dead ones (compacted every 64 steps)
-    std::vector<std::uint32_t> m_deaths;    // ring: number of leaves dying at each future step
+    std::vector<Particle> m_particles;    // may still hold dead ones (compacted every 64 steps)
+    std::vector<std::uint32_t> m_deaths;  // ring: number of leaves dying at each future step
     std::size_t m_live = 0, m_peak = 0;
 };
 

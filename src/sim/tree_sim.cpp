@@ -73,7 +73,8 @@ void TreeSim::check_stable() const {
     if (finite && worst_stretch <= kExplodeStretch) return;
     std::ostringstream msg;
     msg << "tree '" << m_params.name << "': the simulation became unstable at step " << m_step
-        << " (t = " << time_s() << " s): spring " << (worst >= 0 ? spring_name(worst) : std::string("?"))
+        << " (t = " << time_s() << " s): spring "
+        << (worst >= 0 ? spring_name(worst) : std::string("?"))
         << (finite ? " is stretched to " : " has a non-finite length");
     if (finite) msg << worst_stretch << " x its rest length";
     msg << " (spring_factor " << c.spring_factor
@@ -88,17 +89,19 @@ TreeState TreeSim::state() const {
     const Vec3 centre = m_lattice.centre_at(c.rest_length_scale, c.center_offset);
     const auto rel = m_lattice.particles(centre);
     const StageInputs in = inputs_at(m_step, 0.0);
-    for (int p = 0; p < kParticleCount; ++p) s.particles[static_cast<std::size_t>(p)] = m_params.apex + rel[static_cast<std::size_t>(p)];
+    for (int p = 0; p < kParticleCount; ++p)
+        s.particles[static_cast<std::size_t>(p)] = m_params.apex + rel[static_cast<std::size_t>(p)];
     s.velocities[kApex] = Vec3(0.0);
     for (int b = 0; b < kBranchCount; ++b)
-        s.velocities[static_cast<std::size_t>(kTip0 + b)] = m_lattice.tip_velocities()[static_cast<std::size_t>(b)];
+        s.velocities[static_cast<std::size_t>(kTip0 + b)] =
+            m_lattice.tip_velocities()[static_cast<std::size_t>(b)];
     s.velocities[kCentre] = in.centre_velocity;
     for (int b = 0; b < kBranchCount; ++b) {
         SplineState& sp = s.splines[static_cast<std::size_t>(b)];
-        sp.p0 = m_params.apex;                                   // trunk end, fixed
-        sp.m0 = Vec3(0.0, 0.0, 1.0);                             // paper: G1 out of the trunk
+        sp.p0 = m_params.apex;                                     // trunk end, fixed
+        sp.m0 = Vec3(0.0, 0.0, 1.0);                               // paper: G1 out of the trunk
         sp.p1 = s.particles[static_cast<std::size_t>(kTip0 + b)];  // branch tip from the MSS
-        sp.m1 = Vec3(0.0, 0.0, c.m1_z);                          // m1.z <- -scaled ShapeD
+        sp.m1 = Vec3(0.0, 0.0, c.m1_z);                            // m1.z <- -scaled ShapeD
     }
     s.leaves = m_leaves.snapshot(m_step);
     return s;

@@ -14,9 +14,9 @@ namespace iamatree::sim {
 
 struct TreeParams {
     std::string name = "tree";
-    int tree_index = 0;        // position in the scene (part of leaf ids and random keys)
+    int tree_index = 0;  // position in the scene (part of leaf ids and random keys)
     std::uint64_t seed = 1;
-    Vec3 apex{0.0, 0.0, 1.0};  // trunk top, world
+    Vec3 apex{0.0, 0.0, 1.0};               // trunk top, world
     std::array<Vec3, kBranchCount> tips{};  // branch tips at rest, world
     LeafParams leaves;
 };

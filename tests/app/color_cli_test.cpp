@@ -5,9 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "support/test_support.h"
 
@@ -29,8 +28,8 @@ TEST(ColorCli, PrintsJsonPerSpec) {
     EXPECT_EQ(j[2]["munsell"], "7.5GY 6/8");
     EXPECT_EQ(j[3]["munsell"], "7.5R 4.5/10.2");
     for (const auto& c : j) {
-        for (const char* key : {"munsell", "hue100", "value", "chroma", "xyz_d65", "linear_srgb", "albedo",
-                                "srgb8", "in_gamut"})
+        for (const char* key : {"munsell", "hue100", "value", "chroma", "xyz_d65", "linear_srgb",
+                                "albedo", "srgb8", "in_gamut"})
             EXPECT_TRUE(c.contains(key)) << key;
         for (int k = 0; k < 3; ++k) {
             EXPECT_GE(c["albedo"][k].get<double>(), 0.0);
@@ -76,7 +75,8 @@ TEST(ColorCli, MatchesSharedVectors) {
         if (in_gamut) {
             EXPECT_TRUE(j[i]["in_gamut"].get<bool>()) << args[i];
             for (int k = 0; k < 3; ++k)
-                EXPECT_LE(std::abs(j[i]["srgb8"][k].get<int>() - static_cast<int>(w[6 + k])), 1) << args[i];
+                EXPECT_LE(std::abs(j[i]["srgb8"][k].get<int>() - static_cast<int>(w[6 + k])), 1)
+                    << args[i];
         } else {
             EXPECT_FALSE(j[i]["in_gamut"].get<bool>()) << args[i];
         }
@@ -87,7 +87,9 @@ TEST(ColorCli, BadSpecExitsTwoWithForms) {
     const auto r = test::run_cli({"color", "5GY 6/8", "5XY 6/8"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find("iamatree: error: bad Munsell spec '5XY 6/8': " + kForms), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("iamatree: error: bad Munsell spec '5XY 6/8': " + kForms),
+              std::string::npos)
+        << r.err;
     const auto none = test::run_cli({"color"});
     EXPECT_EQ(none.exit_code, 2);
 }

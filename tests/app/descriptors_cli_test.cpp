@@ -17,40 +17,53 @@ namespace fs = std::filesystem;
 
 constexpr const char* kHeader =
     "frame,time_s,com_x,com_y,com_z,com_offset_x,com_offset_y,com_offset_z,bounding_volume,"
-    "shape_directional,flow_effort,time_effort,time_effort_1,space_effort,weight_effort,extensiveness";
+    "shape_directional,flow_effort,time_effort,time_effort_1,space_effort,weight_effort,"
+    "extensiveness";
 
 // A small CMU-named BVH (cm, Y up, 30 fps) whose arms wave at `hz` with amplitude `deg`.
 std::string wave_bvh(double hz, double deg, int frames = 60) {
     std::ostringstream b;
-    b << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 94 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+    b << "HIERARCHY\nROOT Hips\n{\n OFFSET 0 94 0\n CHANNELS 6 Xposition Yposition Zposition "
+         "Zrotation Xrotation Yrotation\n"
       << " JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
       << "  JOINT Neck\n  {\n   OFFSET 0 40 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
       << "   JOINT Head\n   {\n    OFFSET 0 10 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
       << "    End Site\n    {\n     OFFSET 0 15 0\n    }\n   }\n  }\n";
     for (int side : {1, -1}) {
         const char* s = side > 0 ? "Left" : "Right";
-        b << "  JOINT " << s << "Shoulder\n  {\n   OFFSET " << 5 * side << " 35 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
-          << "   JOINT " << s << "Arm\n   {\n    OFFSET " << 12 * side << " 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-          << "    JOINT " << s << "ForeArm\n    {\n     OFFSET " << 26 * side << " 0 0\n     CHANNELS 3 Zrotation Xrotation Yrotation\n"
-          << "     JOINT " << s << "Hand\n     {\n      OFFSET " << 24 * side << " 0 0\n      CHANNELS 3 Zrotation Xrotation Yrotation\n"
-          << "      End Site\n      {\n       OFFSET " << 8 * side << " 0 0\n      }\n     }\n    }\n   }\n  }\n";
+        b << "  JOINT " << s << "Shoulder\n  {\n   OFFSET " << 5 * side
+          << " 35 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+          << "   JOINT " << s << "Arm\n   {\n    OFFSET " << 12 * side
+          << " 0 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+          << "    JOINT " << s << "ForeArm\n    {\n     OFFSET " << 26 * side
+          << " 0 0\n     CHANNELS 3 Zrotation Xrotation Yrotation\n"
+          << "     JOINT " << s << "Hand\n     {\n      OFFSET " << 24 * side
+          << " 0 0\n      CHANNELS 3 Zrotation Xrotation Yrotation\n"
+          << "      End Site\n      {\n       OFFSET " << 8 * side
+          << " 0 0\n      }\n     }\n    }\n   }\n  }\n";
     }
     b << " }\n";
     for (int side : {1, -1}) {
         const char* s = side > 0 ? "Left" : "Right";
-        b << " JOINT " << s << "UpLeg\n {\n  OFFSET " << 9 * side << " -3 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
-          << "  JOINT " << s << "Leg\n  {\n   OFFSET 0 -41 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
-          << "   JOINT " << s << "Foot\n   {\n    OFFSET 0 -42 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
-          << "    JOINT " << s << "ToeBase\n    {\n     OFFSET 0 -8 12\n     CHANNELS 3 Zrotation Xrotation Yrotation\n"
+        b << " JOINT " << s << "UpLeg\n {\n  OFFSET " << 9 * side
+          << " -3 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+          << "  JOINT " << s
+          << "Leg\n  {\n   OFFSET 0 -41 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n"
+          << "   JOINT " << s
+          << "Foot\n   {\n    OFFSET 0 -42 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+          << "    JOINT " << s
+          << "ToeBase\n    {\n     OFFSET 0 -8 12\n     CHANNELS 3 Zrotation Xrotation Yrotation\n"
           << "     End Site\n     {\n      OFFSET 0 0 5\n     }\n    }\n   }\n  }\n }\n";
     }
     b << "}\nMOTION\nFrames: " << frames << "\nFrame Time: 0.0333333\n";
-    // Channel order: Hips(6), Spine, Neck, Head, L shoulder/arm/forearm/hand, R ..., L leg x4, R leg x4.
+    // Channel order: Hips(6), Spine, Neck, Head, L shoulder/arm/forearm/hand, R ..., L leg x4, R
+    // leg x4.
     for (int k = 0; k < frames; ++k) {
         const double t = k / 30.0, w = deg * std::sin(2 * 3.14159265358979 * hz * t);
         b << 20.0 * t << " 94 " << 2.0 * std::sin(t) << " 0 0 0";
         b << " 0 " << 0.1 * w << " 0 0 0 0 0 0 0";  // spine, neck, head
-        for (int side : {1, -1}) b << " 0 0 0 " << side * w << " 0 0 " << side * 0.5 * w << " 0 0 0 0 0";
+        for (int side : {1, -1})
+            b << " 0 0 0 " << side * w << " 0 0 " << side * 0.5 * w << " 0 0 0 0 0";
         for (int q = 0; q < 8; ++q) b << " 0 0 0";
         b << "\n";
     }
@@ -107,25 +120,30 @@ Files make_files() {
 TEST(AnalyzeCli, WritesCsvWithExactHeaderAndSummary) {
     const Files f = make_files();
     const fs::path out = f.dir / "out";
-    const auto r = test::run_cli({"analyze", f.calm.string(), f.lively.string(), "-o", out.string()});
+    const auto r =
+        test::run_cli({"analyze", f.calm.string(), f.lively.string(), "-o", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string csv = read_file(out / "calm.descriptors.csv");
     const auto lines = lines_of(csv);
     EXPECT_EQ(lines.at(0), kHeader);
     // 60 frames at 30 fps span 59/30 s: floor(59/30·200) + 1 = 394 frames at 200 Hz.
     EXPECT_EQ(lines.size(), 1u + 394u);
-    for (const std::string name : {"bounding_volume", "flow_effort", "time_effort", "weight_effort", "extensiveness"})
+    for (const std::string name :
+         {"bounding_volume", "flow_effort", "time_effort", "weight_effort", "extensiveness"})
         for (double v : column(csv, name)) ASSERT_TRUE(std::isfinite(v)) << name;
     EXPECT_NEAR(column(csv, "time_s").at(200), 1.0, 1e-12);
     const auto j = nlohmann::json::parse(read_file(out / "lively.summary.json"));
     EXPECT_EQ(j["interpolant"], "natural cubic spline");
     EXPECT_EQ(j["rate_hz"], 200.0);
     EXPECT_EQ(j["options"]["weights"], "uniform");
-    for (const char* k : {"mean", "std", "min", "max", "p5", "p95"}) EXPECT_TRUE(j["descriptors"]["weight_effort"].contains(k)) << k;
+    for (const char* k : {"mean", "std", "min", "max", "p5", "p95"})
+        EXPECT_TRUE(j["descriptors"]["weight_effort"].contains(k)) << k;
     // The livelier wave has the larger Time and Weight Effort.
     const auto jc = nlohmann::json::parse(read_file(out / "calm.summary.json"));
     for (const char* d : {"time_effort", "weight_effort", "flow_effort"})
-        EXPECT_GT(j["descriptors"][d]["mean"].get<double>(), jc["descriptors"][d]["mean"].get<double>()) << d;
+        EXPECT_GT(j["descriptors"][d]["mean"].get<double>(),
+                  jc["descriptors"][d]["mean"].get<double>())
+            << d;
 }
 
 TEST(AnalyzeCli, CalibrationAddsNormalisedColumnsAndMismatchIsRefused) {
@@ -138,9 +156,11 @@ TEST(AnalyzeCli, CalibrationAddsNormalisedColumnsAndMismatchIsRefused) {
     EXPECT_EQ(j["version"], 1);
     EXPECT_EQ(j["mode"], "robust");
     EXPECT_EQ(j["motions"].size(), 2u);
-    for (const char* k : {"lo", "hi", "min", "max", "p1", "p99"}) EXPECT_TRUE(j["descriptors"]["flow_effort"].contains(k));
+    for (const char* k : {"lo", "hi", "min", "max", "p1", "p99"})
+        EXPECT_TRUE(j["descriptors"]["flow_effort"].contains(k));
 
-    r = test::run_cli({"analyze", f.lively.string(), "-o", out.string(), "--calibration", cal.string()});
+    r = test::run_cli(
+        {"analyze", f.lively.string(), "-o", out.string(), "--calibration", cal.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string csv = read_file(out / "lively.descriptors.csv");
     EXPECT_EQ(lines_of(csv).at(0).rfind(std::string(kHeader) + ",n_com_x,", 0), 0u);
@@ -150,7 +170,8 @@ TEST(AnalyzeCli, CalibrationAddsNormalisedColumnsAndMismatchIsRefused) {
             ASSERT_LE(v, 1.0);
         }
     // Calibration at 200 Hz, analysis at 100 Hz: a clear input error naming the file.
-    r = test::run_cli({"analyze", f.lively.string(), "-o", out.string(), "--calibration", cal.string(), "--rate", "100"});
+    r = test::run_cli({"analyze", f.lively.string(), "-o", out.string(), "--calibration",
+                       cal.string(), "--rate", "100"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("cal.json"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("Hz"), std::string::npos) << r.err;
@@ -158,11 +179,13 @@ TEST(AnalyzeCli, CalibrationAddsNormalisedColumnsAndMismatchIsRefused) {
     auto j2 = j;
     j2["descriptors"].erase("space_effort");
     write_file_atomically(f.dir / "partial.json", j2.dump());
-    r = test::run_cli({"analyze", f.lively.string(), "-o", out.string(), "--calibration", (f.dir / "partial.json").string()});
+    r = test::run_cli({"analyze", f.lively.string(), "-o", out.string(), "--calibration",
+                       (f.dir / "partial.json").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("space_effort"), std::string::npos) << r.err;
     write_file_atomically(f.dir / "junk.json", "{oops");
-    r = test::run_cli({"analyze", f.lively.string(), "-o", out.string(), "--calibration", (f.dir / "junk.json").string()});
+    r = test::run_cli({"analyze", f.lively.string(), "-o", out.string(), "--calibration",
+                       (f.dir / "junk.json").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("junk.json"), std::string::npos) << r.err;
 }
@@ -170,24 +193,28 @@ TEST(AnalyzeCli, CalibrationAddsNormalisedColumnsAndMismatchIsRefused) {
 TEST(AnalyzeCli, BadInputsAreExitTwo) {
     const Files f = make_files();
     write_file_atomically(f.dir / "broken.bvh", "HIERARCHY\nROOT Hips\n{\n");
-    auto r = test::run_cli({"analyze", (f.dir / "broken.bvh").string(), "-o", (f.dir / "o").string()});
+    auto r =
+        test::run_cli({"analyze", (f.dir / "broken.bvh").string(), "-o", (f.dir / "o").string()});
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_FALSE(fs::exists(f.dir / "o" / "broken.descriptors.csv"));
     r = test::run_cli({"analyze", f.calm.string(), "--weights", "heavy"});
     EXPECT_EQ(r.exit_code, 2);
     fs::create_directories(f.dir / "sub");
     fs::copy_file(f.calm, f.dir / "sub" / "calm.bvh");
-    r = test::run_cli({"analyze", f.calm.string(), (f.dir / "sub" / "calm.bvh").string(), "-o", (f.dir / "o").string()});
+    r = test::run_cli({"analyze", f.calm.string(), (f.dir / "sub" / "calm.bvh").string(), "-o",
+                       (f.dir / "o").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("stem"), std::string::npos) << r.err;
-    r = test::run_cli({"calibrate", f.calm.string(), "-o", (f.dir / "c.json").string(), "--mode", "median"});
+    r = test::run_cli(
+        {"calibrate", f.calm.string(), "-o", (f.dir / "c.json").string(), "--mode", "median"});
     EXPECT_EQ(r.exit_code, 2);
 }
 
 TEST(AnalyzeCli, OptionsRun) {
     const Files f = make_files();
-    const auto r = test::run_cli({"analyze", f.lively.string(), "-o", (f.dir / "o").string(), "--weights", "mass",
-                                  "--window", "centred", "--lowpass", "10", "--gaps", "skip"});
+    const auto r =
+        test::run_cli({"analyze", f.lively.string(), "-o", (f.dir / "o").string(), "--weights",
+                       "mass", "--window", "centred", "--lowpass", "10", "--gaps", "skip"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(read_file(f.dir / "o" / "lively.summary.json"));
     EXPECT_EQ(j["options"]["weights"], "mass");
@@ -196,10 +223,12 @@ TEST(AnalyzeCli, OptionsRun) {
 }
 
 TEST(AnalyzeCli, PlotWritesPngAndPdfPerDescriptor) {
-    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "gnuplot not installed";
     const Files f = make_files();
     const fs::path out = f.dir / "out";
-    const auto r = test::run_cli({"analyze", f.calm.string(), f.lively.string(), "-o", out.string(), "--plot"});
+    const auto r = test::run_cli(
+        {"analyze", f.calm.string(), f.lively.string(), "-o", out.string(), "--plot"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     for (const char* d : {"flow_effort", "com_x", "extensiveness"})
         for (const char* ext : {".png", ".pdf"}) {

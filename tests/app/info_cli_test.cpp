@@ -64,7 +64,8 @@ TEST(InfoCli, PoseAndCom) {
     ASSERT_TRUE(j["com"].is_array());
     EXPECT_GT(j["com"][2].get<double>(), 0.8);
     // Options: units and up axis.
-    const auto mm = nlohmann::json::parse(test::run_cli({"info", p.string(), "--pose", "0", "--units", "mm", "--up-axis", "z"}).out);
+    const auto mm = nlohmann::json::parse(
+        test::run_cli({"info", p.string(), "--pose", "0", "--units", "mm", "--up-axis", "z"}).out);
     EXPECT_EQ(mm["units_in"], "mm");
     EXPECT_NEAR(mm["pose"]["Head"][1].get<double>(), 0.155, 1e-6);
 }
@@ -72,9 +73,12 @@ TEST(InfoCli, PoseAndCom) {
 TEST(InfoCli, BadArgumentsExitTwo) {
     const fs::path p = write_temp("h.bvh", motion::testing::humanoid_bvh(3));
     for (const std::vector<std::string>& args :
-         {std::vector<std::string>{"info", p.string(), "--pose", "3"}, {"info", p.string(), "--pose", "-1"},
-          {"info", p.string(), "--units", "furlong"}, {"info", p.string(), "--up-axis", "w"},
-          {"info", p.string(), "--roles", "/nonexistent/roles.toml"}, {"info", "/nonexistent/x.bvh"},
+         {std::vector<std::string>{"info", p.string(), "--pose", "3"},
+          {"info", p.string(), "--pose", "-1"},
+          {"info", p.string(), "--units", "furlong"},
+          {"info", p.string(), "--up-axis", "w"},
+          {"info", p.string(), "--roles", "/nonexistent/roles.toml"},
+          {"info", "/nonexistent/x.bvh"},
           {"info", write_temp("x.txt", "hello").string()}}) {
         const auto r = test::run_cli(args);
         EXPECT_EQ(r.exit_code, 2) << args.back() << "\n" << r.err;
@@ -109,7 +113,9 @@ TEST(InfoCli, MalformedFilesExitTwoWithLocatedMessage) {
     std::string deep = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
     for (int i = 1; i < 20000; ++i) deep += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
     files.push_back(write_temp("deep.bvh", deep));
-    std::string longline = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n";
+    std::string longline =
+        "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\nMOTION\nFrames: 1\nFrame "
+        "Time: 0.1\n";
     for (int i = 0; i < 3000000; ++i) longline += "1 ";
     files.push_back(write_temp("longline.bvh", longline));
     files.push_back(write_temp("nul.bvh", std::string(100000, '\0')));
@@ -117,7 +123,8 @@ TEST(InfoCli, MalformedFilesExitTwoWithLocatedMessage) {
     for (const fs::path& f : files) {
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = test::run_cli({"info", f.string()});
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         EXPECT_EQ(r.exit_code, 2) << f << "\n" << r.err << r.out;
         EXPECT_EQ(r.signal, 0) << f;
         EXPECT_EQ(r.err.rfind("iamatree: error: " + f.string() + ":", 0), 0u) << r.err;

@@ -41,16 +41,19 @@ spp = 2
 
 // One tree driven by the repository's demo performance (skipped if it is absent).
 std::string tree_scene(const fs::path& motion) {
-    return "[[tree]]\nname = \"t\"\nmotion = \"" + motion.string() + "\"\ncalibration = \"scene\"\n" +
-           "[camera]\nposition = [0, -5, 1.2]\nlook_at = [0, 0, 1]\n[render]\nwidth = 32\nheight = 24\nspp = 2\n" +
+    return "[[tree]]\nname = \"t\"\nmotion = \"" + motion.string() +
+           "\"\ncalibration = \"scene\"\n" +
+           "[camera]\nposition = [0, -5, 1.2]\nlook_at = [0, 0, 1]\n[render]\nwidth = 32\nheight = "
+           "24\nspp = 2\n" +
            "frames = \"20\"\n";
 }
 
 TEST(RenderCli, RendersATinySceneToExrAndPng) {
     const fs::path dir = test::temp_dir();
     const fs::path scene = write(dir / "tiny.toml", kEmptyScene);
-    const auto r = test::run_cli({"render", scene.string(), "-o", (dir / "out/tiny.exr").string(), "--stats-json",
-                                  (dir / "stats.json").string(), "--progress", "lines"});
+    const auto r =
+        test::run_cli({"render", scene.string(), "-o", (dir / "out/tiny.exr").string(),
+                       "--stats-json", (dir / "stats.json").string(), "--progress", "lines"});
     ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
     EXPECT_TRUE(starts_with_bytes(dir / "out/tiny.exr", kExrMagic));
     EXPECT_TRUE(starts_with_bytes(dir / "out/tiny.png", kPngMagic));
@@ -67,23 +70,26 @@ TEST(RenderCli, FrameRangesUsePaddedPatternsAndSkipExisting) {
     const fs::path dir = test::temp_dir();
     const fs::path scene = write(dir / "tiny.toml", kEmptyScene);
     const std::string out = (dir / "seq/shot.exr").string();
-    auto r = test::run_cli({"render", scene.string(), "--frames", "1-3x2", "-o", out, "--res", "16x12"});
+    auto r =
+        test::run_cli({"render", scene.string(), "--frames", "1-3x2", "-o", out, "--res", "16x12"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir / "seq/shot.0001.exr"));
     EXPECT_TRUE(fs::exists(dir / "seq/shot.0003.png"));
     EXPECT_FALSE(fs::exists(dir / "seq/shot.0002.exr"));
-    r = test::run_cli({"render", scene.string(), "--frames", "1-3x2", "-o", out, "--res", "16x12", "--skip-existing"});
+    r = test::run_cli({"render", scene.string(), "--frames", "1-3x2", "-o", out, "--res", "16x12",
+                       "--skip-existing"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("Skipped: '"), std::string::npos) << r.out;
-    r = test::run_cli({"render", scene.string(), "--frames", "5", "-o", (dir / "h/x.$F4.exr").string(), "--res",
-                       "16x12"});
+    r = test::run_cli({"render", scene.string(), "--frames", "5", "-o",
+                       (dir / "h/x.$F4.exr").string(), "--res", "16x12"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::exists(dir / "h/x.0005.exr"));
 }
 
 TEST(RenderCli, ListFramesPrintsTheCanonicalRange) {
     const fs::path scene = write(test::temp_dir() / "tiny.toml", kEmptyScene);
-    const auto r = test::run_cli({"render", scene.string(), "--frames", "1,2,3,10-20:5", "--list-frames"});
+    const auto r =
+        test::run_cli({"render", scene.string(), "--frames", "1,2,3,10-20:5", "--list-frames"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "1-3,10-20x5\n");
 }
@@ -126,8 +132,10 @@ TEST(RenderCli, ExportsObjAndEmbreeXml) {
     const fs::path motion = test::source_dir() / "motions/happy.bvh";
     const fs::path dir = test::temp_dir();
     const bool with_tree = fs::exists(motion);
-    const fs::path scene = write(dir / "s.toml", with_tree ? tree_scene(motion) : std::string(kEmptyScene));
-    auto r = test::run_cli({"export", scene.string(), "--frame", "10", "--format", "obj", "-o", (dir / "obj").string()});
+    const fs::path scene =
+        write(dir / "s.toml", with_tree ? tree_scene(motion) : std::string(kEmptyScene));
+    auto r = test::run_cli({"export", scene.string(), "--frame", "10", "--format", "obj", "-o",
+                            (dir / "obj").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string obj = read_file(dir / "obj/s.0010.obj");
     EXPECT_NE(obj.find("mtllib s.0010.mtl"), std::string::npos);
@@ -135,12 +143,15 @@ TEST(RenderCli, ExportsObjAndEmbreeXml) {
     if (with_tree) EXPECT_NE(obj.find("o tree0_bark"), std::string::npos);
     EXPECT_TRUE(fs::exists(dir / "obj/s.0010.mtl"));
     const std::string camera_json = read_file(dir / "obj/s.0010.camera.json");
-    if (with_tree)  // every OpenPBR value the renderer honours, for rebuilding the materials elsewhere
-        for (const char* key : {"\"base_metalness\"", "\"base_diffuse_roughness\"", "\"subsurface_weight\"",
-                                "\"specular_roughness\"", "\"geometry_opacity\""})
+    if (with_tree)  // every OpenPBR value the renderer honours, for rebuilding the materials
+                    // elsewhere
+        for (const char* key :
+             {"\"base_metalness\"", "\"base_diffuse_roughness\"", "\"subsurface_weight\"",
+              "\"specular_roughness\"", "\"geometry_opacity\""})
             EXPECT_NE(camera_json.find(key), std::string::npos) << key;
 
-    r = test::run_cli({"export", scene.string(), "--frame", "10", "--format", "embree-xml", "-o", (dir / "xml").string()});
+    r = test::run_cli({"export", scene.string(), "--frame", "10", "--format", "embree-xml", "-o",
+                       (dir / "xml").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string xml = read_file(dir / "xml/s.0010.xml");
     EXPECT_NE(xml.find("<scene>"), std::string::npos);

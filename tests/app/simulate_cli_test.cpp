@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "support/test_support.h"
@@ -18,10 +17,13 @@ std::string slurp(const std::filesystem::path& p) {
 TEST(SimulateCli, RealCaptureTwiceGivesIdenticalBytes) {
     IAT_REQUIRE_SHARED(motion, "motions/bandai/dataset-1_bow_happy_001.bvh");
     const auto dir = test::temp_dir();
-    std::ofstream(dir / "one.toml") << "[[tree]]\nname = \"happy\"\nmotion = \"" << motion.string() << "\"\n";
-    const auto a = test::run_cli({"simulate", (dir / "one.toml").string(), "-o", (dir / "a.cache").string()});
+    std::ofstream(dir / "one.toml")
+        << "[[tree]]\nname = \"happy\"\nmotion = \"" << motion.string() << "\"\n";
+    const auto a =
+        test::run_cli({"simulate", (dir / "one.toml").string(), "-o", (dir / "a.cache").string()});
     ASSERT_EQ(a.exit_code, 0) << a.err;
-    const auto b = test::run_cli({"simulate", (dir / "one.toml").string(), "-o", (dir / "b.cache").string()});
+    const auto b =
+        test::run_cli({"simulate", (dir / "one.toml").string(), "-o", (dir / "b.cache").string()});
     ASSERT_EQ(b.exit_code, 0) << b.err;
     const std::string ca = slurp(dir / "a.cache");
     EXPECT_GT(ca.size(), 1000u);
@@ -29,16 +31,16 @@ TEST(SimulateCli, RealCaptureTwiceGivesIdenticalBytes) {
     EXPECT_EQ(ca.substr(0, 8), "IATCACHE");
 
     // -D overrides a scene value (another seed: other leaves), unknown keys stay errors.
-    const auto d = test::run_cli({"simulate", (dir / "one.toml").string(), "-D", "tree[0].seed=7", "-o",
-                                  (dir / "d.cache").string()});
+    const auto d = test::run_cli({"simulate", (dir / "one.toml").string(), "-D", "tree[0].seed=7",
+                                  "-o", (dir / "d.cache").string()});
     ASSERT_EQ(d.exit_code, 0) << d.err;
     EXPECT_NE(slurp(dir / "d.cache"), ca);
     const auto u = test::run_cli({"simulate", (dir / "one.toml").string(), "-D", "tree[0].sede=7"});
     EXPECT_EQ(u.exit_code, 2);
     EXPECT_NE(u.err.find("sede"), std::string::npos) << u.err;
 
-    const auto j = test::run_cli({"simulate", (dir / "one.toml").string(), "--fps", "10", "--format", "json", "-o",
-                                  (dir / "a.json").string()});
+    const auto j = test::run_cli({"simulate", (dir / "one.toml").string(), "--fps", "10",
+                                  "--format", "json", "-o", (dir / "a.json").string()});
     ASSERT_EQ(j.exit_code, 0) << j.err;
     const auto doc = nlohmann::json::parse(slurp(dir / "a.json"));
     EXPECT_EQ(doc["format"], "iamatree-cache");
@@ -52,7 +54,8 @@ TEST(SimulateCli, RealCaptureTwiceGivesIdenticalBytes) {
 TEST(SimulateCli, BadScenesAreErrorsWithFileAndLine) {
     const auto dir = test::temp_dir();
     std::ofstream(dir / "bad.toml") << "[[tree]]\nmotion = \"nowhere.bvh\"\n";
-    const auto r = test::run_cli({"simulate", (dir / "bad.toml").string(), "-o", (dir / "x.cache").string()});
+    const auto r =
+        test::run_cli({"simulate", (dir / "bad.toml").string(), "-o", (dir / "x.cache").string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("bad.toml:2"), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.cache"));
@@ -78,7 +81,8 @@ TEST(SimulateCli, DemoScene) {
     if (!std::filesystem::exists(test::source_dir() / "motions/happy.bvh"))
         GTEST_SKIP() << "motions/happy.bvh not generated yet";
     const auto dir = test::temp_dir();
-    const auto r = test::run_cli({"simulate", demo.string(), "-o", (dir / "demo.cache").string(), "--fps", "5"});
+    const auto r = test::run_cli(
+        {"simulate", demo.string(), "-o", (dir / "demo.cache").string(), "--fps", "5"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_GT(std::filesystem::file_size(dir / "demo.cache"), 1000u);
 }

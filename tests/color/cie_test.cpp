@@ -44,7 +44,8 @@ TEST(Cie, SrgbMatrixIsMunsellJsWithNeutralWhite) {
 }
 
 TEST(Cie, LabRoundTrip) {
-    for (const Vec3 lab : {Vec3{50, 20, -30}, Vec3{5, 1, 2}, Vec3{95, -10, 80}, Vec3{0.5, 0.1, -0.1}}) {
+    for (const Vec3 lab :
+         {Vec3{50, 20, -30}, Vec3{5, 1, 2}, Vec3{95, -10, 80}, Vec3{0.5, 0.1, -0.1}}) {
         const Vec3 back = xyz_to_lab(lab_to_xyz(lab, kWhiteC), kWhiteC);
         EXPECT_NEAR(glm::length(back - lab), 0.0, 1e-10);
         const Vec3 lch = lab_to_lchab(lab);

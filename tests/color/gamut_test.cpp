@@ -25,7 +25,8 @@ Vec3 lab_of_linear(const Vec3& rgb) {
         for (int r = 0; r < 3; ++r) k[r][c] = y[r];
         return (k[0][0] * (k[1][1] * k[2][2] - k[1][2] * k[2][1]) -
                 k[0][1] * (k[1][0] * k[2][2] - k[1][2] * k[2][0]) +
-                k[0][2] * (k[1][0] * k[2][1] - k[1][1] * k[2][0])) / det;
+                k[0][2] * (k[1][0] * k[2][1] - k[1][1] * k[2][0])) /
+               det;
     };
     return xyz_to_lab({col(0), col(1), col(2)}, kWhiteC);
 }

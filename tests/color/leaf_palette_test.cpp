@@ -61,7 +61,8 @@ TEST(LeafPalette, TextDirectionReversesValue) {
     p.value_direction = ValueDirection::Text;
     EXPECT_EQ(leaf_munsell(p, 0.3, 0.0).value, p.value_hi);
     EXPECT_EQ(leaf_munsell(p, 0.3, 1.0).value, p.value_lo);
-    EXPECT_NEAR(leaf_munsell(p, 0.3, 0.25).value, p.value_hi - 0.25 * (p.value_hi - p.value_lo), 1e-12);
+    EXPECT_NEAR(leaf_munsell(p, 0.3, 0.25).value, p.value_hi - 0.25 * (p.value_hi - p.value_lo),
+                1e-12);
 }
 
 TEST(LeafPalette, ControlsAreClamped) {
@@ -111,7 +112,8 @@ TEST(LeafPalette, AlbedoInRangeContinuousAndLutAccurate) {
 }
 
 TEST(LeafPalette, TomlErrorsCarryFileAndLine) {
-    const std::string bad_key = write_file("bad_key.toml", "name = \"x\"\n[hue]\nstart = 5\nsapn = 40\n");
+    const std::string bad_key =
+        write_file("bad_key.toml", "name = \"x\"\n[hue]\nstart = 5\nsapn = 40\n");
     try {
         load_leaf_palette(bad_key);
         FAIL();

@@ -33,8 +33,8 @@ TEST(MunsellConvert, SharedVectors) {
         EXPECT_NEAR(lin.x, want.x, 1e-4) << r[0];
         EXPECT_NEAR(lin.y, want.y, 1e-4) << r[0];
         EXPECT_NEAR(lin.z, want.z, 1e-4) << r[0];
-        const bool in_gamut = want.x >= 0 && want.y >= 0 && want.z >= 0 && want.x <= 1 &&
-                              want.y <= 1 && want.z <= 1;
+        const bool in_gamut =
+            want.x >= 0 && want.y >= 0 && want.z >= 0 && want.x <= 1 && want.y <= 1 && want.z <= 1;
         if (in_gamut) {
             const auto s8 = linear_to_srgb8(lin);
             for (int k = 0; k < 3; ++k) EXPECT_LE(std::abs(s8[k] - std::stoi(r[7 + k])), 1) << r[0];
@@ -101,9 +101,11 @@ TEST(MunsellConvert, LuminanceMonotoneInValue) {
 
 TEST(MunsellConvert, HueWrapsAt100) {
     // 10RP (hue100 100) and 0R (0) are the same colour; so are -2.5 and 97.5.
-    const Vec3 a = munsell_to_linear_srgb(100.0, 5.0, 8.0), b = munsell_to_linear_srgb(0.0, 5.0, 8.0);
+    const Vec3 a = munsell_to_linear_srgb(100.0, 5.0, 8.0),
+               b = munsell_to_linear_srgb(0.0, 5.0, 8.0);
     EXPECT_EQ(a, b);
-    const Vec3 c = munsell_to_linear_srgb(-2.5, 5.0, 8.0), d = munsell_to_linear_srgb(97.5, 5.0, 8.0);
+    const Vec3 c = munsell_to_linear_srgb(-2.5, 5.0, 8.0),
+               d = munsell_to_linear_srgb(97.5, 5.0, 8.0);
     EXPECT_NEAR(glm::length(c - d), 0.0, 1e-12);
     const MunsellColor rp = parse_munsell("10RP 5/8"), r0 = parse_munsell("0R 5/8");
     EXPECT_EQ(munsell_to_linear_srgb(rp.hue100, rp.value, rp.chroma),
@@ -120,7 +122,8 @@ TEST(MunsellConvert, ContinuousAcrossHueAndChroma) {
 
 TEST(MunsellConvert, GridLstarMatchesAstmValue) {
     // The table's L* of integer values agrees with the ASTM D1535 L* (to the table's 5 decimals).
-    for (int v = 1; v <= 9; ++v) EXPECT_NEAR(munsell_to_lchab(0, v, 0).x, munsell_value_to_lstar(v), 2e-5);
+    for (int v = 1; v <= 9; ++v)
+        EXPECT_NEAR(munsell_to_lchab(0, v, 0).x, munsell_value_to_lstar(v), 2e-5);
 }
 
 }  // namespace

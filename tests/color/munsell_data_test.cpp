@@ -19,7 +19,8 @@ TEST(MunsellData, EmbeddedTablesAreComplete) {
     // C* grows with chroma on every grid line up to the data's end.
     for (int h = 0; h < 40; ++h)
         for (int v = 1; v < 10; ++v)
-            for (int c = 1; c < 26; ++c) EXPECT_GE(t.main[h][v][c].cstar, t.main[h][v][c - 1].cstar);
+            for (int c = 1; c < 26; ++c)
+                EXPECT_GE(t.main[h][v][c].cstar, t.main[h][v][c - 1].cstar);
 }
 
 }  // namespace

@@ -50,9 +50,11 @@ TEST(MunsellSpec, RejectsBadSpecsListingTheForms) {
             ADD_FAILURE() << "accepted '" << s << "'";
         } catch (const Error& e) {
             EXPECT_EQ(e.exit_code(), 2);
-            EXPECT_THAT(e.what(), ::testing::HasSubstr(std::string("bad Munsell spec '") + s + "'"));
-            EXPECT_THAT(e.what(), ::testing::HasSubstr("expected H V/C (e.g. 5GY 6/8, 7.5R 4.5/10.2), "
-                                                       "N V (e.g. N 5), or hue100 form (e.g. 37.5 6/8)"));
+            EXPECT_THAT(e.what(),
+                        ::testing::HasSubstr(std::string("bad Munsell spec '") + s + "'"));
+            EXPECT_THAT(e.what(),
+                        ::testing::HasSubstr("expected H V/C (e.g. 5GY 6/8, 7.5R 4.5/10.2), "
+                                             "N V (e.g. N 5), or hue100 form (e.g. 37.5 6/8)"));
         }
     }
 }
@@ -74,7 +76,8 @@ TEST(MunsellSpec, RoundTripsExactly) {
         const MunsellColor c{i * 0.1 + (i % 7) * 1e-3, (i % 101) * 0.1, (i % 53) * 0.37};
         const MunsellColor back = parse_munsell(format_munsell(c));
         // hue100 0 is written 10RP, which reads back as 100: the same hue.
-        EXPECT_EQ(back.hue100, c.hue100 == 0.0 && c.chroma != 0.0 ? 100.0 : c.hue100) << format_munsell(c);
+        EXPECT_EQ(back.hue100, c.hue100 == 0.0 && c.chroma != 0.0 ? 100.0 : c.hue100)
+            << format_munsell(c);
         EXPECT_EQ(back.value, c.value) << format_munsell(c);
         EXPECT_EQ(back.chroma, c.chroma) << format_munsell(c);
     }

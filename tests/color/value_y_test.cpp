@@ -9,7 +9,7 @@ namespace {
 TEST(ValueY, KnownPoints) {
     EXPECT_EQ(munsell_value_to_y(0.0), 0.0);
     EXPECT_NEAR(munsell_value_to_y(5.0), 0.1927184375, 1e-12);  // ASTM D1535: V 5 -> Y 19.27 %
-    EXPECT_NEAR(munsell_value_to_y(10.0), 1.0, 1e-12);    // V 10 -> Y 100 (the white)
+    EXPECT_NEAR(munsell_value_to_y(10.0), 1.0, 1e-12);          // V 10 -> Y 100 (the white)
 }
 
 TEST(ValueY, MonotoneAndInvertible) {

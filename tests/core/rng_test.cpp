@@ -14,16 +14,19 @@ TEST(Rng, SameKeySameStream) {
 
 TEST(Rng, DifferentKeysDiffer) {
     std::set<std::uint32_t> firsts;
-    for (std::uint64_t i = 0; i < 1000; ++i) firsts.insert(Rng::for_key(7, RngPurpose::Test, i).next_u32());
+    for (std::uint64_t i = 0; i < 1000; ++i)
+        firsts.insert(Rng::for_key(7, RngPurpose::Test, i).next_u32());
     EXPECT_GT(firsts.size(), 995u);
-    EXPECT_NE(Rng::for_key(7, RngPurpose::Synth).next_u32(), Rng::for_key(7, RngPurpose::Render).next_u32());
+    EXPECT_NE(Rng::for_key(7, RngPurpose::Synth).next_u32(),
+              Rng::for_key(7, RngPurpose::Render).next_u32());
 }
 
 TEST(Rng, KnownPcg32Sequence) {
     // Reference values of the PCG32 demo (pcg32_srandom(42, 54)).
     Rng r;
     r.seed(42u, 54u);
-    const std::uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330, 0x83d2f293, 0xbfa4784b, 0xcbed606e};
+    const std::uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330,
+                                      0x83d2f293, 0xbfa4784b, 0xcbed606e};
     for (std::uint32_t e : expected) EXPECT_EQ(r.next_u32(), e);
 }
 

@@ -7,7 +7,8 @@
 namespace iamatree {
 
 TEST(TomlReader, ReadsTypedValues) {
-    auto doc = parse_toml_string("a = 1\nb = 2.5\nc = \"x\"\nv = [1, 2, 3]\n[t]\nk = true\n", "s.toml");
+    auto doc =
+        parse_toml_string("a = 1\nb = 2.5\nc = \"x\"\nv = [1, 2, 3]\n[t]\nk = true\n", "s.toml");
     auto root = doc.root();
     EXPECT_EQ(root.number("a", 0), 1.0);
     EXPECT_EQ(root.number("b", 0), 2.5);

@@ -39,7 +39,8 @@ TEST(Analysis, ComOffsetDoesNotDependOnHeading) {
     const DescriptorTable a = analyze_motion(test::stick_figure(400, 200.0, 1.0, 0.0));
     const DescriptorTable b = analyze_motion(test::stick_figure(400, 200.0, 1.0, 0.3));
     for (const char* c : {"com_offset_x", "com_offset_y", "com_offset_z"})
-        for (int k = 0; k < 400; k += 37) EXPECT_NEAR(a.column(c)[k], b.column(c)[k], 1e-9) << c << k;
+        for (int k = 0; k < 400; k += 37)
+            EXPECT_NEAR(a.column(c)[k], b.column(c)[k], 1e-9) << c << k;
 }
 
 TEST(Analysis, MoreEnergeticFigureHasHigherEfforts) {
@@ -57,8 +58,10 @@ class RateConsistency : public ::testing::TestWithParam<double> {};
 
 TEST_P(RateConsistency, At200HzVs30HzResampled) {
     const double duration = 6.0, energy = GetParam();
-    const DescriptorTable hi = analyze_motion(test::stick_figure(static_cast<int>(duration * 200) + 1, 200.0, energy));
-    const DescriptorTable lo = analyze_motion(test::stick_figure(static_cast<int>(duration * 30) + 1, 30.0, energy));
+    const DescriptorTable hi =
+        analyze_motion(test::stick_figure(static_cast<int>(duration * 200) + 1, 200.0, energy));
+    const DescriptorTable lo =
+        analyze_motion(test::stick_figure(static_cast<int>(duration * 30) + 1, 30.0, energy));
     ASSERT_EQ(lo.frame_count(), hi.frame_count());
     auto interior_mean = [](const DescriptorTable& t, const std::string& c) {
         double s = 0.0;
@@ -66,16 +69,18 @@ TEST_P(RateConsistency, At200HzVs30HzResampled) {
         for (int k = 100; k < t.frame_count() - 100; ++k, ++n) s += t.column(c)[k];
         return s / n;
     };
-    const std::map<std::string, double> tol = {
-        {"bounding_volume", 0.01}, {"extensiveness", 0.01}, {"space_effort", 0.01},
-        {"weight_effort", 0.02},   {"time_effort", 0.05},   {"time_effort_1", 0.05},
-        {"shape_directional", 0.05}, {"flow_effort", 0.25}};
+    const std::map<std::string, double> tol = {{"bounding_volume", 0.01},   {"extensiveness", 0.01},
+                                               {"space_effort", 0.01},      {"weight_effort", 0.02},
+                                               {"time_effort", 0.05},       {"time_effort_1", 0.05},
+                                               {"shape_directional", 0.05}, {"flow_effort", 0.25}};
     for (const auto& [name, rel] : tol) {
         const double a = interior_mean(hi, name), b = interior_mean(lo, name);
         EXPECT_NEAR(b, a, rel * std::abs(a)) << name;
-        std::printf("rate consistency (energy %.1f) %-18s 30 Hz/200 Hz = %.4f\n", energy, name.c_str(), b / a);
+        std::printf("rate consistency (energy %.1f) %-18s 30 Hz/200 Hz = %.4f\n", energy,
+                    name.c_str(), b / a);
     }
-    for (const char* c : {"com_x", "com_y", "com_z", "com_offset_x", "com_offset_y", "com_offset_z"})
+    for (const char* c :
+         {"com_x", "com_y", "com_z", "com_offset_x", "com_offset_y", "com_offset_z"})
         EXPECT_NEAR(interior_mean(lo, c), interior_mean(hi, c), 2e-3) << c;  // metres
 }
 
@@ -97,13 +102,16 @@ TEST(Analysis, GapsFailByDefaultAndSkipGivesNanRows) {
     const DescriptorTable t = analyze_motion(m, o);
     ASSERT_EQ(t.frame_count(), 400);
     for (int k = 200; k < 205; ++k)
-        for (const auto& name : descriptor_names()) EXPECT_TRUE(std::isnan(t.column(name)[k])) << name << k;
+        for (const auto& name : descriptor_names())
+            EXPECT_TRUE(std::isnan(t.column(name)[k])) << name << k;
     // Far from the gap every value is finite and equals the gap-free analysis.
     const DescriptorTable clean = analyze_motion(test::stick_figure(400, 200.0));
     for (int k : {50, 150, 300, 399})
         for (const auto& name : descriptor_names()) {
             ASSERT_TRUE(std::isfinite(t.column(name)[k])) << name << k;
-            EXPECT_NEAR(t.column(name)[k], clean.column(name)[k], 1e-9 * (1 + std::abs(clean.column(name)[k]))) << name << k;
+            EXPECT_NEAR(t.column(name)[k], clean.column(name)[k],
+                        1e-9 * (1 + std::abs(clean.column(name)[k])))
+                << name << k;
         }
 }
 
@@ -135,13 +143,16 @@ TEST(Analysis, MassWeightsCentredWindowsAndLowpassRun) {
     for (const auto& name : descriptor_names())
         for (double v : t.column(name)) ASSERT_TRUE(std::isfinite(v)) << name;
     // Low-pass removes jerk: flow effort drops against the unfiltered analysis.
-    EXPECT_LT(stats_of(t.column("flow_effort")).mean, stats_of(analyze_motion(m).column("flow_effort")).mean * 1.01);
+    EXPECT_LT(stats_of(t.column("flow_effort")).mean,
+              stats_of(analyze_motion(m).column("flow_effort")).mean * 1.01);
 }
 
 TEST(DescriptorCsv, HeaderIsExactAndValuesRoundTrip) {
-    EXPECT_EQ(csv_header(false),
-              "frame,time_s,com_x,com_y,com_z,com_offset_x,com_offset_y,com_offset_z,bounding_volume,"
-              "shape_directional,flow_effort,time_effort,time_effort_1,space_effort,weight_effort,extensiveness");
+    EXPECT_EQ(
+        csv_header(false),
+        "frame,time_s,com_x,com_y,com_z,com_offset_x,com_offset_y,com_offset_z,bounding_volume,"
+        "shape_directional,flow_effort,time_effort,time_effort_1,space_effort,weight_effort,"
+        "extensiveness");
     const DescriptorTable t = analyze_motion(test::stick_figure(50, 200.0));
     const std::string path = (test::temp_dir() / "x.descriptors.csv").string();
     write_descriptor_csv(t, nullptr, path);

@@ -103,8 +103,16 @@ TEST(Calibration, BadFilesAreInputErrors) {
     EXPECT_THROW(load_calibration((dir / "absent.json").string()), Error);
     EXPECT_THROW(load_calibration(write("bad.json", "{not json")), Error);
     EXPECT_THROW(load_calibration(write("fmt.json", R"({"format":"x","version":1})")), Error);
-    EXPECT_THROW(load_calibration(write("ver.json", R"({"format":"iamatree-calibration","version":2,"rate_hz":200,"descriptors":{}})")), Error);
-    EXPECT_THROW(load_calibration(write("lohi.json", R"({"format":"iamatree-calibration","version":1,"rate_hz":200,"descriptors":{"flow_effort":{"lo":"a","hi":1}}})")), Error);
+    EXPECT_THROW(
+        load_calibration(write(
+            "ver.json",
+            R"({"format":"iamatree-calibration","version":2,"rate_hz":200,"descriptors":{}})")),
+        Error);
+    EXPECT_THROW(
+        load_calibration(write(
+            "lohi.json",
+            R"({"format":"iamatree-calibration","version":1,"rate_hz":200,"descriptors":{"flow_effort":{"lo":"a","hi":1}}})")),
+        Error);
     try {
         load_calibration(write("named.json", "[]"));
         FAIL();

@@ -36,7 +36,9 @@ struct Fixture {
 // Circle of radius R at angular speed ω: speed v = Rω, curvature 1/R, tangential acceleration
 // 0, so ‖a‖ = v²/R. Central differences: ‖a‖ = 2R(1 − cos ωΔt)/Δt² = v²/R·(1 − (ωΔt)²/12 + …).
 constexpr double kR = 0.4, kOmega = 2.0 * kPi * 0.5;
-Vec3 circle(double t, int) { return Vec3(kR * std::cos(kOmega * t), kR * std::sin(kOmega * t), 1.0); }
+Vec3 circle(double t, int) {
+    return Vec3(kR * std::cos(kOmega * t), kR * std::sin(kOmega * t), 1.0);
+}
 
 TEST(TimeEffort, CircleAtConstantSpeedIsVSquaredOverR) {
     Fixture f(test::point_motion(circle, 400, kFps));
@@ -71,7 +73,8 @@ TEST(ShapeDirectional, BlocksAreInterpolatedBetweenCentres) {
     EXPECT_DOUBLE_EQ(s.centre[9], 94.5);
     for (int k = 5; k < 95; ++k) {
         const int b = static_cast<int>((k - 4.5) / 10.0);
-        const double lo = std::min(s.block[b], s.block[b + 1]), hi = std::max(s.block[b], s.block[b + 1]);
+        const double lo = std::min(s.block[b], s.block[b + 1]),
+                     hi = std::max(s.block[b], s.block[b + 1]);
         EXPECT_GE(sd[k], lo - 1e-12);
         EXPECT_LE(sd[k], hi + 1e-12);
     }
@@ -93,8 +96,9 @@ TEST(ShapeDirectional, StoppedHandReusesThePreviousBlock) {
 
 TEST(SpaceEffort, StraightLineIsOne) {
     // Straight line with changing speed: path length = displacement, so S = 1.
-    Fixture f(test::point_motion([](double t, int i) { return Vec3(1, 2, 0.5) * (t * t + 0.3 * t) + Vec3(i, 0, 0); },
-                                 300, kFps, 3));
+    Fixture f(test::point_motion(
+        [](double t, int i) { return Vec3(1, 2, 0.5) * (t * t + 0.3 * t) + Vec3(i, 0, 0); }, 300,
+        kFps, 3));
     std::vector<double> s;
     SpaceScratch sc;
     space_effort(f.x, f.all, 10, WindowAlign::Trailing, sc, s);
@@ -119,8 +123,9 @@ TEST(SpaceEffort, CircleArcIsArcOverChord) {
 
 TEST(WeightEffort, KnownKineticEnergy) {
     // Two points at constant velocities (1,0,0) and (0,2,2) m/s: E = ½(1 + 8) = 4.5 m²/s².
-    Fixture f(test::point_motion([](double t, int i) { return i == 0 ? Vec3(t, 0, 0) : Vec3(0, 2 * t, 2 * t); },
-                                 100, kFps, 2));
+    Fixture f(test::point_motion(
+        [](double t, int i) { return i == 0 ? Vec3(t, 0, 0) : Vec3(0, 2 * t, 2 * t); }, 100, kFps,
+        2));
     std::vector<double> per, wt;
     weight_effort(f.kin, f.all, 20, WindowAlign::Trailing, per, wt);
     for (int k = 0; k < 100; ++k) EXPECT_NEAR(wt[k], 4.5, 1e-9);
@@ -134,19 +139,24 @@ TEST(WeightEffort, KnownKineticEnergy) {
 TEST(WeightEffort, IsTheMaximumOverTheWindow) {
     // x = t³/3: v = t² (+Δt²/3 from the central difference), E rises, so the trailing max is the
     // current frame's E and the centred max the last frame of the window.
-    Fixture f(test::point_motion([](double t, int) { return Vec3(t * t * t / 3.0, 0, 0); }, 200, kFps));
+    Fixture f(
+        test::point_motion([](double t, int) { return Vec3(t * t * t / 3.0, 0, 0); }, 200, kFps));
     std::vector<double> per, tr, ce;
     weight_effort(f.kin, f.all, 20, WindowAlign::Trailing, per, tr);
     weight_effort(f.kin, f.all, 20, WindowAlign::Centred, per, ce);
-    const auto v = [](int k) { const double t = k * kDt; return t * t + kDt * kDt / 3.0; };
+    const auto v = [](int k) {
+        const double t = k * kDt;
+        return t * t + kDt * kDt / 3.0;
+    };
     EXPECT_NEAR(tr[100], v(100) * v(100), 1e-9);
     EXPECT_NEAR(ce[100], v(109) * v(109), 1e-9);
 }
 
 TEST(FlowEffort, CubicHasConstantJerk) {
     // x = (t³, 0, 0): ‖j‖ = 6; y = (0, 2t³, 0) on a second point: 12; mean 9 m/s³.
-    Fixture f(test::point_motion([](double t, int i) { return Vec3(i == 0 ? t * t * t : 0, i == 1 ? 2 * t * t * t : 0, 0); },
-                                 100, kFps, 2));
+    Fixture f(test::point_motion(
+        [](double t, int i) { return Vec3(i == 0 ? t * t * t : 0, i == 1 ? 2 * t * t * t : 0, 0); },
+        100, kFps, 2));
     std::vector<double> per, fl;
     WindowScratch ws;
     flow_effort(f.kin, f.all, 20, WindowAlign::Trailing, per, ws, fl);
@@ -154,8 +164,11 @@ TEST(FlowEffort, CubicHasConstantJerk) {
 }
 
 TEST(BoundingVolume, BoxOfThePoints) {
-    auto m = test::point_motion([](double t, int i) { return Vec3(i == 1 ? 2.0 : 0.0, i == 2 ? 3.0 + t : 0.0, i == 3 ? 0.5 : 0.0); },
-                                10, kFps, 4);
+    auto m = test::point_motion(
+        [](double t, int i) {
+            return Vec3(i == 1 ? 2.0 : 0.0, i == 2 ? 3.0 + t : 0.0, i == 3 ? 0.5 : 0.0);
+        },
+        10, kFps, 4);
     std::vector<double> bv;
     std::vector<int> idx{0, 1, 2, 3};
     bounding_volume({m.positions.data(), 10, 4}, uniform_joints(idx), bv);
@@ -172,7 +185,8 @@ TEST(Extensiveness, MeanDistanceToTheCom) {
 }
 
 TEST(ComOffset, HeadingIsRemoved) {
-    // Hips line along +X (yaw 0) and along +Y (yaw 90°): the same body-frame offset (0.1, -0.2, 0.3).
+    // Hips line along +X (yaw 0) and along +Y (yaw 90°): the same body-frame offset (0.1, -0.2,
+    // 0.3).
     for (double yaw : {0.0, kPi / 2, 2.5}) {
         const double c = std::cos(yaw), s = std::sin(yaw);
         auto rot = [&](Vec3 v) { return Vec3(c * v.x - s * v.y, s * v.x + c * v.y, v.z); };

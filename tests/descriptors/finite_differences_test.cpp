@@ -11,7 +11,8 @@ TEST(FiniteDifferences, CubicIsExactAndEndsCopyNearestValid) {
     // x(t) = (t³, 2t², t): v = (3t², 4t, 1), a = (6t, 4, 0), j = (6, 0, 0); central differences
     // are exact for the jerk of a cubic and for v up to the O(Δt²) term 1·Δt² of t³.
     const double fps = 100.0, dt = 1.0 / fps;
-    auto m = test::point_motion([](double t, int) { return Vec3(t * t * t, 2 * t * t, t); }, 50, fps);
+    auto m =
+        test::point_motion([](double t, int) { return Vec3(t * t * t, 2 * t * t, t); }, 50, fps);
     Kinematics kin;
     central_differences({m.positions.data(), m.frame_count, 1}, dt, kin);
     for (int k = 1; k <= 48; ++k) {

@@ -12,8 +12,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     iamatree::set_log_level(iamatree::LogLevel::Quiet);
     try {
-        const auto file =
-            iamatree::motion::parse_c3d(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.c3d");
+        const auto file = iamatree::motion::parse_c3d(
+            std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.c3d");
         iamatree::motion::LoadOptions options;
         (void)iamatree::motion::c3d_to_motion(file, options);
     } catch (const iamatree::Error& e) {

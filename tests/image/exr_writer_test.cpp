@@ -1,12 +1,12 @@
 // EXR channels, pixel types, compression and metadata read back with OIIO; PNG beside it.
-#include <gtest/gtest.h>
+#include "image/exr_writer.h"
 
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "core/error.h"
-#include "image/exr_writer.h"
 #include "image/image_reader.h"
 #include "image/png_writer.h"
 #include "support/test_support.h"
@@ -53,7 +53,8 @@ TEST(ExrWriter, ChannelsTypesAndMetadataReadBack) {
         EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
     auto format_of = [&](const std::string& ch) {
         const int i = spec.channelindex(ch);
-        return spec.channelformats.empty() ? spec.format : spec.channelformats[static_cast<std::size_t>(i)];
+        return spec.channelformats.empty() ? spec.format
+                                           : spec.channelformats[static_cast<std::size_t>(i)];
     };
     EXPECT_EQ(format_of("R"), OIIO::TypeDesc::HALF);
     EXPECT_EQ(format_of("N.X"), OIIO::TypeDesc::HALF);

@@ -1,7 +1,8 @@
+#include "image/filter.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "image/filter.h"
 
 namespace iamatree::image {
 namespace {

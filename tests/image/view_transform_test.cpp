@@ -1,9 +1,10 @@
+#include "image/view_transform.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/error.h"
-#include "image/view_transform.h"
 
 namespace iamatree::image {
 namespace {

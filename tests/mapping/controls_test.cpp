@@ -87,14 +87,18 @@ TEST(Controls, OtherWindowsAreTrailingMeansOfPerFrameColumns) {
     auto t = ramp_table(5);
     t.columns["time_effort_1"] = {0, 1, 0, 1, 0};
     static auto doc = parse_toml_string(
-        "[[row]]\ndescriptor = \"time_effort\"\nwindow = 2\nparameter = \"leaf_rate\"\nrange = [0, 1]\n", "w.toml");
+        "[[row]]\ndescriptor = \"time_effort\"\nwindow = 2\nparameter = \"leaf_rate\"\nrange = [0, "
+        "1]\n",
+        "w.toml");
     const Controls c = compute_controls(parse_mapping(doc.root()), t, unit_calibration());
     EXPECT_DOUBLE_EQ(c.sample(0).leaf_rate, 0.0);
     EXPECT_DOUBLE_EQ(c.sample(1).leaf_rate, 0.5);
     EXPECT_DOUBLE_EQ(c.sample(3).leaf_rate, 0.5);
     // Flow exists only with its analysis window.
     static auto bad = parse_toml_string(
-        "[[row]]\ndescriptor = \"flow_effort\"\nwindow = 5\nparameter = \"m1_z\"\nrange = [-2, -0.5]\n", "b.toml");
+        "[[row]]\ndescriptor = \"flow_effort\"\nwindow = 5\nparameter = \"m1_z\"\nrange = [-2, "
+        "-0.5]\n",
+        "b.toml");
     try {
         compute_controls(parse_mapping(bad.root()), t, unit_calibration());
         FAIL();

@@ -33,7 +33,8 @@ TEST(Mapping, DefaultReproducesTable1) {
         int window;
         Parameter p;
     };
-    // Table 1, in order: CoM, BVolume, ShapeD, Flow, Time (v.z), Space (v.xy), Time (rate), Ext, Weight.
+    // Table 1, in order: CoM, BVolume, ShapeD, Flow, Time (v.z), Space (v.xy), Time (rate), Ext,
+    // Weight.
     const Expect e[] = {{"com_offset", 1, Parameter::CenterOffset},
                         {"bounding_volume", 1, Parameter::RestLengthScale},
                         {"shape_directional", 10, Parameter::M1Z},
@@ -84,9 +85,10 @@ TEST(Mapping, ErrorsCarryFileAndLine) {
     EXPECT_NE(error_of("[[row]]\ndescriptor = \"nope\"\nparameter = \"m1_z\"\nrange = [0, 1]\n")
                   .find("m.toml:2"),
               std::string::npos);
-    EXPECT_NE(error_of("[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\nparameter = \"stiffness\"\n")
-                  .find("m.toml:4"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of("[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\nparameter = \"stiffness\"\n")
+            .find("m.toml:4"),
+        std::string::npos);
     EXPECT_NE(error_of("[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\nparameter = \"m1_z\"\n"
                        "range = [0, 1]\ntypo = 3\n")
                   .find("m.toml:6"),
@@ -94,17 +96,24 @@ TEST(Mapping, ErrorsCarryFileAndLine) {
     // One row per parameter.
     const std::string dup =
         "[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\nparameter = \"m1_z\"\nrange = [0, 1]\n"
-        "[[row]]\ndescriptor = \"time_effort\"\nwindow = 10\nparameter = \"m1_z\"\nrange = [0, 1]\n";
+        "[[row]]\ndescriptor = \"time_effort\"\nwindow = 10\nparameter = \"m1_z\"\nrange = [0, "
+        "1]\n";
     EXPECT_NE(error_of(dup).find("already driven"), std::string::npos);
     // Raw rows need a scale; rest length scale must stay positive; fractions within [0, 1].
-    EXPECT_NE(error_of("[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\nparameter = \"spring_factor\"\n"
-                       "scaling = \"raw\"\nrange = [0, 1]\n").find("scale"),
-              std::string::npos);
-    EXPECT_NE(error_of("[[row]]\ndescriptor = \"bounding_volume\"\nparameter = \"rest_length_scale\"\n"
-                       "range = [0, 1]\n").find("positive"),
-              std::string::npos);
+    EXPECT_NE(
+        error_of(
+            "[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\nparameter = \"spring_factor\"\n"
+            "scaling = \"raw\"\nrange = [0, 1]\n")
+            .find("scale"),
+        std::string::npos);
+    EXPECT_NE(
+        error_of("[[row]]\ndescriptor = \"bounding_volume\"\nparameter = \"rest_length_scale\"\n"
+                 "range = [0, 1]\n")
+            .find("positive"),
+        std::string::npos);
     EXPECT_NE(error_of("[[row]]\ndescriptor = \"time_effort_1\"\nparameter = \"leaf_rate\"\n"
-                       "range = [0, 2]\n").find("fraction"),
+                       "range = [0, 2]\n")
+                  .find("fraction"),
               std::string::npos);
     EXPECT_NE(error_of("bogus = 1\n").find("bogus"), std::string::npos);
 }

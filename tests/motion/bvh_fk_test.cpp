@@ -22,7 +22,8 @@ void expect_near(const Vec3& a, const Vec3& b, double tol) {
 
 std::string two_joint(const std::string& channels, const std::string& values) {
     return "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS " + channels +
-           "\nJOINT B\n{\nOFFSET 1 0 0\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n" +
+           "\nJOINT B\n{\nOFFSET 1 0 0\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\nMOTION\nFrames: "
+           "1\nFrame Time: 0.01\n" +
            values + "\n";
 }
 
@@ -42,15 +43,18 @@ TEST(BvhFk, RotationOrderIsChannelOrderIntrinsic) {
 }
 
 TEST(BvhFk, PositionChannelsReplaceOffsetComponents) {
-    const std::string s = "HIERARCHY\nROOT A\n{\nOFFSET 5 5 5\nCHANNELS 2 Yposition Xposition\nJOINT B\n{\nOFFSET 1 0 0\n"
-                          "CHANNELS 1 Zposition\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.01\n"
-                          "2 3 4\n";
+    const std::string s =
+        "HIERARCHY\nROOT A\n{\nOFFSET 5 5 5\nCHANNELS 2 Yposition Xposition\nJOINT B\n{\nOFFSET 1 "
+        "0 0\n"
+        "CHANNELS 1 Zposition\nEnd Site\n{\nOFFSET 0 1 0\n}\n}\n}\nMOTION\nFrames: 1\nFrame Time: "
+        "0.01\n"
+        "2 3 4\n";
     BvhFile b = parse_bvh(s, "p.bvh");
     std::vector<Vec3> p(b.joints.size());
     bvh_frame_positions(b, 0, p.data());
-    expect_near(p[0], Vec3(3, 2, 5), 1e-12);      // x from Xposition, y from Yposition, z = OFFSET
-    expect_near(p[1], Vec3(4, 2, 9), 1e-12);      // B local (1, 0, 4)
-    bvh_frame_positions(b, -1, p.data());          // rest pose: OFFSETs only
+    expect_near(p[0], Vec3(3, 2, 5), 1e-12);  // x from Xposition, y from Yposition, z = OFFSET
+    expect_near(p[1], Vec3(4, 2, 9), 1e-12);  // B local (1, 0, 4)
+    bvh_frame_positions(b, -1, p.data());     // rest pose: OFFSETs only
     expect_near(p[1], Vec3(6, 5, 5), 1e-12);
 }
 

@@ -1,11 +1,12 @@
 // BVH grammar: hierarchy, channels, MOTION header, and every malformed-input error path.
+#include "motion/bvh_reader.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "bvh_test_util.h"
 #include "core/error.h"
-#include "motion/bvh_reader.h"
 
 namespace iamatree::motion {
 namespace {
@@ -41,16 +42,19 @@ TEST(BvhReader, AcceptsCrlfTabsTrailingSpacesAndSplitColons) {
     std::string t = testing::humanoid_bvh(2, " \r\n");
     const BvhFile b = parse_bvh(t, "crlf.bvh");
     EXPECT_EQ(b.frame_count, 2);
-    std::string s = "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n End site\n {\n OFFSET 1 0 0\n }\n}\n"
-                    "MOTION\nFrames : 2\nFrame Time : 0.01\n+1.5\n\n-2e1\n";
+    std::string s =
+        "HIERARCHY\nROOT A\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n End site\n {\n OFFSET 1 0 "
+        "0\n }\n}\n"
+        "MOTION\nFrames : 2\nFrame Time : 0.01\n+1.5\n\n-2e1\n";
     const BvhFile c = parse_bvh(s, "s.bvh");
     EXPECT_EQ(c.frame_count, 2);
     EXPECT_DOUBLE_EQ(c.value(1, 0), -20.0);
 }
 
 TEST(BvhReader, SeveralRootsAreAForest) {
-    std::string s = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nROOT B\n{\nOFFSET 1 0 0\n"
-                    "CHANNELS 2 Yposition Zrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n";
+    std::string s =
+        "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\nROOT B\n{\nOFFSET 1 0 0\n"
+        "CHANNELS 2 Yposition Zrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1 2 3\n";
     const BvhFile b = parse_bvh(s, "f.bvh");
     ASSERT_EQ(b.joints.size(), 2u);
     EXPECT_EQ(b.joints[1].parent, -1);
@@ -62,7 +66,8 @@ TEST(BvhReader, MalformedInputsNameFileAndLine) {
     struct Case {
         std::string text, needle;
     };
-    const std::string head = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n}\nMOTION\n";
+    const std::string head =
+        "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation Zrotation\n}\nMOTION\n";
     const Case cases[] = {
         {"", "empty file"},
         {"   \n\t\n", "empty file"},
@@ -71,12 +76,14 @@ TEST(BvhReader, MalformedInputsNameFileAndLine) {
         {good.substr(0, good.size() / 2), "t.bvh:"},
         {head + "Frames: 2\nFrame Time: 0.1\n1 2 3\n", "'Frames: 2' but the file has 1"},
         {head + "Frames: 1\nFrame Time: 0.1\n1 2 3\n4 5 6\n", "more frame lines"},
-        {head + "Frames: 1\nFrame Time: 0.1\n1 2\n", "t.bvh:10: frame line has 2 values, expected 3"},
+        {head + "Frames: 1\nFrame Time: 0.1\n1 2\n",
+         "t.bvh:10: frame line has 2 values, expected 3"},
         {head + "Frames: 1\nFrame Time: 0.1\n1 nan 3\n", "not finite"},
         {head + "Frames: 1\nFrame Time: 0.1\n1 inf 3\n", "not finite"},
         {head + "Frames: 1\nFrame Time: 0.1\n1 1e400 3\n", "expected a number"},
         {head + "Frames: 1\nFrame Time: 0.1\n1 2 x3\n", "expected a number"},
-        {head + "Frames: 99999999999999\nFrame Time: 0.1\n1 2 3\n", "'Frames: 99999999999999' but the file has 1"},
+        {head + "Frames: 99999999999999\nFrame Time: 0.1\n1 2 3\n",
+         "'Frames: 99999999999999' but the file has 1"},
         {head + "Frames: -3\nFrame Time: 0.1\n", "non-negative integer"},
         {head + "Frames: 1\nFrame Time: 0\n1 2 3\n", "frame time must be"},
         {head + "Frames: 0\nFrame Time: 0.1\n", "no frames"},
@@ -84,16 +91,24 @@ TEST(BvhReader, MalformedInputsNameFileAndLine) {
         {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 2 Xrotation Xrotation\n}\n", "listed twice"},
         {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Wrotation\n}\n", "unknown channel"},
         {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nBONE 3\n}\n", "t.bvh:5: unknown keyword 'BONE'"},
-        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\nJOINT A\n{\nOFFSET 0 0 0\n}\n}\n", "duplicate joint name"},
+        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\nJOINT A\n{\nOFFSET 0 0 "
+         "0\n}\n}\n",
+         "duplicate joint name"},
         {"HIERARCHY\nMOTION\nFrames: 1\n", "expected ROOT"},
-        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n\n", "no CHANNELS"},
+        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n\n",
+         "no CHANNELS"},
         {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\nMOTION\n", "missing '}'"},
-        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\n}\n", "expected ROOT or MOTION"},
-        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nEnd Site\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\n}\n", "End Site cannot have CHANNELS"},
+        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n}\n}\n",
+         "expected ROOT or MOTION"},
+        {"HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nEnd Site\n{\nOFFSET 0 0 0\nCHANNELS 1 "
+         "Xrotation\n}\n}\n",
+         "End Site cannot have CHANNELS"},
     };
     for (const Case& c : cases) {
         const std::string msg = error_of(c.text);
-        EXPECT_NE(msg.find(c.needle), std::string::npos) << "text:\n" << c.text.substr(0, 200) << "\nmessage: " << msg;
+        EXPECT_NE(msg.find(c.needle), std::string::npos)
+            << "text:\n"
+            << c.text.substr(0, 200) << "\nmessage: " << msg;
     }
 }
 
@@ -106,8 +121,10 @@ TEST(BvhReader, DeepNestingIsLimitedNotRecursive) {
 
 TEST(BvhReader, AbsurdFramesDoesNotAllocateFromHeader) {
     // 2^31 declared frames with one data line: must fail on the count, not on allocation.
-    const std::string s = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition "
-                          "Zrotation Xrotation Yrotation\n}\nMOTION\nFrames: 2147483648\nFrame Time: 0.1\n1 2 3 4 5 6\n";
+    const std::string s =
+        "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition Yposition Zposition "
+        "Zrotation Xrotation Yrotation\n}\nMOTION\nFrames: 2147483648\nFrame Time: 0.1\n1 2 3 4 5 "
+        "6\n";
     EXPECT_NE(error_of(s).find("but the file has 1"), std::string::npos);
 }
 

@@ -55,8 +55,9 @@ TEST(BvhRealCaptures, InvariantsOnEveryBandaiFile) {
         EXPECT_EQ(m.point_names[m.role(Role::Pelvis)], "Hips");
         for (int r = 0; r < kRoleCount; ++r) {
             const Role role = static_cast<Role>(r);
-            const bool tip = role == Role::HeadTop || role == Role::LeftHandTip || role == Role::RightHandTip ||
-                             role == Role::LeftToeTip || role == Role::RightToeTip;
+            const bool tip = role == Role::HeadTop || role == Role::LeftHandTip ||
+                             role == Role::RightHandTip || role == Role::LeftToeTip ||
+                             role == Role::RightToeTip;
             if (!tip) {
                 EXPECT_TRUE(m.has(role)) << role_name(role);
             }
@@ -73,13 +74,15 @@ TEST(BvhRealCaptures, InvariantsOnEveryBandaiFile) {
         for (auto [a, b] : bones) {
             const double l0 = glm::length(m.at(0, a) - m.at(0, b));
             for (int f = 1; f < m.frame_count; ++f)
-                worst = std::max(worst, std::abs(glm::length(m.at(f, a) - m.at(f, b)) - l0) / std::max(l0, 1e-9));
+                worst = std::max(worst, std::abs(glm::length(m.at(f, a) - m.at(f, b)) - l0) /
+                                            std::max(l0, 1e-9));
         }
         EXPECT_LT(worst, 1e-6);
         // Feet near the floor (z = 0), head above pelvis, in every frame.
         for (int f = 0; f < m.frame_count; ++f) {
-            const double foot = std::min({m.at(f, m.role(Role::LeftAnkle)).z, m.at(f, m.role(Role::RightAnkle)).z,
-                                          m.at(f, m.role(Role::LeftToe)).z, m.at(f, m.role(Role::RightToe)).z});
+            const double foot =
+                std::min({m.at(f, m.role(Role::LeftAnkle)).z, m.at(f, m.role(Role::RightAnkle)).z,
+                          m.at(f, m.role(Role::LeftToe)).z, m.at(f, m.role(Role::RightToe)).z});
             EXPECT_GT(foot, -0.05);
             EXPECT_LT(foot, 0.20);
             EXPECT_GT(m.at(f, m.role(Role::Head)).z, m.at(f, m.role(Role::Pelvis)).z + 0.2);
@@ -89,7 +92,8 @@ TEST(BvhRealCaptures, InvariantsOnEveryBandaiFile) {
         EXPECT_NEAR(com[0].z, m.at(0, m.role(Role::Pelvis)).z, 0.15);
         // Resampled to 200 Hz: duration kept, frame 0 unchanged.
         const Motion r = resample(m, 200.0);
-        EXPECT_EQ(r.frame_count, static_cast<int>(std::floor((m.frame_count - 1) / 30.0 * 200.0 + 1e-6)) + 1);
+        EXPECT_EQ(r.frame_count,
+                  static_cast<int>(std::floor((m.frame_count - 1) / 30.0 * 200.0 + 1e-6)) + 1);
         EXPECT_NEAR(glm::length(r.at(0, 0) - m.at(0, 0)), 0.0, 1e-12);
         ++checked;
     }

@@ -50,7 +50,8 @@ TEST(BvhRoles, CmuLikeNames) {
 }
 
 std::string renamed(std::string s, const std::vector<std::pair<std::string, std::string>>& map) {
-    for (const auto& [from, to] : map) s = std::regex_replace(s, std::regex("\\b" + from + "\\b"), to);
+    for (const auto& [from, to] : map)
+        s = std::regex_replace(s, std::regex("\\b" + from + "\\b"), to);
     return s;
 }
 
@@ -58,11 +59,13 @@ TEST(BvhRoles, ShapeFallbackForUnknownNames) {
     // Every name replaced by a meaningless one: roles come from the hierarchy shape, left/right
     // from the toes' forward direction.
     const std::vector<std::pair<std::string, std::string>> map = {
-        {"Hips", "j0"}, {"LeftUpLeg", "j1"}, {"LeftLeg", "j2"}, {"LeftFoot", "j3"}, {"LeftToeBase", "j4"},
-        {"RightUpLeg", "j5"}, {"RightLeg", "j6"}, {"RightFoot", "j7"}, {"RightToeBase", "j8"},
-        {"Spine", "j9"}, {"Spine1", "j10"}, {"Neck", "j11"}, {"Head", "j12"}, {"LeftShoulder", "j13"},
-        {"LeftArm", "j14"}, {"LeftForeArm", "j15"}, {"LeftHand", "j16"}, {"RightShoulder", "j17"},
-        {"RightArm", "j18"}, {"RightForeArm", "j19"}, {"RightHand", "j20"}};
+        {"Hips", "j0"},         {"LeftUpLeg", "j1"},     {"LeftLeg", "j2"},
+        {"LeftFoot", "j3"},     {"LeftToeBase", "j4"},   {"RightUpLeg", "j5"},
+        {"RightLeg", "j6"},     {"RightFoot", "j7"},     {"RightToeBase", "j8"},
+        {"Spine", "j9"},        {"Spine1", "j10"},       {"Neck", "j11"},
+        {"Head", "j12"},        {"LeftShoulder", "j13"}, {"LeftArm", "j14"},
+        {"LeftForeArm", "j15"}, {"LeftHand", "j16"},     {"RightShoulder", "j17"},
+        {"RightArm", "j18"},    {"RightForeArm", "j19"}, {"RightHand", "j20"}};
     const Motion m = bvh_to_motion(parse_bvh(renamed(testing::humanoid_bvh(2), map), "s.bvh"), {});
     EXPECT_EQ(point_for(m, Role::Pelvis), "j0");
     EXPECT_EQ(point_for(m, Role::Neck), "j11");

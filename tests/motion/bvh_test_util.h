@@ -50,9 +50,9 @@ inline std::string humanoid_bvh(int frames = 2, const std::string& eol = "\n") {
         std::string l;
         for (int c = 0; c < channels; ++c) {
             double v = 0.0;
-            if (c == 0) v = 0.5 * f;   // root x drifts
-            if (c == 1) v = 95.0;      // root height
-            if (c == 9) v = 2.0 * f;   // left hip bends a little
+            if (c == 0) v = 0.5 * f;  // root x drifts
+            if (c == 1) v = 95.0;     // root height
+            if (c == 9) v = 2.0 * f;  // left hip bends a little
             l += std::to_string(v) + " ";
         }
         line(l);

@@ -15,10 +15,14 @@ using C = BvhChannel;
 
 BvhDocument two_joint_doc() {
     BvhDocument doc;
-    doc.joints.push_back({"Hips", -1, Vec3{0, 90, 0},
-                          {C::Xposition, C::Yposition, C::Zposition, C::Zrotation, C::Xrotation, C::Yrotation},
-                          std::nullopt});
-    doc.joints.push_back({"Spine", 0, Vec3{0, 10.5, -1}, {C::Zrotation, C::Xrotation, C::Yrotation}, Vec3{0, 5, 0}});
+    doc.joints.push_back(
+        {"Hips",
+         -1,
+         Vec3{0, 90, 0},
+         {C::Xposition, C::Yposition, C::Zposition, C::Zrotation, C::Xrotation, C::Yrotation},
+         std::nullopt});
+    doc.joints.push_back(
+        {"Spine", 0, Vec3{0, 10.5, -1}, {C::Zrotation, C::Xrotation, C::Yrotation}, Vec3{0, 5, 0}});
     doc.frame_time_s = 0.005;
     doc.frame_count = 2;
     doc.values = {0, 90, 0, 1.23456, -0.00001, 2, 0.5, 100, -3.25, 0, 90.5, 0, 0, 0, 0, -1, -2, -3};

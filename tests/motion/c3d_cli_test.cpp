@@ -18,7 +18,8 @@ bool info_available() {
     return ok;
 }
 
-std::string write_fixture(const std::filesystem::path& dir, const std::string& name, const std::string& bytes) {
+std::string write_fixture(const std::filesystem::path& dir, const std::string& name,
+                          const std::string& bytes) {
     const auto path = (dir / name).string();
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
@@ -57,14 +58,16 @@ TEST(C3dCli, MalformedFilesExit2WithOffset) {
         const std::string& name = path;
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = test::run_cli({"info", path});
-        const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double secs =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         EXPECT_EQ(r.exit_code, 2) << name << ": " << r.err;
         EXPECT_EQ(r.signal, 0) << name;
         EXPECT_NE(r.err.find("byte "), std::string::npos) << name << ": " << r.err;
         EXPECT_NE(r.err.find("iamatree: error: "), std::string::npos) << name << ": " << r.err;
         EXPECT_LT(secs, 5.0) << name;
     }
-    const auto ok = test::run_cli({"info", (test::source_dir() / "tests/data/c3d/good_intel_int.c3d").string()});
+    const auto ok = test::run_cli(
+        {"info", (test::source_dir() / "tests/data/c3d/good_intel_int.c3d").string()});
     EXPECT_EQ(ok.exit_code, 0) << ok.err;
     EXPECT_NE(ok.out.find("\"format\": \"c3d\""), std::string::npos) << ok.out;
 }

@@ -17,9 +17,10 @@ using test::write_c3d;
 
 C3dSpec plug_in_gait_spec() {
     C3dSpec s;
-    s.labels = {"S:LFHD", "S:RFHD", "S:LBHD", "S:RBHD", "S:C7",   "S:CLAV", "S:LSHO", "S:RSHO", "S:LELB",
-                "S:RELB", "S:LWRA", "S:LWRB", "S:RWRA", "S:RWRB", "S:LFIN", "S:RFIN", "S:LASI", "S:RASI",
-                "S:LPSI", "S:RPSI", "S:LKNE", "S:RKNE", "S:LANK", "S:RANK", "S:LTOE", "S:RTOE"};
+    s.labels = {"S:LFHD", "S:RFHD", "S:LBHD", "S:RBHD", "S:C7",   "S:CLAV", "S:LSHO",
+                "S:RSHO", "S:LELB", "S:RELB", "S:LWRA", "S:LWRB", "S:RWRA", "S:RWRB",
+                "S:LFIN", "S:RFIN", "S:LASI", "S:RASI", "S:LPSI", "S:RPSI", "S:LKNE",
+                "S:RKNE", "S:LANK", "S:RANK", "S:LTOE", "S:RTOE"};
     s.scale = 0.5;
     s.frames = 30;
     return s;
@@ -60,7 +61,9 @@ TEST(C3dMotion, MarkerSetGivesRolePointsAndFillsShortGaps) {
     C3dSpec s = plug_in_gait_spec();
     // LELB (index 8) missing for 3 frames (filled at 100 Hz, 0.1 s = 10 frames);
     // LWRA and LWRB (10, 11) both missing for 15 frames (too long): left_hand is NaN there.
-    s.invalid = [](int f, int p) { return (p == 8 && f >= 5 && f < 8) || ((p == 10 || p == 11) && f >= 10 && f < 25); };
+    s.invalid = [](int f, int p) {
+        return (p == 8 && f >= 5 && f < 8) || ((p == 10 || p == 11) && f >= 10 && f < 25);
+    };
     const C3dFile f = parse_c3d(write_c3d(s), "pig.c3d");
     C3dLoadReport rep;
     const Motion m = c3d_to_motion(f, LoadOptions{}, &rep);
@@ -77,8 +80,8 @@ TEST(C3dMotion, MarkerSetGivesRolePointsAndFillsShortGaps) {
     EXPECT_EQ(m.at(3, m.role(Role::LeftKnee)), m.at(3, 20));
     const Vec3 pelvis = (m.at(3, 16) + m.at(3, 17) + m.at(3, 18) + m.at(3, 19)) / 4.0;
     EXPECT_NEAR(glm::length(m.at(3, m.role(Role::Pelvis)) - pelvis), 0.0, 1e-12);
-    EXPECT_FALSE(std::isnan(m.at(6, 8).x));                          // filled
-    EXPECT_TRUE(std::isnan(m.at(12, m.role(Role::LeftHand)).x));    // all markers missing
+    EXPECT_FALSE(std::isnan(m.at(6, 8).x));                       // filled
+    EXPECT_TRUE(std::isnan(m.at(12, m.role(Role::LeftHand)).x));  // all markers missing
     EXPECT_FALSE(std::isnan(m.at(12, m.role(Role::RightHand)).x));
 
     // Reported gaps: LWRA, LWRB and left_hand, 15 frames each.
@@ -102,14 +105,16 @@ TEST(C3dMotion, ForcedMarkerSets) {
         c3d_to_motion(f, o);
         ADD_FAILURE();
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("missing roles: pelvis"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("missing roles: pelvis"), std::string::npos)
+            << e.what();
     }
     o.markerset = "no-such-set";
     EXPECT_THROW(c3d_to_motion(f, o), Error);
 
     const auto dir = test::temp_dir();
     const auto file = (dir / "knees.toml").string();
-    std::ofstream(file) << "name = \"knees\"\n[roles]\nleft_knee = [\"*:LKNE\"]\nright_knee = [\"RKNE\"]\n";
+    std::ofstream(file)
+        << "name = \"knees\"\n[roles]\nleft_knee = [\"*:LKNE\"]\nright_knee = [\"RKNE\"]\n";
     o.markerset = file;
     m = c3d_to_motion(f, o, &rep);
     EXPECT_EQ(rep.markerset, "knees");

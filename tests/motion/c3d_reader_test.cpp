@@ -1,5 +1,4 @@
 #include "motion/c3d_reader.h"
-#include "motion/c3d_motion.h"
 
 #include <gtest/gtest.h>
 
@@ -7,6 +6,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "motion/c3d_motion.h"
 #include "motion/c3d_test_writer.h"
 
 namespace iamatree::motion {
@@ -57,10 +57,11 @@ TEST_P(C3dVariants, DecodesEveryProcessorAndStorage) {
         }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, C3dVariants,
-                         ::testing::Values(Variant{C3dProcessor::Intel, false}, Variant{C3dProcessor::Intel, true},
-                                           Variant{C3dProcessor::Dec, false}, Variant{C3dProcessor::Dec, true},
-                                           Variant{C3dProcessor::Mips, false}, Variant{C3dProcessor::Mips, true}));
+INSTANTIATE_TEST_SUITE_P(
+    All, C3dVariants,
+    ::testing::Values(Variant{C3dProcessor::Intel, false}, Variant{C3dProcessor::Intel, true},
+                      Variant{C3dProcessor::Dec, false}, Variant{C3dProcessor::Dec, true},
+                      Variant{C3dProcessor::Mips, false}, Variant{C3dProcessor::Mips, true}));
 
 TEST(C3dReader, DecFloatConversion) {
     // DEC F-float 1.0 = 0x40800000 as words (0x4080, 0x0000), each little-endian.
@@ -130,8 +131,13 @@ TEST(C3dReader, FrameCountOverflowConventions) {
     t.first_frame = 10;
     const int end = 10 + 70000 - 1;
     t.extra.push_back({"TRIAL", "ACTUAL_START_FIELD", 2, {2}, {10, 0}, {}});
-    t.extra.push_back({"TRIAL", "ACTUAL_END_FIELD", 2, {2}, {static_cast<double>(static_cast<std::int16_t>(end & 0xFFFF)),
-                                                          static_cast<double>(end >> 16)}, {}});
+    t.extra.push_back({"TRIAL",
+                       "ACTUAL_END_FIELD",
+                       2,
+                       {2},
+                       {static_cast<double>(static_cast<std::int16_t>(end & 0xFFFF)),
+                        static_cast<double>(end >> 16)},
+                       {}});
     f = parse_c3d(write_c3d(t), "trial.c3d");
     EXPECT_EQ(f.frame_count, 70000);
     EXPECT_EQ(f.first_frame, 10);
@@ -252,7 +258,8 @@ TEST(C3dReader, TenMegabytesParseInTensOfMilliseconds) {
     for (int rep = 0; rep < 5; ++rep) {
         const auto t0 = std::chrono::steady_clock::now();
         const C3dFile f = parse_c3d(bytes, "big.c3d");
-        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        best = std::min(
+            best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         ASSERT_EQ(f.frame_count, 6250);
     }
     std::printf("parse_c3d: %.1f MB in %.1f ms (best of 5)\n", bytes.size() / 1e6, best * 1e3);
@@ -263,10 +270,13 @@ TEST(C3dReader, TenMegabytesParseInTensOfMilliseconds) {
     for (int rep = 0; rep < 3; ++rep) {
         const auto t1 = std::chrono::steady_clock::now();
         const Motion m = c3d_to_motion(f, o);
-        best_motion = std::min(best_motion, std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+        best_motion =
+            std::min(best_motion,
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
         ASSERT_EQ(m.point_count(), 100);
     }
-    std::printf("c3d_to_motion: 6250 frames x 100 points in %.1f ms (best of 3)\n", best_motion * 1e3);
+    std::printf("c3d_to_motion: 6250 frames x 100 points in %.1f ms (best of 3)\n",
+                best_motion * 1e3);
     EXPECT_LT(best, 0.5);  // generous for a loaded CI machine; typical figures are ~10x lower
 }
 

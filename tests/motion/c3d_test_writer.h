@@ -16,7 +16,7 @@ namespace iamatree::test {
 struct C3dExtraParameter {
     std::string group;  // must be POINT, ANALOG or TRIAL
     std::string name;
-    int type = 2;                 // -1, 1, 2, 4
+    int type = 2;  // -1, 1, 2, 4
     std::vector<int> dims;
     std::vector<double> numbers;  // numeric types
     std::string chars;            // type -1
@@ -39,7 +39,8 @@ struct C3dSpec {
     std::vector<C3dExtraParameter> extra;
     // Sample value (file units) of point p at frame f; invalid(f, p) writes residual -1.
     std::function<std::array<double, 3>(int f, int p)> value = [](int f, int p) {
-        return std::array<double, 3>{100.0 + 10.0 * p + 0.5 * f, 200.0 - 3.0 * p + 50.0 * std::sin(0.1 * f),
+        return std::array<double, 3>{100.0 + 10.0 * p + 0.5 * f,
+                                     200.0 - 3.0 * p + 50.0 * std::sin(0.1 * f),
                                      800.0 + p + 0.25 * f};
     };
     std::function<bool(int f, int p)> invalid = [](int, int) { return false; };
@@ -67,8 +68,10 @@ public:
             if (fv != 0.0f) {
                 int e = 0;
                 const double m = std::frexp(std::fabs(static_cast<double>(fv)), &e);
-                const auto frac = static_cast<std::uint32_t>(std::llround((m - 0.5) * 16777216.0)) & 0x7FFFFF;
-                bits = (fv < 0 ? 0x80000000u : 0u) | (static_cast<std::uint32_t>(e + 128) << 23) | frac;
+                const auto frac =
+                    static_cast<std::uint32_t>(std::llround((m - 0.5) * 16777216.0)) & 0x7FFFFF;
+                bits = (fv < 0 ? 0x80000000u : 0u) | (static_cast<std::uint32_t>(e + 128) << 23) |
+                       frac;
             }
             const std::uint16_t hi = bits >> 16, lo = bits & 0xFFFF;
             u8(hi);
@@ -140,9 +143,12 @@ inline std::string write_c3d(const C3dSpec& s) {
         } else {
             for (std::size_t i = 0; i < data_size / std::abs(p.type); ++i) {
                 const double v = i < p.numbers.size() ? p.numbers[i] : 0.0;
-                if (p.type == 1) params.u8(static_cast<int>(v));
-                else if (p.type == 2) params.i16(static_cast<int>(v));
-                else params.f32(v);
+                if (p.type == 1)
+                    params.u8(static_cast<int>(v));
+                else if (p.type == 2)
+                    params.i16(static_cast<int>(v));
+                else
+                    params.f32(v);
             }
         }
         params.u8(0);
@@ -167,13 +173,19 @@ inline std::string write_c3d(const C3dSpec& s) {
     all.push_back(num("POINT", "SCALE", 4, s.float_storage ? -s.scale : s.scale));
     all.push_back(num("POINT", "RATE", 4, s.rate));
     all.push_back(num("POINT", "DATA_START", 2, 0));  // patched below
-    all.push_back(C3dExtraParameter{"POINT", "LABELS", -1,
-                                    {static_cast<int>(label_len), static_cast<int>(s.labels.size())}, {}, label_chars});
+    all.push_back(
+        C3dExtraParameter{"POINT",
+                          "LABELS",
+                          -1,
+                          {static_cast<int>(label_len), static_cast<int>(s.labels.size())},
+                          {},
+                          label_chars});
     all.push_back(str("POINT", "UNITS", s.units));
     all.push_back(str("POINT", "X_SCREEN", "+X"));
     all.push_back(str("POINT", "Y_SCREEN", "+Z"));
     if (s.write_point_frames)
-        all.push_back(s.frames > 65535 ? num("POINT", "FRAMES", 4, s.frames) : num("POINT", "FRAMES", 2, s.frames));
+        all.push_back(s.frames > 65535 ? num("POINT", "FRAMES", 4, s.frames)
+                                       : num("POINT", "FRAMES", 2, s.frames));
     all.push_back(num("ANALOG", "USED", 2, s.analog_channels));
     all.push_back(num("ANALOG", "RATE", 4, s.rate * s.analog_spf));
     for (const auto& e : s.extra) all.push_back(e);
@@ -183,7 +195,8 @@ inline std::string write_c3d(const C3dSpec& s) {
         group(2, "ANALOG");
         group(3, "TRIAL");
         for (auto p : all) {
-            if (p.group == "POINT" && p.name == "DATA_START") p.numbers = {static_cast<double>(data_block)};
+            if (p.group == "POINT" && p.name == "DATA_START")
+                p.numbers = {static_cast<double>(data_block)};
             param(p.group == "POINT" ? 1 : p.group == "ANALOG" ? 2 : 3, p);
         }
         // Terminating record: offset 0 ends the section.
@@ -206,7 +219,8 @@ inline std::string write_c3d(const C3dSpec& s) {
     h.i16(used);
     h.i16(analog_values);
     h.i16(s.first_frame);
-    const int last = s.header_last_frame >= 0 ? s.header_last_frame : std::min(s.first_frame + s.frames - 1, 65535);
+    const int last = s.header_last_frame >= 0 ? s.header_last_frame
+                                              : std::min(s.first_frame + s.frames - 1, 65535);
     h.i16(last);
     h.i16(10);  // max interpolation gap
     h.f32(s.float_storage ? -s.scale : s.scale);
@@ -230,8 +244,10 @@ inline std::string write_c3d(const C3dSpec& s) {
             }
         }
         for (int a = 0; a < analog_values; ++a) {
-            if (s.float_storage) d.f32(a * 0.5);
-            else d.i16(a);
+            if (s.float_storage)
+                d.f32(a * 0.5);
+            else
+                d.i16(a);
         }
     }
     d.pad_to_block();

@@ -1,4 +1,6 @@
 // Whole-body CoM and per-point mass weights (de Leva table, Dempster foot).
+#include "motion/center_of_mass.h"
+
 #include <gtest/gtest.h>
 
 #include <numeric>
@@ -6,7 +8,6 @@
 #include "bvh_test_util.h"
 #include "core/error.h"
 #include "motion/bvh_motion.h"
-#include "motion/center_of_mass.h"
 
 namespace iamatree::motion {
 namespace {
@@ -18,7 +19,8 @@ TEST(CenterOfMass, WeightsSumToOneOnSegmentStarts) {
     for (BodyModel model : {BodyModel::DeLevaMale, BodyModel::DeLevaFemale}) {
         const auto w = point_mass_weights(m, model);
         EXPECT_NEAR(std::accumulate(w.begin(), w.end(), 0.0), 1.0, 1e-12);
-        EXPECT_NEAR(w[m.role(Role::Neck)], model == BodyModel::DeLevaMale ? 0.4346 : 0.4257 / 0.9999, 1e-9);
+        EXPECT_NEAR(w[m.role(Role::Neck)],
+                    model == BodyModel::DeLevaMale ? 0.4346 : 0.4257 / 0.9999, 1e-9);
         EXPECT_EQ(w[m.role(Role::Pelvis)], 0.0);
     }
 }

@@ -28,10 +28,11 @@ TEST(MarkerSet, ShippedSetsParse) {
 
 std::vector<std::string> plug_in_gait_labels(const std::string& prefix) {
     std::vector<std::string> l;
-    for (const char* m : {"LFHD", "RFHD", "LBHD", "RBHD", "C7", "T10", "CLAV", "STRN", "RBAK", "LSHO", "LUPA",
-                          "LELB", "LFRM", "LWRA", "LWRB", "LFIN", "RSHO", "RUPA", "RELB", "RFRM", "RWRA", "RWRB",
-                          "RFIN", "LASI", "RASI", "LPSI", "RPSI", "LTHI", "LKNE", "LTIB", "LANK", "LHEE", "LTOE",
-                          "RTHI", "RKNE", "RTIB", "RANK", "RHEE", "RTOE"})
+    for (const char* m :
+         {"LFHD", "RFHD", "LBHD", "RBHD", "C7",   "T10",  "CLAV", "STRN", "RBAK", "LSHO",
+          "LUPA", "LELB", "LFRM", "LWRA", "LWRB", "LFIN", "RSHO", "RUPA", "RELB", "RFRM",
+          "RWRA", "RWRB", "RFIN", "LASI", "RASI", "LPSI", "RPSI", "LTHI", "LKNE", "LTIB",
+          "LANK", "LHEE", "LTOE", "RTHI", "RKNE", "RTIB", "RANK", "RHEE", "RTOE"})
         l.push_back(prefix + m);
     return l;
 }
@@ -43,14 +44,16 @@ TEST(MarkerSet, AutoChoiceByLabels) {
     EXPECT_TRUE(m.complete());
 
     // Lower body only: the best match is Helen Hayes, and the missing roles are named.
-    std::vector<std::string> lower = {"SACR", "LASI", "RASI", "LTHI", "LKNE", "LTIB", "LANK", "LHEE", "LTOE",
-                                      "RTHI", "RKNE", "RTIB", "RANK", "RHEE", "RTOE"};
+    std::vector<std::string> lower = {"SACR", "LASI", "RASI", "LTHI", "LKNE",
+                                      "LTIB", "LANK", "LHEE", "LTOE", "RTHI",
+                                      "RKNE", "RTIB", "RANK", "RHEE", "RTOE"};
     m = choose_marker_set(builtin_marker_sets(), lower);
     ASSERT_NE(m.set, nullptr);
     EXPECT_EQ(m.set->name, "helen-hayes");
     EXPECT_FALSE(m.complete());
     EXPECT_EQ(role_list(m.missing_required),
-              "neck, head, left_shoulder, right_shoulder, left_elbow, right_elbow, left_hand, right_hand");
+              "neck, head, left_shoulder, right_shoulder, left_elbow, right_elbow, left_hand, "
+              "right_hand");
 
     m = choose_marker_set(builtin_marker_sets(), {"RFT1", "RFT2", "PV1"});
     EXPECT_EQ(m.set, nullptr);
@@ -86,8 +89,11 @@ TEST(MarkerSet, BadFilesReportFileAndLine) {
         }
     };
     expect_error("name = \"x\"\n[roles]\nleft_hnd = [\"A\"]\n", "unknown role");
-    expect_error("name = \"x\"\n[roles]\nhead = { markers = [\"A\", \"B\"], weights = [0.5, 0.6] }\n", "sum to");
-    expect_error("name = \"x\"\n[roles]\nhead = { markers = [\"A\"], weights = [0.5, 0.5] }\n", "weights for");
+    expect_error(
+        "name = \"x\"\n[roles]\nhead = { markers = [\"A\", \"B\"], weights = [0.5, 0.6] }\n",
+        "sum to");
+    expect_error("name = \"x\"\n[roles]\nhead = { markers = [\"A\"], weights = [0.5, 0.5] }\n",
+                 "weights for");
     expect_error("name = \"x\"\n[roles]\nhead = []\n", "no markers");
     expect_error("name = \"x\"\ncolour = 3\n[roles]\nhead = [\"A\"]\n", "colour");
 }

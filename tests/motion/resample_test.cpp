@@ -1,11 +1,12 @@
 // Resampling: frame-time snapping, natural cubic spline properties, NaN gaps.
+#include "motion/resample.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "core/error.h"
-#include "motion/resample.h"
 
 namespace iamatree::motion {
 namespace {
@@ -50,7 +51,9 @@ TEST(Resample, NaturalSplineInterpolatesAndIsSmooth) {
     for (int j = 35; j < 7 * 35; ++j) EXPECT_NEAR(r.at(j, 0).x, std::sin(0.3 * j / 7.0), 2e-3);
     // C2: second differences continuous across a knot.
     const double h = 1.0 / 210.0;
-    auto acc = [&](int j) { return (r.at(j + 1, 0).x - 2 * r.at(j, 0).x + r.at(j - 1, 0).x) / (h * h); };
+    auto acc = [&](int j) {
+        return (r.at(j + 1, 0).x - 2 * r.at(j, 0).x + r.at(j - 1, 0).x) / (h * h);
+    };
     EXPECT_NEAR(acc(70), 0.5 * (acc(69) + acc(71)), 0.05 * std::abs(acc(70)) + 1e-3);
 }
 

@@ -1,10 +1,6 @@
 // The demo performer: skeleton, determinism, ground contact, smoothness, and the emotion
 // orderings the descriptors must later find (computed here from the performer's own FK with
 // the formulas of descriptors.md §3.3, §3.5, §3.6 and the de Leva CoM of §5.1).
-#include "motion/synth/performer.h"
-#include "motion/center_of_mass.h"
-#include "motion/load_motion.h"
-
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,6 +11,9 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "motion/center_of_mass.h"
+#include "motion/load_motion.h"
+#include "motion/synth/performer.h"
 #include "motion/synth/scenario.h"
 #include "support/test_support.h"
 
@@ -39,8 +38,9 @@ Vec3 centre_of_mass(const WorldPose& w) {
              0.4346 * seg(joint_m(w, Joint::Neck), mid_hip, 0.5138);
     const Joint arms[2][3] = {{Joint::LeftArm, Joint::LeftForeArm, Joint::LeftHand},
                               {Joint::RightArm, Joint::RightForeArm, Joint::RightHand}};
-    const Joint legs[2][4] = {{Joint::LeftUpLeg, Joint::LeftLeg, Joint::LeftFoot, Joint::LeftToeBase},
-                              {Joint::RightUpLeg, Joint::RightLeg, Joint::RightFoot, Joint::RightToeBase}};
+    const Joint legs[2][4] = {
+        {Joint::LeftUpLeg, Joint::LeftLeg, Joint::LeftFoot, Joint::LeftToeBase},
+        {Joint::RightUpLeg, Joint::RightLeg, Joint::RightFoot, Joint::RightToeBase}};
     const Vec3 tips[2] = {w.left_hand_tip * 0.01, w.right_hand_tip * 0.01};
     for (int s = 0; s < 2; ++s) {
         c += 0.0271 * seg(joint_m(w, arms[s][0]), joint_m(w, arms[s][1]), 0.5772);
@@ -86,7 +86,7 @@ Descriptors descriptors_of(Emotion e, std::uint64_t seed, double seconds = 24.0)
     }
     d.weight_effort /= (n - 2);
     const Joint ext[] = {Joint::LeftHand, Joint::RightHand, Joint::LeftFoot, Joint::RightFoot,
-                         Joint::LeftArm, Joint::RightArm, Joint::Head};
+                         Joint::LeftArm,  Joint::RightArm,  Joint::Head};
     for (const auto& w : world) {
         const Vec3 com = centre_of_mass(w);
         double s = 0.0;
@@ -94,7 +94,8 @@ Descriptors descriptors_of(Emotion e, std::uint64_t seed, double seconds = 24.0)
         d.extensiveness += s / 7.0;
     }
     d.extensiveness /= n;
-    // Shape Directional (descriptors.md §3.1): blocks whose hand barely moves reuse the previous value.
+    // Shape Directional (descriptors.md §3.1): blocks whose hand barely moves reuse the previous
+    // value.
     std::array<double, 2> previous{0.0, 0.0};
     int blocks = 0;
     for (int b = 0; 10 * b + 10 < n - 1; ++b, ++blocks) {
@@ -103,7 +104,9 @@ Descriptors descriptors_of(Emotion e, std::uint64_t seed, double seconds = 24.0)
             double num = 0.0, den = 0.0;
             for (int k = std::max(1, 10 * b); k < 10 * b + 10; ++k) {
                 const Vec3 v = (world[k + 1].joint[j] - world[k - 1].joint[j]) * 0.01 / (2.0 * dt);
-                const Vec3 a = (world[k + 1].joint[j] - 2.0 * world[k].joint[j] + world[k - 1].joint[j]) * 0.01 / (dt * dt);
+                const Vec3 a =
+                    (world[k + 1].joint[j] - 2.0 * world[k].joint[j] + world[k - 1].joint[j]) *
+                    0.01 / (dt * dt);
                 num += glm::length(glm::cross(v, a));
                 den += std::pow(glm::length(v), 3.0);
             }
@@ -195,7 +198,8 @@ TEST(SynthPerformance, SeedsVaryDetailsNotTheScenario) {
 }
 
 TEST(SynthPerformance, FeetStayOnTheFloorAndMotionIsSmooth) {
-    for (Emotion e : {Emotion::Cool, Emotion::Happy, Emotion::Neutral, Emotion::Sad, Emotion::Stressed}) {
+    for (Emotion e :
+         {Emotion::Cool, Emotion::Happy, Emotion::Neutral, Emotion::Sad, Emotion::Stressed}) {
         const auto world = world_poses(synthesize_poses({e, 24.0, 1, kRate}));
         ASSERT_EQ(world.size(), 4800u);
         double max_step = 0.0;
@@ -207,7 +211,8 @@ TEST(SynthPerformance, FeetStayOnTheFloorAndMotionIsSmooth) {
             EXPECT_GT(world[k].head_top.y, world[k].joint[idx(Joint::Hips)].y + 30.0);
             if (k == 0) continue;
             for (int j = 0; j < kJointCount; ++j)
-                max_step = std::max(max_step, glm::length(world[k].joint[j] - world[k - 1].joint[j]));
+                max_step =
+                    std::max(max_step, glm::length(world[k].joint[j] - world[k - 1].joint[j]));
         }
         // No flips or jumps: no joint moves more than 3 cm in 5 ms (6 m/s).
         EXPECT_LT(max_step, 3.0) << emotion_name(e);
@@ -217,18 +222,23 @@ TEST(SynthPerformance, FeetStayOnTheFloorAndMotionIsSmooth) {
 TEST(SynthPerformance, EmotionOrderingsMatchRealCaptures) {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
         std::map<Emotion, Descriptors> d;
-        for (Emotion e : {Emotion::Cool, Emotion::Happy, Emotion::Neutral, Emotion::Sad, Emotion::Stressed})
+        for (Emotion e :
+             {Emotion::Cool, Emotion::Happy, Emotion::Neutral, Emotion::Sad, Emotion::Stressed})
             d[e] = descriptors_of(e, seed);
         const auto& sad = d[Emotion::Sad];
         if (seed == 1)
             for (const auto& [e, x] : d)
-                std::printf("  %-8s time_effort %.3f  weight_effort %.4f  extensiveness %.4f  shape_d %.2f\n",
-                            std::string(emotion_name(e)).c_str(), x.time_effort, x.weight_effort, x.extensiveness,
-                            x.shape_directional);
+                std::printf(
+                    "  %-8s time_effort %.3f  weight_effort %.4f  extensiveness %.4f  shape_d "
+                    "%.2f\n",
+                    std::string(emotion_name(e)).c_str(), x.time_effort, x.weight_effort,
+                    x.extensiveness, x.shape_directional);
         // Robust margins: at least ×1.5 on the efforts, +6 % on extensiveness.
         for (Emotion e : {Emotion::Happy, Emotion::Stressed}) {
-            EXPECT_GT(d[e].time_effort, 1.5 * sad.time_effort) << emotion_name(e) << " seed " << seed;
-            EXPECT_GT(d[e].weight_effort, 1.5 * sad.weight_effort) << emotion_name(e) << " seed " << seed;
+            EXPECT_GT(d[e].time_effort, 1.5 * sad.time_effort)
+                << emotion_name(e) << " seed " << seed;
+            EXPECT_GT(d[e].weight_effort, 1.5 * sad.weight_effort)
+                << emotion_name(e) << " seed " << seed;
         }
         EXPECT_GT(d[Emotion::Happy].extensiveness, 1.06 * sad.extensiveness) << "seed " << seed;
         // descriptors.md §6.4: slower, smaller sad paths are more curved than happy ones.
@@ -236,7 +246,8 @@ TEST(SynthPerformance, EmotionOrderingsMatchRealCaptures) {
         // Arousal order of descriptors.md §6.7: cool and neutral between happy/stressed and sad.
         for (Emotion e : {Emotion::Cool, Emotion::Neutral}) {
             EXPECT_GT(d[e].time_effort, sad.time_effort) << emotion_name(e);
-            EXPECT_LT(d[e].time_effort, std::min(d[Emotion::Happy].time_effort, d[Emotion::Stressed].time_effort));
+            EXPECT_LT(d[e].time_effort,
+                      std::min(d[Emotion::Happy].time_effort, d[Emotion::Stressed].time_effort));
         }
     }
 }
@@ -253,10 +264,10 @@ TEST(SynthReadBack, LoadMotionSeesThePerformerAsWritten) {
     EXPECT_EQ(m.frame_count, 600);
     EXPECT_GT(m.stature_m, 1.65);  // the reader estimates stature from chain lengths
     EXPECT_LT(m.stature_m, 1.90);
-    for (Role r : {Role::Pelvis, Role::Neck, Role::Head, Role::HeadTop, Role::LeftShoulder, Role::RightShoulder,
-                   Role::LeftElbow, Role::RightElbow, Role::LeftHand, Role::RightHand, Role::LeftHip,
-                   Role::RightHip, Role::LeftKnee, Role::RightKnee, Role::LeftAnkle, Role::RightAnkle,
-                   Role::LeftToe, Role::RightToe})
+    for (Role r : {Role::Pelvis, Role::Neck, Role::Head, Role::HeadTop, Role::LeftShoulder,
+                   Role::RightShoulder, Role::LeftElbow, Role::RightElbow, Role::LeftHand,
+                   Role::RightHand, Role::LeftHip, Role::RightHip, Role::LeftKnee, Role::RightKnee,
+                   Role::LeftAnkle, Role::RightAnkle, Role::LeftToe, Role::RightToe})
         EXPECT_TRUE(m.has(r)) << role_name(r);
     EXPECT_EQ(m.point_names[m.role(Role::LeftShoulder)], "LeftArm");
     const auto& joints = performer_joints();
@@ -304,8 +315,8 @@ TEST(SynthReadBack, OrderingsHoldOnTheLoadedFiles) {
         const auto com = center_of_mass(m);
         for (int k = 0; k < n; ++k) {
             double s = 0.0;
-            for (Role r : {Role::LeftHand, Role::RightHand, Role::LeftAnkle, Role::RightAnkle, Role::LeftShoulder,
-                           Role::RightShoulder, Role::Head})
+            for (Role r : {Role::LeftHand, Role::RightHand, Role::LeftAnkle, Role::RightAnkle,
+                           Role::LeftShoulder, Role::RightShoulder, Role::Head})
                 s += glm::length(m.at(k, m.role(r)) - com[k]);
             x.extensiveness += s / 7.0 / n;
         }
@@ -320,7 +331,8 @@ TEST(SynthReadBack, OrderingsHoldOnTheLoadedFiles) {
 
 TEST(SynthCli, WritesADeterministicFile) {
     const auto dir = test::temp_dir();
-    const auto a = (dir / "a.bvh").string(), b = (dir / "b.bvh").string(), c = (dir / "c.bvh").string();
+    const auto a = (dir / "a.bvh").string(), b = (dir / "b.bvh").string(),
+               c = (dir / "c.bvh").string();
     auto r = test::run_cli({"synth", "--emotion", "HAPPY", "--seconds", "2", "-o", a});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     r = test::run_cli({"synth", "--emotion", "happy", "--seconds", "2", "--seed", "1", "-o", b});

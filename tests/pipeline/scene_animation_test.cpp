@@ -17,7 +17,8 @@
 namespace iamatree::pipeline {
 namespace {
 
-std::vector<scene::TreeSpec> two_trees(const std::filesystem::path& happy, const std::filesystem::path& sad) {
+std::vector<scene::TreeSpec> two_trees(const std::filesystem::path& happy,
+                                       const std::filesystem::path& sad) {
     const auto dir = test::temp_dir();
     std::ofstream(dir / "s.toml") << "[[tree]]\nname = \"happy\"\nmotion = \"" << happy.string()
                                   << "\"\n[[tree]]\nname = \"sad\"\nmotion = \"" << sad.string()
@@ -35,7 +36,9 @@ TreeStats stats(const SceneAnimation& a, int tree) {
     for (int f = 0; f < a.frame_count(); ++f) {
         const sim::TreeState& t = a.state(f).trees[static_cast<std::size_t>(tree)];
         for (int b = 0; b < 3; ++b)
-            s.expansion += glm::length(t.particles[static_cast<std::size_t>(sim::kTip0 + b)] - t.particles[sim::kApex]) / 3;
+            s.expansion += glm::length(t.particles[static_cast<std::size_t>(sim::kTip0 + b)] -
+                                       t.particles[sim::kApex]) /
+                           3;
         s.curvature += std::abs(t.splines[0].m1.z);
         s.leaf_count += static_cast<double>(t.leaves.size());
         for (const auto& l : t.leaves) s.leaf_speed += glm::length(l.velocity), ++speed_n;
@@ -68,18 +71,18 @@ TEST(SceneAnimation, HappyAndSadTreesDifferAsTheMappingImplies) {
     // m1.z follows Shape Directional (whichever way the captures go).
     EXPECT_EQ(sign(h.expansion - s.expansion),
               sign(mean_column(happy, "bounding_volume") - mean_column(sad, "bounding_volume")));
-    EXPECT_EQ(sign(h.curvature - s.curvature),
-              sign(mean_column(happy, "shape_directional") - mean_column(sad, "shape_directional")));
+    EXPECT_EQ(sign(h.curvature - s.curvature), sign(mean_column(happy, "shape_directional") -
+                                                    mean_column(sad, "shape_directional")));
     EXPECT_EQ(sign(h.leaf_speed - s.leaf_speed),
               sign(mean_column(happy, "time_effort") - mean_column(sad, "time_effort")));
     EXPECT_EQ(sign(h.leaf_count - s.leaf_count),
               sign(mean_column(happy, "time_effort_1") - mean_column(sad, "time_effort_1")));
     EXPECT_GT(h.leaf_count, 1.0);
     EXPECT_GT(s.leaf_count, 0.0);
-    std::printf("happy: expansion %.4f m, |m1.z| %.3f, leaf speed %.3f m/s, live leaves %.1f\n", h.expansion,
-                h.curvature, h.leaf_speed, h.leaf_count);
-    std::printf("sad:   expansion %.4f m, |m1.z| %.3f, leaf speed %.3f m/s, live leaves %.1f\n", s.expansion,
-                s.curvature, s.leaf_speed, s.leaf_count);
+    std::printf("happy: expansion %.4f m, |m1.z| %.3f, leaf speed %.3f m/s, live leaves %.1f\n",
+                h.expansion, h.curvature, h.leaf_speed, h.leaf_count);
+    std::printf("sad:   expansion %.4f m, |m1.z| %.3f, leaf speed %.3f m/s, live leaves %.1f\n",
+                s.expansion, s.curvature, s.leaf_speed, s.leaf_count);
 }
 
 TEST(SceneAnimation, DeterministicAndTheCacheRoundTrips) {
@@ -92,7 +95,8 @@ TEST(SceneAnimation, DeterministicAndTheCacheRoundTrips) {
     a.write_cache((dir / "a.cache").string());
     b.write_cache((dir / "b.cache").string());
     std::ifstream fa(dir / "a.cache", std::ios::binary), fb(dir / "b.cache", std::ios::binary);
-    const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+    const std::string sa((std::istreambuf_iterator<char>(fa)), {}),
+        sb((std::istreambuf_iterator<char>(fb)), {});
     EXPECT_EQ(sa, sb);
     // Reading frame N from the cache gives the simulated state.
     const SceneAnimation r = SceneAnimation::read_cache((dir / "a.cache").string());
@@ -113,11 +117,12 @@ TEST(SceneAnimation, AnExplodingMappingIsReportedNotCached) {
     IAT_REQUIRE_SHARED(happy, "motions/bandai/dataset-1_bow_happy_001.bvh");
     const auto dir = test::temp_dir();
     // Springs 1e5 times stiffer than the paper's: RK4 at 200 Hz cannot follow them.
-    std::ofstream(dir / "stiff.toml") << "[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\n"
-                                         "parameter = \"spring_factor\"\nscaling = \"raw\"\nscale = 1e5\n"
-                                         "range = [1e4, 1e9]\n"
-                                         "[[row]]\ndescriptor = \"com_offset\"\nparameter = \"center_offset\"\n"
-                                         "range = [-0.1, 0.1]\n";
+    std::ofstream(dir / "stiff.toml")
+        << "[[row]]\ndescriptor = \"flow_effort\"\nwindow = 20\n"
+           "parameter = \"spring_factor\"\nscaling = \"raw\"\nscale = 1e5\n"
+           "range = [1e4, 1e9]\n"
+           "[[row]]\ndescriptor = \"com_offset\"\nparameter = \"center_offset\"\n"
+           "range = [-0.1, 0.1]\n";
     std::ofstream(dir / "s.toml") << "[[tree]]\nname = \"wild\"\nmotion = \"" << happy.string()
                                   << "\"\nmapping = \"stiff.toml\"\n";
     try {
@@ -134,8 +139,9 @@ TEST(SceneAnimation, AnExplodingMappingIsReportedNotCached) {
 TEST(SceneAnimation, UnknownTopLevelKeysAreErrors) {
     IAT_REQUIRE_SHARED(happy, "motions/bandai/dataset-1_bow_happy_001.bvh");
     const auto dir = test::temp_dir();
-    std::ofstream(dir / "s.toml") << "title = \"t\"\nbogus = 1\n[camera]\nfov = 3\n[render]\nspp = 4\n[[tree]]\nmotion = \""
-                                  << happy.string() << "\"\n";
+    std::ofstream(dir / "s.toml")
+        << "title = \"t\"\nbogus = 1\n[camera]\nfov = 3\n[render]\nspp = 4\n[[tree]]\nmotion = \""
+        << happy.string() << "\"\n";
     try {
         load_scene_trees((dir / "s.toml").string());
         FAIL();

@@ -67,7 +67,6 @@ Vec3f dir(float z, float phi = 0.0f) {
     return {s * std::cos(phi), s * std::sin(phi), z};
 }
 
-
 // ∫ g(ω) dω over the whole sphere (midpoint rule in θ, φ; 720 × 720).
 template <typename T, typename G>
 T sphere_integral(G g) {
@@ -89,7 +88,8 @@ T sphere_integral(G g) {
 // ∫ pdf dω over the whole sphere.
 double pdf_integral(const MaterialParams& m, const Vec3f& wo) {
     const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
-    return sphere_integral<double>([&](const Vec3f& wi) { return static_cast<double>(b.pdf(wo, wi)); });
+    return sphere_integral<double>(
+        [&](const Vec3f& wi) { return static_cast<double>(b.pdf(wo, wi)); });
 }
 
 // ∫ f |cosθi| dω over the sphere by quadrature: the directional albedo without sampling.
@@ -97,7 +97,6 @@ Vec3 eval_integral(const MaterialParams& m, const Vec3f& wo) {
     const Bsdf b(m, m.base_color, Vec3f(0, 0, 1));
     return sphere_integral<Vec3>([&](const Vec3f& wi) { return Vec3(b.eval(wo, wi)); });
 }
-
 
 MaterialParams metal(float roughness, Vec3f color = Vec3f(1.0f)) {
     MaterialParams m;

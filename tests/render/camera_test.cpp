@@ -1,8 +1,9 @@
 // Pinhole and thin-lens camera rays.
+#include "render/path/camera.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "render/path/camera.h"
 
 namespace iamatree::render {
 namespace {

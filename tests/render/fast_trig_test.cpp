@@ -1,11 +1,12 @@
 // sincos_turns against libm in double precision, over reduced and unreduced arguments.
+#include "render/path/fast_trig.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/math.h"
 #include "core/rng.h"
-#include "render/path/fast_trig.h"
 
 namespace iamatree::render {
 namespace {

@@ -1,10 +1,10 @@
 // Filter importance sampling: the offsets' histogram is the filter's shape, inside its support.
+#include "render/path/filter_sampler.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
-
-#include "render/path/filter_sampler.h"
 
 namespace iamatree::render {
 namespace {
@@ -17,7 +17,8 @@ void expect_histogram_follows_filter(image::FilterKind kind, float radius) {
     constexpr int kBins = 30, kSamples = 300000;
     std::vector<double> hist(kBins, 0.0);
     for (int i = 0; i < kSamples; ++i) {
-        const float u = (static_cast<float>(i) + 0.5f) / kSamples;  // stratified: no noise to speak of
+        const float u =
+            (static_cast<float>(i) + 0.5f) / kSamples;  // stratified: no noise to speak of
         const float x = sampler.sample(u);
         ASSERT_GE(x, -radius);
         ASSERT_LT(x, radius);
@@ -30,12 +31,14 @@ void expect_histogram_follows_filter(image::FilterKind kind, float radius) {
     constexpr int kSub = 200;
     for (int b = 0; b < kBins; ++b)
         for (int k = 0; k < kSub; ++k) {
-            const float x = -radius + 2.0f * radius * (static_cast<float>(b) + (k + 0.5f) / kSub) / kBins;
+            const float x =
+                -radius + 2.0f * radius * (static_cast<float>(b) + (k + 0.5f) / kSub) / kBins;
             expect[static_cast<std::size_t>(b)] += f.evaluate_1d(x);
         }
     for (double e : expect) total += e;
     for (int b = 0; b < kBins; ++b)
-        EXPECT_NEAR(hist[static_cast<std::size_t>(b)] / kSamples, expect[static_cast<std::size_t>(b)] / total, 2e-4)
+        EXPECT_NEAR(hist[static_cast<std::size_t>(b)] / kSamples,
+                    expect[static_cast<std::size_t>(b)] / total, 2e-4)
             << image::filter_name(kind) << " bin " << b;
 }
 

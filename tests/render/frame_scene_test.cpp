@@ -1,4 +1,6 @@
 // Leaf billboards: alpha-cut outline, orientation rule, static BVH reuse.
+#include "render/path/frame_scene.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -6,7 +8,6 @@
 #include "core/rng.h"
 #include "render/path/camera.h"
 #include "render/path/device.h"
-#include "render/path/frame_scene.h"
 #include "render_fixtures.h"
 #include "scene/tessellate.h"
 
@@ -31,7 +32,8 @@ TEST(FrameScene, RaysThroughTheCutPartOfALeafHitWhatIsBehind) {
 
     // Quad corners 0..3 = (-x,-y), (+x,-y), (+x,+y), (-x,+y); y runs stem -> tip.
     const scene::LeafQuad q = scene::leaf_quad(leaf, s.camera);
-    const Vec3f ax = 0.5f * (q.corners[1] - q.corners[0]), ay = 0.5f * (q.corners[3] - q.corners[0]);
+    const Vec3f ax = 0.5f * (q.corners[1] - q.corners[0]),
+                ay = 0.5f * (q.corners[3] - q.corners[0]);
     Rng rng = Rng::for_key(1, RngPurpose::Test);
     int agree = 0, inside = 0;
     const int n = 4000;
@@ -59,7 +61,8 @@ struct OneLeafScene {
     scene::Scene s = test::base_scene();
     Camera cam{s.camera, 40, 30};
     scene::LeafGeometry leaf;
-    OneLeafScene(const std::vector<image::FloatImage>& masks, PartMaterials pm) : fs(device, masks) {
+    OneLeafScene(const std::vector<image::FloatImage>& masks, PartMaterials pm)
+        : fs(device, masks) {
         leaf.position = {0.0f, 0.0f, 1.0f};
         leaf.size = 0.4f;
         scene::FrameGeometry g;
@@ -89,7 +92,8 @@ TEST(FrameScene, MaskedLeafIsCutExactlyToItsMaskWhateverTheCrop) {
     int hits = 0, wrong = 0;
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x) {  // one ray through each texel centre
-            const float u = (static_cast<float>(x) + 0.5f) / 16.0f, v = 1.0f - (static_cast<float>(y) + 0.5f) / 16.0f;
+            const float u = (static_cast<float>(x) + 0.5f) / 16.0f,
+                        v = 1.0f - (static_cast<float>(y) + 0.5f) / 16.0f;
             const Vec3f dir = glm::normalize(q.corners[0] + eu * u + ev * v - cam.position());
             Hit h;
             const bool hit = fs.intersect(cam.position(), dir, 1e30f, h);
@@ -111,7 +115,8 @@ TEST(FrameScene, LeafOpacityKeepsThatFractionOfHitsDeterministically) {
     const Camera& cam = one.cam;
     const scene::LeafGeometry& leaf = one.leaf;
     const scene::LeafQuad q = scene::leaf_quad(leaf, one.s.camera);
-    const Vec3f ax = 0.5f * (q.corners[1] - q.corners[0]), ay = 0.5f * (q.corners[3] - q.corners[0]);
+    const Vec3f ax = 0.5f * (q.corners[1] - q.corners[0]),
+                ay = 0.5f * (q.corners[3] - q.corners[0]);
     Rng rng = Rng::for_key(2, RngPurpose::Test);
     int inside = 0, hits = 0;
     for (int i = 0; i < 20000; ++i) {
@@ -148,7 +153,8 @@ TEST(FrameScene, PacketQueriesFindTheSameHitsAsSingleRays) {
         const int count = 1 + p % FrameScene::kPacket;  // partial packets too
         Vec3f org[FrameScene::kPacket], dir[FrameScene::kPacket];
         for (int i = 0; i < count; ++i) {
-            const CameraRay r = cam.generate({rng.uniform_float() * 40.0f, rng.uniform_float() * 30.0f}, {0.5f, 0.5f});
+            const CameraRay r = cam.generate(
+                {rng.uniform_float() * 40.0f, rng.uniform_float() * 30.0f}, {0.5f, 0.5f});
             org[i] = r.origin;
             dir[i] = r.direction;
         }

@@ -28,7 +28,8 @@ TEST(LightTransport, WhiteFurnaceRendersTheSkyValue) {
     EXPECT_EQ(st.nonfinite_samples, 0u);
     double covered = 0.0;
     for (const auto& p : film.beauty) {
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(p[c], 0.7, 0.7 * 0.2);  // per pixel: noise of alpha edges at 32 spp
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(p[c], 0.7, 0.7 * 0.2);  // per pixel: noise of alpha edges at 32 spp
         covered += p.a;
     }
     EXPECT_GT(covered, 10.0);  // the tree is actually in view
@@ -55,8 +56,10 @@ TEST(LightTransport, DiffusePlaneUnderTheSunMatchesLambert) {
         const double cos_t = s.sun.direction.z;
         for (int c = 0; c < 3; ++c) {
             const double expected = s.sun.irradiance[c] * cos_t * 0.5 / kPi;
-            // Per pixel: only the cosine varies over the 0.53° disc (±1.3% at 70°); the mean is exact.
-            for (const auto& p : film.beauty) EXPECT_NEAR(p[c], expected, 3e-2 * expected) << theta_deg;
+            // Per pixel: only the cosine varies over the 0.53° disc (±1.3% at 70°); the mean is
+            // exact.
+            for (const auto& p : film.beauty)
+                EXPECT_NEAR(p[c], expected, 3e-2 * expected) << theta_deg;
             EXPECT_NEAR(test::mean_channel(film, c), expected, 1e-3 * expected) << theta_deg;
         }
     }
@@ -109,8 +112,8 @@ TEST(LightTransport, MisAndNonMisAgreeInTheMean) {
     // The fourth: MIS with the sky also sampled by NEE (the default leaves a gradient sky to
     // BSDF sampling alone; SkySampling::Auto).
     double mean[4][3];
-    const LightSampling modes[4] = {LightSampling::Mis, LightSampling::NeeOnly, LightSampling::BsdfOnly,
-                                    LightSampling::Mis};
+    const LightSampling modes[4] = {LightSampling::Mis, LightSampling::NeeOnly,
+                                    LightSampling::BsdfOnly, LightSampling::Mis};
     for (int m = 0; m < 4; ++m) {
         RendererOptions o;
         o.light_sampling = modes[m];

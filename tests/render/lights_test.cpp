@@ -1,13 +1,13 @@
 // Sun and sky sampling: densities integrate to one, estimates of ∫L dω match, environments load.
-#include <gtest/gtest.h>
+#include "render/path/lights.h"
 
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/error.h"
 #include "core/rng.h"
-#include "render/path/lights.h"
 #include "support/test_support.h"
 
 namespace iamatree::render {
@@ -33,7 +33,8 @@ TEST(Sky, ConstantAndGradientIntegrateAnalytically) {
     const Vec3 ic = integrate(Sky(c), 20000);
     EXPECT_NEAR(ic.x, 0.5 * 4.0 * kPi, 0.01 * 0.5 * 4 * kPi);
     EXPECT_NEAR(ic.z, 2.0 * 4.0 * kPi, 0.01 * 2.0 * 4 * kPi);
-    // Gradient: ∫ over the upper hemisphere of h + (z - h)·sinε = 2π h + π (z - h); lower half = 2π g.
+    // Gradient: ∫ over the upper hemisphere of h + (z - h)·sinε = 2π h + π (z - h); lower half = 2π
+    // g.
     scene::Sky g;
     g.type = "gradient";
     g.zenith = {1.0, 1.0, 1.0};
@@ -80,7 +81,8 @@ TEST(Sky, EnvironmentMapIsReadAndImportanceSampled) {
     for (int i = 0; i < nt; ++i)
         for (int j = 0; j < np; ++j) {
             const double th = kPi * (i + 0.5) / nt, ph = 2 * kPi * (j + 0.5) / np;
-            const Vec3f d(static_cast<float>(std::sin(th) * std::cos(ph)), static_cast<float>(std::sin(th) * std::sin(ph)),
+            const Vec3f d(static_cast<float>(std::sin(th) * std::cos(ph)),
+                          static_cast<float>(std::sin(th) * std::sin(ph)),
                           static_cast<float>(std::cos(th)));
             expected += sky.radiance(d).x * std::sin(th) * (kPi / nt) * (2 * kPi / np);
         }
@@ -103,7 +105,8 @@ TEST(Sun, ConeSamplesStayInTheDisc) {
     }
     // Facing plane: ∫ L cosθ dω = L π sin²(d/2) = E.
     const double half = glm::radians(1.0);
-    EXPECT_NEAR(sun.radiance(Vec3f(d.direction)).r * kPi * std::sin(half) * std::sin(half), 3.0, 1e-4);
+    EXPECT_NEAR(sun.radiance(Vec3f(d.direction)).r * kPi * std::sin(half) * std::sin(half), 3.0,
+                1e-4);
     scene::Sun bad = d;
     bad.angular_diameter_deg = 0.0;
     EXPECT_THROW(Sun{bad}, Error);

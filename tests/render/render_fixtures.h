@@ -65,7 +65,8 @@ inline scene::FrameGeometry small_tree(int leaves) {
         // Deterministic spiral cloud around the crown.
         const float r = 0.15f + 0.55f * std::fmod(fi * 0.618034f, 1.0f);
         const float phi = fi * 2.39996f;
-        l.position = {r * std::cos(phi), r * std::sin(phi), 1.1f + 0.6f * std::fmod(fi * 0.414214f, 1.0f)};
+        l.position = {r * std::cos(phi), r * std::sin(phi),
+                      1.1f + 0.6f * std::fmod(fi * 0.414214f, 1.0f)};
         l.velocity = {0.1f * std::sin(fi), 0.0f, -0.3f};
         l.size = 0.08f;
         l.albedo = {0.2f + 0.5f * std::fmod(fi * 0.3f, 1.0f), 0.5f, 0.1f};

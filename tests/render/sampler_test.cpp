@@ -1,17 +1,18 @@
 // The sampler: pure function of its key, values in [0,1), each Sobol pair a (0,m,2)-net over a
 // pixel's first 2^m samples, pairs and pixels decorrelated, white-noise dimensions beyond.
+#include "render/path/sampler.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 #include <vector>
 
-#include "render/path/sampler.h"
-
 namespace iamatree::render {
 namespace {
 
-Vec2f pair_value(std::uint64_t pixel, std::uint64_t sample, std::uint32_t dim, std::uint64_t frame = 7) {
+Vec2f pair_value(std::uint64_t pixel, std::uint64_t sample, std::uint32_t dim,
+                 std::uint64_t frame = 7) {
     Sampler s(42, frame, pixel, sample);
     s.set_dimension(dim);
     return s.next2();
@@ -34,8 +35,11 @@ TEST(Sampler, IsAPureFunctionOfItsKey) {
 }
 
 TEST(Sampler, SecondDimensionTablesMatchTheDefinition) {
-    for (std::uint32_t i : {0u, 1u, 2u, 3u, 255u, 256u, 65535u, 0x12345678u, 0xFFFFFFFFu, 0x80000001u})
-        EXPECT_EQ(sobol::reversed_second_dimension(i), sobol::reverse_bits(sobol::second_dimension(i))) << i;
+    for (std::uint32_t i :
+         {0u, 1u, 2u, 3u, 255u, 256u, 65535u, 0x12345678u, 0xFFFFFFFFu, 0x80000001u})
+        EXPECT_EQ(sobol::reversed_second_dimension(i),
+                  sobol::reverse_bits(sobol::second_dimension(i)))
+            << i;
     // The first points of the second dimension: 1/2, 3/4, 1/4, 3/8, ...
     EXPECT_EQ(sobol::second_dimension(1), 0x80000000u);
     EXPECT_EQ(sobol::second_dimension(2), 0xC0000000u);
@@ -78,7 +82,8 @@ bool is_net(const std::vector<Vec2f>& pts, int m) {
         const int nx = 1 << a, ny = 1 << (m - a);
         std::set<int> cells;
         for (const Vec2f& p : pts)
-            cells.insert(static_cast<int>(p.x * static_cast<float>(nx)) * ny + static_cast<int>(p.y * static_cast<float>(ny)));
+            cells.insert(static_cast<int>(p.x * static_cast<float>(nx)) * ny +
+                         static_cast<int>(p.y * static_cast<float>(ny)));
         if (cells.size() != pts.size()) return false;
     }
     return true;
@@ -104,7 +109,11 @@ TEST(Sampler, PairsAndPixelsAreDecorrelated) {
         for (std::uint64_t px = 0; px < kPixels; ++px)
             for (std::uint64_t k = 0; k < kSpp; ++k) {
                 const double x = pair_value(px, k, 0).x, y = pair_value(px, k, d).x;
-                sx += x; sy += y; sxx += x * x; syy += y * y; sxy += x * y;
+                sx += x;
+                sy += y;
+                sxx += x * x;
+                syy += y * y;
+                sxy += x * y;
                 ++n;
             }
         const double cov = sxy / n - sx / n * sy / n;
@@ -112,7 +121,8 @@ TEST(Sampler, PairsAndPixelsAreDecorrelated) {
         EXPECT_LT(std::fabs(r), 0.03) << "dim " << d;
     }
     double diff = 0.0;
-    for (std::uint64_t px = 0; px < kPixels; ++px) diff += std::fabs(pair_value(px, 0, 0).x - pair_value(px + 1, 0, 0).x);
+    for (std::uint64_t px = 0; px < kPixels; ++px)
+        diff += std::fabs(pair_value(px, 0, 0).x - pair_value(px + 1, 0, 0).x);
     EXPECT_NEAR(diff / kPixels, 1.0 / 3.0, 0.02);  // E|U - V| for independent uniforms
 }
 

@@ -36,8 +36,8 @@ TEST(FrameRange, DuplicatesRenderedOnceInOrder) {
 }
 
 TEST(FrameRange, ErrorsAreClear) {
-    for (const char* bad : {"", "  ", "a", "1-", "5-1", "1-10x0", "1-10x", "1--", "1-10z2", "1.5", "1-3x2x2",
-                            "1-2000000000"}) {
+    for (const char* bad : {"", "  ", "a", "1-", "5-1", "1-10x0", "1-10x", "1--", "1-10z2", "1.5",
+                            "1-3x2x2", "1-2000000000"}) {
         try {
             parse_frame_range(bad, "--frames");
             ADD_FAILURE() << "accepted '" << bad << "'";
@@ -55,7 +55,8 @@ TEST(FrameRange, CanonicalForm) {
     EXPECT_EQ(format_frame_range({1, 5}), "1,5");
     EXPECT_EQ(format_frame_range({-3, -2, 9}), "-3--2,9");
     for (const char* e : {"1-100x7", "3,9,10-20,40", "-8--5,1-3"})
-        EXPECT_EQ(parse_frame_range(format_frame_range(parse_frame_range(e))), parse_frame_range(e)) << e;
+        EXPECT_EQ(parse_frame_range(format_frame_range(parse_frame_range(e))), parse_frame_range(e))
+            << e;
 }
 
 }  // namespace

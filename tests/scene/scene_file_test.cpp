@@ -28,7 +28,8 @@ void expect_error(const fs::path& scene, const std::vector<std::string>& parts,
         ADD_FAILURE() << "loaded " << scene;
     } catch (const Error& e) {
         EXPECT_EQ(e.kind(), ErrorKind::Input);
-        for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+        for (const auto& p : parts)
+            EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
     }
 }
 
@@ -76,9 +77,10 @@ TEST(SceneFile, LoadsTheRenderingHalf) {
 TEST(SceneFile, DefinesOverrideAnyValue) {
     const fs::path dir = test::temp_dir();
     const fs::path f = write(dir, "a.toml", kScene);
-    const Scene s = load_scene(f.string(), {"render.spp=16", "camera.fov_deg=30", "render.view=srgb",
-                                            "ground.enabled=false", "camera.position=[1, -5, 2]",
-                                            "output=//out/x.####.exr"});
+    const Scene s =
+        load_scene(f.string(), {"render.spp=16", "camera.fov_deg=30", "render.view=srgb",
+                                "ground.enabled=false", "camera.position=[1, -5, 2]",
+                                "output=//out/x.####.exr"});
     EXPECT_EQ(s.render.spp, 16);
     EXPECT_EQ(s.camera.fov_deg, 30.0);
     EXPECT_EQ(s.render.view, "srgb");
@@ -99,15 +101,20 @@ TEST(SceneFile, BadDefinesAreErrors) {
 
 TEST(SceneFile, UnknownKeysAndBadValuesHaveFileAndLine) {
     const fs::path dir = test::temp_dir();
-    expect_error(write(dir, "u.toml", "[camera]\nfov_deg = 30\nfovv = 3\n"), {"u.toml:3:", "unknown key 'camera.fovv'"});
+    expect_error(write(dir, "u.toml", "[camera]\nfov_deg = 30\nfovv = 3\n"),
+                 {"u.toml:3:", "unknown key 'camera.fovv'"});
     expect_error(write(dir, "t.toml", "renderr = 1\n"), {"t.toml:1:", "unknown key 'renderr'"});
-    expect_error(write(dir, "r.toml", "[render]\n\nspp = -1\n"), {"r.toml:3:", "render.spp", "out of range"});
-    expect_error(write(dir, "f.toml", "[render]\nframes = \"5-1\"\n"), {"f.toml:2:", "render.frames"});
-    expect_error(write(dir, "c.toml", "[camera]\nposition = [0, 0, 1]\nlook_at = [0, 0, 1]\n"), {"c.toml:", "look_at"});
+    expect_error(write(dir, "r.toml", "[render]\n\nspp = -1\n"),
+                 {"r.toml:3:", "render.spp", "out of range"});
+    expect_error(write(dir, "f.toml", "[render]\nframes = \"5-1\"\n"),
+                 {"f.toml:2:", "render.frames"});
+    expect_error(write(dir, "c.toml", "[camera]\nposition = [0, 0, 1]\nlook_at = [0, 0, 1]\n"),
+                 {"c.toml:", "look_at"});
     expect_error(write(dir, "s.toml", "[sky]\ntype = \"hdri\"\n"), {"s.toml:2:", "gradient"});
     expect_error(write(dir, "e.toml", "[sky]\ntype = \"environment\"\nenvironment = \"no.exr\"\n"),
                  {"e.toml:3:", "file not found"});
-    expect_error(write(dir, "g.toml", "[ground]\nmaterial = \"marble\"\n"), {"g.toml:2:", "unknown material 'marble'"});
+    expect_error(write(dir, "g.toml", "[ground]\nmaterial = \"marble\"\n"),
+                 {"g.toml:2:", "unknown material 'marble'"});
     expect_error(write(dir, "x.toml", "[render\n"), {"x.toml:1:", "TOML"});
     expect_error(dir / "missing.toml", {"missing.toml", "not found"});
 }
@@ -115,22 +122,26 @@ TEST(SceneFile, UnknownKeysAndBadValuesHaveFileAndLine) {
 TEST(SceneFile, MaterialsFromTheSceneDirectoryAndInline) {
     const fs::path dir = test::temp_dir();
     write(dir, "materials/ground.toml", "base_color = [0.5, 0.1, 0.1]\n");
-    const fs::path f = write(dir, "scenes/a.toml",
-                             "[ground]\nmaterial = \"ground\"\n"
-                             "[[material]]\nname = \"shiny\"\nfrom = \"bark\"\nspecular_roughness = 0.1\n");
+    const fs::path f =
+        write(dir, "scenes/a.toml",
+              "[ground]\nmaterial = \"ground\"\n"
+              "[[material]]\nname = \"shiny\"\nfrom = \"bark\"\nspecular_roughness = 0.1\n");
     const Scene s = load_scene(f.string());
     const int g = s.material_index("ground");
     ASSERT_GE(g, 0);
-    EXPECT_EQ(s.materials[g].base_color, Vec3(0.5, 0.1, 0.1));  // ../materials beats the embedded one
+    EXPECT_EQ(s.materials[g].base_color,
+              Vec3(0.5, 0.1, 0.1));  // ../materials beats the embedded one
     const int shiny = s.material_index("shiny");
     ASSERT_GE(shiny, 0);
     EXPECT_EQ(s.materials[shiny].specular_roughness, 0.1);
     EXPECT_GT(s.materials[shiny].specular_weight, 0.0);  // inherited from bark
 
     write(dir, "materials/bad.toml", "base_color = [2, 0, 0]\n");
-    expect_error(write(dir, "scenes/b.toml", "[ground]\nmaterial = \"bad\"\n"), {"bad.toml:1:", "base_color"});
+    expect_error(write(dir, "scenes/b.toml", "[ground]\nmaterial = \"bad\"\n"),
+                 {"bad.toml:1:", "base_color"});
     write(dir, "materials/typo.toml", "base_colour = [0.2, 0.2, 0.2]\n");
-    expect_error(write(dir, "scenes/c.toml", "[ground]\nmaterial = \"typo\"\n"), {"typo.toml:1:", "base_colour"});
+    expect_error(write(dir, "scenes/c.toml", "[ground]\nmaterial = \"typo\"\n"),
+                 {"typo.toml:1:", "base_colour"});
 }
 
 TEST(SceneFile, UnrenderedOpenPbrParametersWarnWithFileAndLine) {
@@ -139,17 +150,22 @@ TEST(SceneFile, UnrenderedOpenPbrParametersWarnWithFileAndLine) {
     write(dir, "materials/glass.toml", "description = \"x\"\ntransmission_weight = 1\n");
     write(dir, "materials/veil.toml", "base_color = [1, 1, 1]\n\ngeometry_opacity = 0.5\n");
     write(dir, "materials/gauze.toml", "geometry_thin_walled = true\ngeometry_opacity = 0.5\n");
-    write(dir, "materials/sheet.toml", "geometry_thin_walled = true\nsubsurface_weight = 1\ntransmission_weight = 0.5\n");
+    write(dir, "materials/sheet.toml",
+          "geometry_thin_walled = true\nsubsurface_weight = 1\ntransmission_weight = 0.5\n");
     auto warnings = [&](const std::string& material) {
         testing::internal::CaptureStderr();
-        load_scene(write(dir, "scenes/use_" + material + ".toml", "[ground]\nmaterial = \"" + material + "\"\n").string());
+        load_scene(write(dir, "scenes/use_" + material + ".toml",
+                         "[ground]\nmaterial = \"" + material + "\"\n")
+                       .string());
         return testing::internal::GetCapturedStderr();
     };
     const std::string wax = warnings("wax");
     EXPECT_NE(wax.find("warning: "), std::string::npos) << wax;
     EXPECT_NE(wax.find("wax.toml:2: subsurface_weight on a solid"), std::string::npos) << wax;
-    EXPECT_NE(warnings("glass").find("glass.toml:2: transmission_weight on a solid"), std::string::npos);
-    EXPECT_NE(warnings("veil").find("veil.toml:3: geometry_opacity < 1 is rendered on thin-walled"), std::string::npos);
+    EXPECT_NE(warnings("glass").find("glass.toml:2: transmission_weight on a solid"),
+              std::string::npos);
+    EXPECT_NE(warnings("veil").find("veil.toml:3: geometry_opacity < 1 is rendered on thin-walled"),
+              std::string::npos);
     EXPECT_EQ(warnings("gauze"), "");  // leaves: stochastic opacity in the leaf filter
     EXPECT_EQ(warnings("sheet"), "");  // thin-walled subsurface and transmission are rendered
     // Inline materials: located in the scene file; `from` does not repeat the base's warning.
@@ -176,7 +192,8 @@ TEST(SceneFile, EmbeddedMaterialsExist) {
 
 TEST(SceneFile, RepositoryMaterialsAndFigure1Load) {
     for (const char* n : {"bark", "leaf", "ground"}) {
-        const Material m = load_material_file((test::source_dir() / "materials" / (std::string(n) + ".toml")).string());
+        const Material m = load_material_file(
+            (test::source_dir() / "materials" / (std::string(n) + ".toml")).string());
         EXPECT_EQ(m.name, n);
     }
     const Material leaf = load_material_file((test::source_dir() / "materials/leaf.toml").string());

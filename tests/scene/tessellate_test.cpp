@@ -17,7 +17,8 @@ void expect_watertight(const Mesh& m) {
     for (const auto& [e, n] : edges) {
         EXPECT_EQ(n, 1) << "edge " << e.first << "-" << e.second << " used " << n << " times";
         auto it = edges.find({e.second, e.first});
-        EXPECT_TRUE(it != edges.end() && it->second == 1) << "edge " << e.first << "-" << e.second << " open";
+        EXPECT_TRUE(it != edges.end() && it->second == 1)
+            << "edge " << e.first << "-" << e.second << " open";
     }
 }
 
@@ -25,7 +26,8 @@ void expect_watertight(const Mesh& m) {
 double volume(const Mesh& m) {
     double v = 0;
     for (const auto& t : m.triangles)
-        v += glm::dot(Vec3(m.positions[t[0]]), glm::cross(Vec3(m.positions[t[1]]), Vec3(m.positions[t[2]])));
+        v += glm::dot(Vec3(m.positions[t[0]]),
+                      glm::cross(Vec3(m.positions[t[1]]), Vec3(m.positions[t[2]])));
     return v / 6.0;
 }
 
@@ -49,7 +51,8 @@ TEST(Tessellate, CurvedBranchIsWatertightAndFollowsTheCurve) {
     EXPECT_GT(volume(m), 0.0);
     ASSERT_EQ(m.positions.size(), m.normals.size());
     // The ring centres lie on the curve: the last ring's centroid is p1.
-    const int sides = TessellationOptions{}.sides, rings = TessellationOptions{}.segments_per_branch + 1;
+    const int sides = TessellationOptions{}.sides,
+              rings = TessellationOptions{}.segments_per_branch + 1;
     Vec3f c(0);
     for (int s = 0; s < sides; ++s) c += m.positions[(rings - 1) * sides + s];
     c /= float(sides);
@@ -65,7 +68,8 @@ TEST(Tessellate, LeafQuadFacesTheCameraAndKeepsItsSize) {
     leaf.size = 0.1f;
     leaf.velocity = {0, 0, 0};
     LeafQuad q = leaf_quad(leaf, cam);
-    const Vec3f n = glm::normalize(glm::cross(q.corners[1] - q.corners[0], q.corners[3] - q.corners[0]));
+    const Vec3f n =
+        glm::normalize(glm::cross(q.corners[1] - q.corners[0], q.corners[3] - q.corners[0]));
     EXPECT_NEAR(std::abs(n.y), 1.0f, 1e-5f);  // normal along the view axis
     EXPECT_LT(n.y, 0.0f);                     // counter-clockwise seen from the camera
     EXPECT_NEAR(glm::length(q.corners[1] - q.corners[0]), 0.1f, 1e-6f);

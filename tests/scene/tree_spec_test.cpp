@@ -98,10 +98,13 @@ TEST(TreeSpec, BadTablesAreErrorsWithFileAndLine) {
     has("[[tree]]\nmotion = \"m.bvh\"\n[tree.leaves]\nlifetime_s = 100\n", "out of range");
     has("[[tree]]\nmotion = \"m.bvh\"\nseed = -1\n", "s.toml:3");
     has("[[tree]]\nmotion = \"m.bvh\"\ncalibration = \"nope.json\"\n", "s.toml:3");
-    has("[[tree]]\nmotion = \"m.bvh\"\n[[tree.branch]]\ndirection = [0, 0, 0]\n[[tree.branch]]\n[[tree.branch]]\n",
+    has("[[tree]]\nmotion = \"m.bvh\"\n[[tree.branch]]\ndirection = [0, 0, "
+        "0]\n[[tree.branch]]\n[[tree.branch]]\n",
         "zero vector");
-    has("[[tree]]\nmotion = \"m.bvh\"\n[tree.trunk]\nheight = 0.1\n[[tree.branch]]\ndirection = [1, 0, -1]\n"
-        "[[tree.branch]]\n[[tree.branch]]\n", "below the ground");
+    has("[[tree]]\nmotion = \"m.bvh\"\n[tree.trunk]\nheight = 0.1\n[[tree.branch]]\ndirection = "
+        "[1, 0, -1]\n"
+        "[[tree.branch]]\n[[tree.branch]]\n",
+        "below the ground");
 }
 
 }  // namespace

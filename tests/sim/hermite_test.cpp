@@ -28,14 +28,16 @@ TEST(Hermite, TangentIsTheDerivative) {
     const Vec3 p0(0.1, -0.2, 1), m0(0, 0, 1), p1(-0.4, 0.5, 1.2), m1(0, 0, -1.7);
     for (double t : {0.1, 0.37, 0.8}) {
         const double h = 1e-6;
-        const Vec3 fd = (hermite_point(p0, m0, p1, m1, t + h) - hermite_point(p0, m0, p1, m1, t - h)) / (2 * h);
+        const Vec3 fd =
+            (hermite_point(p0, m0, p1, m1, t + h) - hermite_point(p0, m0, p1, m1, t - h)) / (2 * h);
         const Vec3 an = hermite_tangent(p0, m0, p1, m1, t);
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(fd[i], an[i], 1e-8);
     }
 }
 
 TEST(Hermite, FloatAndDoubleAgree) {
-    const Vec3f a = hermite_point(Vec3f(0, 0, 1), Vec3f(0, 0, 1), Vec3f(1, 0, 1), Vec3f(0, 0, -1), 0.3f);
+    const Vec3f a =
+        hermite_point(Vec3f(0, 0, 1), Vec3f(0, 0, 1), Vec3f(1, 0, 1), Vec3f(0, 0, -1), 0.3f);
     const Vec3 b = hermite_point(Vec3(0, 0, 1), Vec3(0, 0, 1), Vec3(1, 0, 1), Vec3(0, 0, -1), 0.3);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], 1e-6);
 }

@@ -19,7 +19,8 @@ TEST(Lattice, Rk4ConvergesWithOrderFour) {
     const double m = 1e-3, k = 0.04, c = 0.002, T = 2.0;  // ~1 s period, zeta ~ 0.16
     double prev = 0.0;
     for (int n : {100, 200, 400, 800}) {
-        const double err = std::abs(rk4_single_spring(m, k, c, 1.0, 0.0, T / n, n) - analytic(m, k, c, T));
+        const double err =
+            std::abs(rk4_single_spring(m, k, c, 1.0, 0.0, T / n, n) - analytic(m, k, c, T));
         if (prev > 0.0) {
             const double order = std::log2(prev / err);
             EXPECT_NEAR(order, 4.0, 0.2) << "n=" << n;
@@ -90,8 +91,8 @@ TEST(Lattice, BranchPeriodsAtThePerformersTempo) {
     EXPECT_GT(period_s(0.003), 1.0);
     EXPECT_LT(period_s(0.003), 4.0);
     const double mid = period_s(0.025);
-    std::printf("branch period: %.3f s at f=0.2, %.3f s at f=0.025, %.3f s at f=0.003\n", period_s(0.2), mid,
-                period_s(0.003));
+    std::printf("branch period: %.3f s at f=0.2, %.3f s at f=0.025, %.3f s at f=0.003\n",
+                period_s(0.2), mid, period_s(0.003));
     EXPECT_GT(mid, 0.5);
     EXPECT_LT(mid, 2.0);
 }

@@ -8,7 +8,8 @@
 namespace iamatree::sim {
 namespace {
 
-const std::array<Vec3, 3> kTips = {Vec3(0.5, 0, 1.3), Vec3(-0.25, 0.43, 1.3), Vec3(-0.25, -0.43, 1.3)};
+const std::array<Vec3, 3> kTips = {Vec3(0.5, 0, 1.3), Vec3(-0.25, 0.43, 1.3),
+                                   Vec3(-0.25, -0.43, 1.3)};
 constexpr double kDt = 1.0 / 200;
 
 mapping::ControlSample controls(double rate, double vz = -1.0, double spread = 0.01) {
@@ -47,7 +48,8 @@ TEST(Leaves, VelocityIsConstantAfterBirthAndXAdvancesByVdt) {
             auto it = prev.find(l.id);
             if (it != prev.end()) {
                 EXPECT_EQ(l.velocity, it->second.velocity);
-                const Vec3 expect = it->second.position + l.velocity * kDt;  // x(t+dt) = x(t) + v dt
+                const Vec3 expect =
+                    it->second.position + l.velocity * kDt;  // x(t+dt) = x(t) + v dt
                 EXPECT_NEAR(glm::length(l.position - expect), 0.0, 1e-12);
                 EXPECT_LT(l.size, it->second.size);  // the older the smaller
                 EXPECT_NEAR(l.age_s, it->second.age_s + kDt, 1e-12);

@@ -15,7 +15,8 @@ TreeParams params() {
     p.apex = Vec3(1.0, 2.0, 1.0);
     for (int i = 0; i < 3; ++i) {
         const double a = 2 * kPi * i / 3;
-        p.tips[static_cast<std::size_t>(i)] = p.apex + glm::normalize(Vec3(std::cos(a), std::sin(a), 0.6)) * 0.6;
+        p.tips[static_cast<std::size_t>(i)] =
+            p.apex + glm::normalize(Vec3(std::cos(a), std::sin(a), 0.6)) * 0.6;
     }
     return p;
 }
@@ -25,8 +26,11 @@ TEST(TreeSim, NoInputStaysExactlyAtRestFor6000Steps) {
     const TreeState s0 = s.state();
     for (int k = 0; k < 6000; ++k) s.step();
     const TreeState s1 = s.state();
-    for (int p = 0; p < kParticleCount; ++p) EXPECT_EQ(s1.particles[static_cast<std::size_t>(p)], s0.particles[static_cast<std::size_t>(p)]);
-    for (int b = 0; b < 3; ++b) EXPECT_EQ(s1.velocities[static_cast<std::size_t>(kTip0 + b)], Vec3(0.0));
+    for (int p = 0; p < kParticleCount; ++p)
+        EXPECT_EQ(s1.particles[static_cast<std::size_t>(p)],
+                  s0.particles[static_cast<std::size_t>(p)]);
+    for (int b = 0; b < 3; ++b)
+        EXPECT_EQ(s1.velocities[static_cast<std::size_t>(kTip0 + b)], Vec3(0.0));
     EXPECT_TRUE(s1.leaves.empty());
     EXPECT_EQ(s1.particles[kTip0], params().tips[0]);
 }
@@ -76,7 +80,8 @@ TEST(TreeSim, DeterministicAcrossRuns) {
         c[k].leaf_spread = 0.01;
         c[k].center_offset = Vec3(0.05 * std::sin(k * 0.02), 0.03, 0);
     }
-    TreeSim a(params(), mapping::Controls(200.0, c, 0.5)), b(params(), mapping::Controls(200.0, c, 0.5));
+    TreeSim a(params(), mapping::Controls(200.0, c, 0.5)),
+        b(params(), mapping::Controls(200.0, c, 0.5));
     for (int k = 0; k < 999; ++k) a.step(), b.step();
     const TreeState sa = a.state(), sb = b.state();
     ASSERT_EQ(sa.leaves.size(), sb.leaves.size());

@@ -28,9 +28,9 @@ CliResult run_cli(const std::vector<std::string>& args);
 }  // namespace iamatree::test
 
 // Skips the current test with a clear message when ../shared (or a file in it) is missing.
-#define IAT_REQUIRE_SHARED(var, relative)                                                     \
-    auto var##_root = ::iamatree::test::shared_dir();                                          \
-    if (!var##_root || !std::filesystem::exists(*var##_root / (relative)))                     \
-        GTEST_SKIP() << "shared test data not found (" << (relative)                           \
-                     << "); set IAT_SHARED_DIR to the shared/ folder to run this test";        \
+#define IAT_REQUIRE_SHARED(var, relative)                                               \
+    auto var##_root = ::iamatree::test::shared_dir();                                   \
+    if (!var##_root || !std::filesystem::exists(*var##_root / (relative)))              \
+        GTEST_SKIP() << "shared test data not found (" << (relative)                    \
+                     << "); set IAT_SHARED_DIR to the shared/ folder to run this test"; \
     const std::filesystem::path var = *var##_root / (relative)

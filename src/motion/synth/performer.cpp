@@ -19,9 +19,26 @@ constexpr double kTwoPi = 2.0 * kPi;
 // angles. Arm parameters per side: flex = forward raise, abd = sideways raise (outward),
 // twist = internal rotation, elbow = flexion, wrist flex/dev.
 enum G : int {
-    Bow, SpineExt, SpineTwist, HeadPitch, HeadYaw, Knee,
-    LFlex, LAbd, LTwist, LElbow, LWristFlex, LWristDev, LShrug,
-    RFlex, RAbd, RTwist, RElbow, RWristFlex, RWristDev, RShrug,
+    Bow,
+    SpineExt,
+    SpineTwist,
+    HeadPitch,
+    HeadYaw,
+    Knee,
+    LFlex,
+    LAbd,
+    LTwist,
+    LElbow,
+    LWristFlex,
+    LWristDev,
+    LShrug,
+    RFlex,
+    RAbd,
+    RTwist,
+    RElbow,
+    RWristFlex,
+    RWristDev,
+    RShrug,
     kGestureCount
 };
 using Gesture = std::array<double, kGestureCount>;
@@ -52,17 +69,21 @@ Variation make_variation(const EmotionStyle& style, double duration, std::uint64
     for (auto& f : v.frequency) f = rng.uniform(0.95, 1.05);
     for (auto& p : v.phase) p = rng.uniform(0.0, kTwoPi);
     constexpr std::array<double, 3> kTremorRatio{0.85, 1.0, 1.17};
-    for (int i = 0; i < 3; ++i) v.tremor_hz[i] = style.tremor_hz * kTremorRatio[i] * rng.uniform(0.95, 1.05);
+    for (int i = 0; i < 3; ++i)
+        v.tremor_hz[i] = style.tremor_hz * kTremorRatio[i] * rng.uniform(0.95, 1.05);
     v.bow_depth = rng.uniform(0.94, 1.06);
     const int count = static_cast<int>(std::lround(style.twitch_rate_hz * duration));
-    constexpr std::array<int, 7> kTargets{HeadYaw, LShrug, RShrug, LFlex, RFlex, SpineTwist, LElbow};
+    constexpr std::array<int, 7> kTargets{HeadYaw, LShrug,     RShrug, LFlex,
+                                          RFlex,   SpineTwist, LElbow};
     for (int i = 0; i < count; ++i) {
         Twitch tw;
         // Evenly spread with jitter, so twitches never pile up.
         tw.t0 = (i + rng.uniform(0.1, 0.7)) * duration / count;
         tw.duration = rng.uniform(0.12, 0.22);
-        tw.amplitude = style.twitch_deg * rng.uniform(0.6, 1.2) * (rng.uniform_double() < 0.5 ? -1.0 : 1.0);
-        tw.target = kTargets[static_cast<std::size_t>(rng.uniform_double() * kTargets.size()) % kTargets.size()];
+        tw.amplitude =
+            style.twitch_deg * rng.uniform(0.6, 1.2) * (rng.uniform_double() < 0.5 ? -1.0 : 1.0);
+        tw.target = kTargets[static_cast<std::size_t>(rng.uniform_double() * kTargets.size()) %
+                             kTargets.size()];
         if (tw.t0 + tw.duration < duration) v.twitches.push_back(tw);
     }
     return v;
@@ -70,8 +91,7 @@ Variation make_variation(const EmotionStyle& style, double duration, std::uint64
 
 class Performer {
 public:
-    Performer(const SynthOptions& o)
-        : m_style(emotion_style(o.emotion)) {
+    Performer(const SynthOptions& o) : m_style(emotion_style(o.emotion)) {
         Rng rng = Rng::for_key(o.seed, RngPurpose::Synth, static_cast<std::uint64_t>(o.emotion), 0);
         m_timeline = make_timeline(o.seconds, rng);
         m_var = make_variation(m_style, o.seconds, o.seed);
@@ -91,8 +111,8 @@ public:
 
 private:
     double track(double u, std::initializer_list<Key> keys) const {
-        return key_track(u, std::span<const Key>(keys.begin(), keys.size()), m_style.transition_fraction,
-                         m_style.onset_sharpness);
+        return key_track(u, std::span<const Key>(keys.begin(), keys.size()),
+                         m_style.transition_fraction, m_style.onset_sharpness);
     }
     // Angular frequency of a gesture oscillation of base `hz` in phase p.
     double omega(Phase p, double hz) const {
@@ -103,24 +123,34 @@ private:
     Gesture phase_gesture(Phase p, double t) const {
         const double u = m_timeline.progress(p, t);
         switch (p) {
-            case Phase::IntroBow: return bow_gesture(p, u, t, false);
-            case Phase::Incantations: return incantations(u, t);
-            case Phase::Grab: return grab(u, t);
-            case Phase::Show: return show(u, t);
-            case Phase::FinalBow: return bow_gesture(p, u, t, true);
-            case Phase::Count: break;
+            case Phase::IntroBow:
+                return bow_gesture(p, u, t, false);
+            case Phase::Incantations:
+                return incantations(u, t);
+            case Phase::Grab:
+                return grab(u, t);
+            case Phase::Show:
+                return show(u, t);
+            case Phase::FinalBow:
+                return bow_gesture(p, u, t, true);
+            case Phase::Count:
+                break;
         }
         return {};
     }
 
-    // Bow from the hips; one hand to the belly, the other arm sweeping out (mirrored in the final bow).
+    // Bow from the hips; one hand to the belly, the other arm sweeping out (mirrored in the final
+    // bow).
     Gesture bow_gesture(Phase p, double u, double t, bool final_bow) const {
         Gesture g{};
         const double a = amp(p);
         const double depth = m_style.bow_depth_deg * m_var.bow_depth * (final_bow ? 1.15 : 1.0);
-        const double b = track(u, {{0.0, 0.0}, {0.22, 0.0}, {0.5, 1.0}, {0.62, 1.0}, {0.9, 0.0}, {1.0, 0.0}});
-        const double hand = track(u, {{0.0, 0.0}, {0.12, 0.0}, {0.38, 1.0}, {0.7, 1.0}, {0.94, 0.0}, {1.0, 0.0}});
-        const double sweep = track(u, {{0.0, 0.0}, {0.1, 0.0}, {0.3, 1.0}, {0.55, 0.6}, {0.9, 0.0}, {1.0, 0.0}});
+        const double b =
+            track(u, {{0.0, 0.0}, {0.22, 0.0}, {0.5, 1.0}, {0.62, 1.0}, {0.9, 0.0}, {1.0, 0.0}});
+        const double hand =
+            track(u, {{0.0, 0.0}, {0.12, 0.0}, {0.38, 1.0}, {0.7, 1.0}, {0.94, 0.0}, {1.0, 0.0}});
+        const double sweep =
+            track(u, {{0.0, 0.0}, {0.1, 0.0}, {0.3, 1.0}, {0.55, 0.6}, {0.9, 0.0}, {1.0, 0.0}});
         g[Bow] = depth * b;
         g[HeadPitch] = 8.0 * b;
         // Hanging arms stay near vertical while the trunk pitches (0.8 of the bow's trunk angle).
@@ -145,13 +175,15 @@ private:
         const Phase p = Phase::Incantations;
         const double a = amp(p);
         const double env = track(u, {{0.0, 0.0}, {0.12, 1.0}, {0.88, 1.0}, {1.0, 0.0}});
-        const double high = track(u, {{0.0, 0.0}, {0.45, 0.0}, {0.58, 1.0}, {0.7, 1.0}, {0.84, 0.0}, {1.0, 0.0}});
+        const double high =
+            track(u, {{0.0, 0.0}, {0.45, 0.0}, {0.58, 1.0}, {0.7, 1.0}, {0.84, 0.0}, {1.0, 0.0}});
         const double w = omega(p, 0.75);
         for (int side = 0; side < 2; ++side) {
             const int o = side * kRight;
             const double ph = w * t + m_var.phase[1] + side * kPi;
             g[LFlex + o] = env * (45.0 + 10.0 * a + 20.0 * a * std::sin(ph)) + high * 60.0 * a;
-            g[LAbd + o] = env * (1.5 * m_style.openness_deg + 12.0 * a + 14.0 * a * std::cos(ph)) + high * 20.0 * a;
+            g[LAbd + o] = env * (1.5 * m_style.openness_deg + 12.0 * a + 14.0 * a * std::cos(ph)) +
+                          high * 20.0 * a;
             g[LElbow + o] = env * (50.0 + 20.0 * a * std::sin(ph + 0.8)) - high * 25.0;
             g[LTwist + o] = env * 15.0;
             g[LWristFlex + o] = env * 25.0 * a * std::sin(2.0 * ph + m_var.phase[2]);
@@ -169,10 +201,12 @@ private:
         Gesture g{};
         const Phase p = Phase::Grab;
         const double a = amp(p);
-        const double reach = track(u, {{0.0, 0.0}, {0.22, 1.0}, {0.42, 1.0}, {0.6, 0.0}, {1.0, 0.0}});
+        const double reach =
+            track(u, {{0.0, 0.0}, {0.22, 1.0}, {0.42, 1.0}, {0.6, 0.0}, {1.0, 0.0}});
         const double lift = track(u, {{0.0, 0.0}, {0.42, 0.0}, {0.6, 1.0}, {1.0, 1.0}});
         const double press = track(u, {{0.0, 0.0}, {0.7, 0.0}, {0.88, 1.0}, {1.0, 1.0}});
-        const double shake = lift * (1.0 - press) * 8.0 * a * std::sin(omega(p, 1.5) * t + m_var.phase[4]);
+        const double shake =
+            lift * (1.0 - press) * 8.0 * a * std::sin(omega(p, 1.5) * t + m_var.phase[4]);
         g[Bow] = reach * (12.0 + 6.0 * a);
         g[Knee] = reach * 8.0 * a;
         g[HeadPitch] = reach * 18.0 + lift * 6.0;
@@ -197,7 +231,8 @@ private:
         for (int side = 0; side < 2; ++side) {
             const int o = side * kRight;
             const double ph = w * t + m_var.phase[5] + side * 0.6;
-            g[LAbd + o] = open * (15.0 + 55.0 * a + 1.5 * m_style.openness_deg + 8.0 * a * std::sin(0.5 * ph));
+            g[LAbd + o] = open * (15.0 + 55.0 * a + 1.5 * m_style.openness_deg +
+                                  8.0 * a * std::sin(0.5 * ph));
             g[LFlex + o] = open * 25.0;
             g[LElbow + o] = open * 10.0;
             g[LTwist + o] = -open * 30.0;
@@ -220,7 +255,8 @@ private:
     // Sum of three incommensurate sines, amplitude ~1 (the stressed performer's tremor).
     double tremor(double t, double phase) const {
         double s = 0.0;
-        for (int i = 0; i < 3; ++i) s += std::sin(kTwoPi * m_var.tremor_hz[i] * t + phase * (i + 1));
+        for (int i = 0; i < 3; ++i)
+            s += std::sin(kTwoPi * m_var.tremor_hz[i] * t + phase * (i + 1));
         return m_style.tremor_deg * s / 3.0 * 1.7;
     }
 
@@ -232,7 +268,8 @@ private:
         auto& A = pose.angles;
         auto at = [&A](Joint j) -> JointAngles& { return A[idx(j)]; };
 
-        const double breath = s.breath_deg * std::sin(kTwoPi * 0.22 * (0.7 + 0.3 * s.tempo) * t + m_var.phase[7]);
+        const double breath =
+            s.breath_deg * std::sin(kTwoPi * 0.22 * (0.7 + 0.3 * s.tempo) * t + m_var.phase[7]);
         const double sway = s.sway_deg * std::sin(kTwoPi * s.sway_hz * t + m_var.phase[6]);
         const double bounce = s.bounce_deg * 0.5 * (1.0 - std::cos(kTwoPi * s.bounce_hz * t));
         const double knee = s.knee_flex_deg + g[Knee] + bounce;
@@ -245,8 +282,10 @@ private:
         at(Joint::Spine).z = -0.7 * sway;
         at(Joint::Spine1).x = 0.15 * g[Bow] + 0.5 * (s.spine_flex_deg + g[SpineExt]) - breath;
         at(Joint::Spine1).y = 0.5 * g[SpineTwist];
-        at(Joint::Neck).x = 0.05 * g[Bow] + s.neck_flex_deg + 0.4 * g[HeadPitch] + tremor(t, 0.3) * 0.3;
-        at(Joint::Head).x = 0.05 * g[Bow] + s.head_flex_deg + 0.6 * g[HeadPitch] + tremor(t, 1.1) * 0.5;
+        at(Joint::Neck).x =
+            0.05 * g[Bow] + s.neck_flex_deg + 0.4 * g[HeadPitch] + tremor(t, 0.3) * 0.3;
+        at(Joint::Head).x =
+            0.05 * g[Bow] + s.head_flex_deg + 0.6 * g[HeadPitch] + tremor(t, 1.1) * 0.5;
         at(Joint::Head).y = g[HeadYaw] + tremor(t, 2.3) * 0.5;
         at(Joint::Head).z = s.head_tilt_deg;
 
@@ -323,9 +362,12 @@ void validate(const SynthOptions& o) {
         return std::string(buf);
     };
     if (!(o.seconds > 0.0 && o.seconds <= 600.0))
-        throw_input_error("", 0, "--seconds " + text(o.seconds) + " is out of range (expected 0 < seconds <= 600)");
+        throw_input_error(
+            "", 0,
+            "--seconds " + text(o.seconds) + " is out of range (expected 0 < seconds <= 600)");
     if (!(o.rate_hz >= 10.0 && o.rate_hz <= 1000.0))
-        throw_input_error("", 0, "--rate " + text(o.rate_hz) + " is out of range (expected 10 to 1000 Hz)");
+        throw_input_error(
+            "", 0, "--rate " + text(o.rate_hz) + " is out of range (expected 10 to 1000 Hz)");
 }
 
 std::vector<Pose> synthesize_poses(const SynthOptions& o) {
@@ -362,12 +404,15 @@ BvhDocument to_bvh(const std::vector<Pose>& poses, double rate_hz) {
     const int channels = doc.channel_count();
     doc.values.reserve(poses.size() * static_cast<std::size_t>(channels));
     for (const Pose& p : poses) {
-        doc.values.insert(doc.values.end(), {p.root_position.x, p.root_position.y, p.root_position.z});
+        doc.values.insert(doc.values.end(),
+                          {p.root_position.x, p.root_position.y, p.root_position.z});
         for (const JointAngles& a : p.angles) doc.values.insert(doc.values.end(), {a.z, a.x, a.y});
     }
     return doc;
 }
 
-BvhDocument synthesize_performance(const SynthOptions& o) { return to_bvh(synthesize_poses(o), o.rate_hz); }
+BvhDocument synthesize_performance(const SynthOptions& o) {
+    return to_bvh(synthesize_poses(o), o.rate_hz);
+}
 
 }  // namespace iamatree::motion::synth

@@ -7,12 +7,18 @@ namespace iamatree::motion::synth {
 
 std::string_view phase_name(Phase p) {
     switch (p) {
-        case Phase::IntroBow: return "introduction bow";
-        case Phase::Incantations: return "incantations";
-        case Phase::Grab: return "grabbing the box";
-        case Phase::Show: return "showing the result";
-        case Phase::FinalBow: return "final bow";
-        case Phase::Count: break;
+        case Phase::IntroBow:
+            return "introduction bow";
+        case Phase::Incantations:
+            return "incantations";
+        case Phase::Grab:
+            return "grabbing the box";
+        case Phase::Show:
+            return "showing the result";
+        case Phase::FinalBow:
+            return "final bow";
+        case Phase::Count:
+            break;
     }
     return "?";
 }
@@ -44,11 +50,13 @@ Timeline make_timeline(double duration_s, Rng& rng) {
     Timeline tl;
     tl.duration_s = duration_s;
     tl.boundary[0] = 0.0;
-    for (int p = 0; p < kPhaseCount; ++p) tl.boundary[p + 1] = tl.boundary[p] + duration_s * share[p] / sum;
+    for (int p = 0; p < kPhaseCount; ++p)
+        tl.boundary[p + 1] = tl.boundary[p] + duration_s * share[p] / sum;
     tl.boundary[kPhaseCount] = duration_s;
     // Cross-fade: 0.8 s, but never more than a third of the shortest phase.
     double shortest = duration_s;
-    for (int p = 0; p < kPhaseCount; ++p) shortest = std::min(shortest, tl.boundary[p + 1] - tl.boundary[p]);
+    for (int p = 0; p < kPhaseCount; ++p)
+        shortest = std::min(shortest, tl.boundary[p + 1] - tl.boundary[p]);
     tl.blend_s = std::min(0.8, shortest / 3.0);
     return tl;
 }
@@ -71,7 +79,8 @@ double smooth_bump(double s) {
     return 64.0 * q * q * q;
 }
 
-double key_track(double u, std::span<const Key> keys, double transition_fraction, double sharpness) {
+double key_track(double u, std::span<const Key> keys, double transition_fraction,
+                 double sharpness) {
     if (keys.empty()) return 0.0;
     if (u <= keys.front().u) return keys.front().value;
     for (std::size_t k = 0; k + 1 < keys.size(); ++k) {

@@ -17,7 +17,7 @@ std::string_view phase_name(Phase p);
 struct Timeline {
     double duration_s = 0.0;
     std::array<double, kPhaseCount + 1> boundary{};  // phase p spans [boundary[p], boundary[p+1])
-    double blend_s = 0.0;                             // cross-fade width at each inner boundary
+    double blend_s = 0.0;                            // cross-fade width at each inner boundary
 
     double start(Phase p) const { return boundary[static_cast<int>(p)]; }
     double end(Phase p) const { return boundary[static_cast<int>(p) + 1]; }
@@ -40,7 +40,7 @@ double ease(double u, double sharpness);
 double smooth_bump(double s);
 
 struct Key {
-    double u;      // phase progress, increasing
+    double u;  // phase progress, increasing
     double value;
 };
 // Piecewise eased interpolation through keys; within each segment the change happens in the

@@ -12,11 +12,11 @@ const std::vector<BvhChannel> kJointChannels{C::Zrotation, C::Xrotation, C::Yrot
 
 // Proportions for a 175 cm adult (segment lengths near Drillis & Contini's fractions of
 // stature): hip joints 89.5 cm, shoulder joints 139.5 cm, head top 175 cm above the floor.
-const Vec3 kHeadTop{0.0, 23.0, 1.0};        // Head -> vertex: 152 + 23 = 175 cm
-const Vec3 kHandTip{0.0, -18.0, 0.0};       // wrist -> finger tips
-const Vec3 kToeTip{0.0, -1.5, 6.0};         // ball of the foot -> toe tip, on the floor
-const Vec3 kHeel{0.0, -7.5, -4.0};          // ankle -> heel sole point (in the foot frame)
-const Vec3 kBall{0.0, -1.5, 0.0};           // toe joint -> sole under it
+const Vec3 kHeadTop{0.0, 23.0, 1.0};   // Head -> vertex: 152 + 23 = 175 cm
+const Vec3 kHandTip{0.0, -18.0, 0.0};  // wrist -> finger tips
+const Vec3 kToeTip{0.0, -1.5, 6.0};    // ball of the foot -> toe tip, on the floor
+const Vec3 kHeel{0.0, -7.5, -4.0};     // ankle -> heel sole point (in the foot frame)
+const Vec3 kBall{0.0, -1.5, 0.0};      // toe joint -> sole under it
 
 std::vector<BvhJointDef> make_joints() {
     auto j = [](const char* name, Joint parent, Vec3 offset) {
@@ -57,7 +57,8 @@ std::vector<BvhJointDef> make_joints() {
 }
 
 // glm matrices are column-major; build from rows for readability.
-Mat3 from_rows(double a, double b, double c, double d, double e, double f, double g, double h, double i) {
+Mat3 from_rows(double a, double b, double c, double d, double e, double f, double g, double h,
+               double i) {
     return Mat3(a, d, g, b, e, h, c, f, i);
 }
 
@@ -92,15 +93,20 @@ void forward_kinematics(const Pose& pose, WorldPose& out) {
             out.rotation[i] = out.rotation[p] * local;
         }
     }
-    auto at = [&out](Joint j, const Vec3& offset) { return out.joint[idx(j)] + out.rotation[idx(j)] * offset; };
+    auto at = [&out](Joint j, const Vec3& offset) {
+        return out.joint[idx(j)] + out.rotation[idx(j)] * offset;
+    };
     out.head_top = at(Joint::Head, kHeadTop);
     out.left_hand_tip = at(Joint::LeftHand, kHandTip);
     out.right_hand_tip = at(Joint::RightHand, kHandTip);
     out.left_toe_tip = at(Joint::LeftToeBase, kToeTip);
     out.right_toe_tip = at(Joint::RightToeBase, kToeTip);
-    out.contacts = {at(Joint::LeftFoot, kHeel), at(Joint::RightFoot, kHeel),
-                    at(Joint::LeftToeBase, kBall), at(Joint::RightToeBase, kBall),
-                    out.left_toe_tip, out.right_toe_tip};
+    out.contacts = {at(Joint::LeftFoot, kHeel),
+                    at(Joint::RightFoot, kHeel),
+                    at(Joint::LeftToeBase, kBall),
+                    at(Joint::RightToeBase, kBall),
+                    out.left_toe_tip,
+                    out.right_toe_tip};
 }
 
 }  // namespace iamatree::motion::synth

@@ -11,11 +11,27 @@
 namespace iamatree::motion::synth {
 
 enum class Joint : int {
-    Hips, Spine, Spine1, Neck, Head,
-    LeftShoulder, LeftArm, LeftForeArm, LeftHand,
-    RightShoulder, RightArm, RightForeArm, RightHand,
-    LeftUpLeg, LeftLeg, LeftFoot, LeftToeBase,
-    RightUpLeg, RightLeg, RightFoot, RightToeBase,
+    Hips,
+    Spine,
+    Spine1,
+    Neck,
+    Head,
+    LeftShoulder,
+    LeftArm,
+    LeftForeArm,
+    LeftHand,
+    RightShoulder,
+    RightArm,
+    RightForeArm,
+    RightHand,
+    LeftUpLeg,
+    LeftLeg,
+    LeftFoot,
+    LeftToeBase,
+    RightUpLeg,
+    RightLeg,
+    RightFoot,
+    RightToeBase,
     Count
 };
 inline constexpr int kJointCount = static_cast<int>(Joint::Count);
@@ -40,7 +56,8 @@ struct Pose {
 struct WorldPose {
     std::array<Vec3, kJointCount> joint{};
     std::array<Mat3, kJointCount> rotation{};
-    Vec3 head_top{0.0}, left_hand_tip{0.0}, right_hand_tip{0.0}, left_toe_tip{0.0}, right_toe_tip{0.0};
+    Vec3 head_top{0.0}, left_hand_tip{0.0}, right_hand_tip{0.0}, left_toe_tip{0.0},
+        right_toe_tip{0.0};
     // Sole points that should touch the floor: heel and ball of each foot, and the toe tips.
     std::array<Vec3, 6> contacts{};
 };
@@ -51,7 +68,8 @@ const std::vector<BvhJointDef>& performer_joints();
 // R = Rz · Rx · Ry for angles in degrees.
 Mat3 rotation_zxy(const JointAngles& a);
 
-// Forward kinematics: world rotation W_j = W_parent · R_j, position p_j = p_parent + W_parent · offset_j.
+// Forward kinematics: world rotation W_j = W_parent · R_j, position p_j = p_parent + W_parent ·
+// offset_j.
 void forward_kinematics(const Pose& pose, WorldPose& out);
 
 }  // namespace iamatree::motion::synth

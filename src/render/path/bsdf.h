@@ -31,19 +31,19 @@ enum class BsdfKind { Diffuse, Layered, Leaf };  // Leaf = thin-walled (two-side
 // A resolved material (scene::Material mapped to what the BSDFs need).
 struct MaterialParams {
     BsdfKind kind = BsdfKind::Diffuse;
-    Vec3f base_color{0.8f};          // leaves: replaced by the per-leaf albedo
+    Vec3f base_color{0.8f};  // leaves: replaced by the per-leaf albedo
     float base_weight = 1.0f;
     float metalness = 0.0f;          // base_metalness
     float diffuse_roughness = 0.0f;  // base_diffuse_roughness (EON σ)
     float specular_weight = 0.0f;
     Vec3f specular_color{1.0f};
-    float alpha = 0.25f;             // GGX α = specular_roughness²
+    float alpha = 0.25f;  // GGX α = specular_roughness²
     float f0 = 0.04f;
-    float transmission = 0.0f;       // leaves: fraction of the albedo transmitted
+    float transmission = 0.0f;  // leaves: fraction of the albedo transmitted
     Vec3f transmission_color{1.0f};
-    float subsurface = 0.0f;         // subsurface_weight
+    float subsurface = 0.0f;  // subsurface_weight
     Vec3f subsurface_color{0.8f};
-    int mask = -1;                   // leaf opacity mask index, -1 = analytic leaf outline
+    int mask = -1;  // leaf opacity mask index, -1 = analytic leaf outline
     float opacity = 1.0f;
 };
 
@@ -66,7 +66,9 @@ public:
     Vec3f albedo() const { return m_diffuse + m_transmit + m_metal_f0 * m_metal; }
 
 private:
-    Vec3f to_local(const Vec3f& v) const { return {glm::dot(v, m_t), glm::dot(v, m_b), glm::dot(v, m_n)}; }
+    Vec3f to_local(const Vec3f& v) const {
+        return {glm::dot(v, m_t), glm::dot(v, m_b), glm::dot(v, m_n)};
+    }
     Vec3f to_world(const Vec3f& v) const { return m_t * v.x + m_b * v.y + m_n * v.z; }
     float spec_probability(float cos_o) const;
     Vec3f eval_local(const Vec3f& wo, const Vec3f& wi) const;  // general path, wo.z > 0
@@ -77,18 +79,18 @@ private:
     bool m_has_spec = false;  // a GGX lobe (dielectric layer or metal) is present
     bool m_rough = false;     // EON instead of Lambert
     Vec3f m_n, m_t, m_b;
-    Vec3f m_diffuse{0.0f}, m_transmit{0.0f};   // ρ_r, ρ_t, already times (1 - M)
-    Vec3f m_spec_color{0.0f};                   // (1 - M) w_s c_s
-    Vec3f m_metal_f0{0.0f}, m_metal_b{0.0f};    // F82-tint Schlick: F = F_s(μ) - b μ (1-μ)^6
-    Vec3f m_ms{0.0f};                           // EON multiple-scattering albedo, (1 - M) ρ_ms / (1 - Ē)
+    Vec3f m_diffuse{0.0f}, m_transmit{0.0f};  // ρ_r, ρ_t, already times (1 - M)
+    Vec3f m_spec_color{0.0f};                 // (1 - M) w_s c_s
+    Vec3f m_metal_f0{0.0f}, m_metal_b{0.0f};  // F82-tint Schlick: F = F_s(μ) - b μ (1-μ)^6
+    Vec3f m_ms{0.0f};  // EON multiple-scattering albedo, (1 - M) ρ_ms / (1 - Ē)
     float m_metal = 0.0f;
     float m_spec_weight = 0.0f, m_alpha = 0.25f, m_f0 = 0.04f, m_p_transmit = 0.0f;
     float m_sigma = 0.0f, m_on_a = 1.0f;
-    Vec3f m_metal_ms{0.0f};                     // M F_ms / (π (1 - Ē)), Kulla–Conty
-    float m_metal_ms_albedo = 0.0f;             // M lum(F_ms), for the lobe choice
-    int m_ms_row = 0;                           // E(μ, r) table row and blend for this α
+    Vec3f m_metal_ms{0.0f};          // M F_ms / (π (1 - Ē)), Kulla–Conty
+    float m_metal_ms_albedo = 0.0f;  // M lum(F_ms), for the lobe choice
+    int m_ms_row = 0;                // E(μ, r) table row and blend for this α
     float m_ms_w = 0.0f;
-    float metal_albedo_ss(float mu) const;      // E(μ) of the GGX lobe at F = 1
+    float metal_albedo_ss(float mu) const;  // E(μ) of the GGX lobe at F = 1
 };
 
 // Builds the GGX albedo table the metal's multiple-scattering lobe uses (once per process; the

@@ -1,7 +1,6 @@
 #include "render/path/camera.h"
 
 #include <cmath>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -9,15 +8,18 @@
 
 namespace iamatree::render {
 
-Camera::Camera(const scene::Camera& desc, int width, int height) : m_width(width), m_height(height) {
+Camera::Camera(const scene::Camera& desc, int width, int height)
+    : m_width(width), m_height(height) {
     const Vec3 pos = desc.position;
     Vec3 fwd = desc.look_at - pos;
     const double dist = glm::length(fwd);
-    if (!(dist > 1e-9)) throw_input_error(SourceLoc{}, "camera position equals look_at (expected distinct points)");
+    if (!(dist > 1e-9))
+        throw_input_error(SourceLoc{}, "camera position equals look_at (expected distinct points)");
     fwd /= dist;
     Vec3 right = glm::cross(fwd, desc.up);
     if (!(glm::length(right) > 1e-9))
-        throw_input_error(SourceLoc{}, "camera up is parallel to the view direction (expected a different up)");
+        throw_input_error(SourceLoc{},
+                          "camera up is parallel to the view direction (expected a different up)");
     right = glm::normalize(right);
     const Vec3 up = glm::cross(right, fwd);
     if (!(desc.fov_deg > 0.0 && desc.fov_deg < 180.0))
@@ -32,14 +34,16 @@ Camera::Camera(const scene::Camera& desc, int width, int height) : m_width(width
     m_focus_distance = static_cast<float>(desc.focus_distance > 0.0 ? desc.focus_distance : dist);
 
     const glm::dmat4 view = glm::lookAt(pos, desc.look_at, up);
-    const glm::dmat4 proj = glm::perspective(glm::radians(desc.fov_deg), static_cast<double>(m_aspect), 0.01, 1000.0);
+    const glm::dmat4 proj =
+        glm::perspective(glm::radians(desc.fov_deg), static_cast<double>(m_aspect), 0.01, 1000.0);
     m_world_to_camera = Mat4f(view);
     m_world_to_ndc = Mat4f(proj * view);
 }
 
 CameraRay Camera::generate(Vec2f film_xy, Vec2f lens_uv) const {
     // Screen point on the plane at distance 1: sx, sy in [-1,1] scaled by tan(fov/2) (and aspect).
-    const float sx = (2.0f * film_xy.x / static_cast<float>(m_width) - 1.0f) * m_tan_half_fov * m_aspect;
+    const float sx =
+        (2.0f * film_xy.x / static_cast<float>(m_width) - 1.0f) * m_tan_half_fov * m_aspect;
     const float sy = (1.0f - 2.0f * film_xy.y / static_cast<float>(m_height)) * m_tan_half_fov;
     Vec3f dir = m_forward + sx * m_right + sy * m_up;
     if (m_lens_radius <= 0.0f) return {m_position, glm::normalize(dir)};

@@ -9,8 +9,8 @@ Device::Device(const std::string& config) : m_config(config) {
     if (m_config.find("isa=") == std::string::npos) m_config = "max_isa=avx2," + m_config;
     m_device = rtcNewDevice(m_config.c_str());
     if (!m_device)
-        throw_internal_error("cannot create Embree device (config \"" + m_config +
-                             "\"): error " + std::to_string(rtcGetDeviceError(nullptr)));
+        throw_internal_error("cannot create Embree device (config \"" + m_config + "\"): error " +
+                             std::to_string(rtcGetDeviceError(nullptr)));
     rtcSetDeviceErrorFunction(m_device, &Device::on_error, this);
     const RTCError err = rtcGetDeviceError(m_device);
     if (err != RTC_ERROR_NONE)

@@ -19,13 +19,28 @@ inline void sincos_turns(float turns, float& s, float& c) {
     const float x = (t - q) * 1.57079632679489662f;
     const float x2 = x * x;
     // Taylor to x⁹ / x⁸: truncation < 1e-9 on [-π/4, π/4]; float rounding dominates.
-    const float sx = x * (1.0f + x2 * (-1.0f / 6.0f + x2 * (1.0f / 120.0f + x2 * (-1.0f / 5040.0f + x2 * (1.0f / 362880.0f)))));
-    const float cx = 1.0f + x2 * (-0.5f + x2 * (1.0f / 24.0f + x2 * (-1.0f / 720.0f + x2 * (1.0f / 40320.0f))));
+    const float sx =
+        x * (1.0f + x2 * (-1.0f / 6.0f +
+                          x2 * (1.0f / 120.0f + x2 * (-1.0f / 5040.0f + x2 * (1.0f / 362880.0f)))));
+    const float cx =
+        1.0f + x2 * (-0.5f + x2 * (1.0f / 24.0f + x2 * (-1.0f / 720.0f + x2 * (1.0f / 40320.0f))));
     switch (static_cast<int>(q - 4.0f * std::floor(q * 0.25f))) {  // quadrant 0..3
-        case 0: s = sx; c = cx; break;
-        case 1: s = cx; c = -sx; break;
-        case 2: s = -sx; c = -cx; break;
-        default: s = -cx; c = sx; break;
+        case 0:
+            s = sx;
+            c = cx;
+            break;
+        case 1:
+            s = cx;
+            c = -sx;
+            break;
+        case 2:
+            s = -sx;
+            c = -cx;
+            break;
+        default:
+            s = -cx;
+            c = sx;
+            break;
     }
 }
 

@@ -15,16 +15,19 @@ namespace iamatree::render {
 class FilterSampler {
 public:
     static constexpr int kBins = 1024;
-    explicit FilterSampler(const image::Filter& f);  // throws an internal error for a negative filter
+    explicit FilterSampler(
+        const image::Filter& f);  // throws an internal error for a negative filter
     // u in [0,1) -> offset in [-radius, radius], monotone in u (so stratified u stay stratified):
     // u < 1/2 covers [-radius, 0], u >= 1/2 covers [0, radius). A lookup and a lerp in the
     // tabulated inverse CDF: a binary search here cost ~15 % of a frame (branch misses).
     float sample(float u) const {
         const bool negative = u < 0.5f;
-        const float v = negative ? 1.0f - 2.0f * u : 2.0f * u - 1.0f;  // mass from the centre outwards
+        const float v =
+            negative ? 1.0f - 2.0f * u : 2.0f * u - 1.0f;  // mass from the centre outwards
         const float t = v * static_cast<float>(kInverse);
         const int j = std::min(static_cast<int>(t), kInverse - 1);
-        const float x = m_inverse[j] + (m_inverse[j + 1] - m_inverse[j]) * (t - static_cast<float>(j));
+        const float x =
+            m_inverse[j] + (m_inverse[j + 1] - m_inverse[j]) * (t - static_cast<float>(j));
         return negative ? -x : x;
     }
 
@@ -32,6 +35,5 @@ private:
     static constexpr int kInverse = 4096;
     float m_inverse[kInverse + 1];  // offset x where ∫_0^x w / ∫_0^r w = j / kInverse
 };
-
 
 }  // namespace iamatree::render

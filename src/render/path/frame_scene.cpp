@@ -29,8 +29,10 @@ std::uint64_t float_bits(float f) {
 bool mask_inside(const FrameScene::LeafMask& m, float u, float v) {
     // Image row 0 is the leaf tip (v = 1), column 0 is x = -1.
     const int x = std::clamp(static_cast<int>(u * static_cast<float>(m.width)), 0, m.width - 1);
-    const int y = std::clamp(static_cast<int>((1.0f - v) * static_cast<float>(m.height)), 0, m.height - 1);
-    return m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) + static_cast<std::size_t>(x)] != 0;
+    const int y =
+        std::clamp(static_cast<int>((1.0f - v) * static_cast<float>(m.height)), 0, m.height - 1);
+    return m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) +
+                    static_cast<std::size_t>(x)] != 0;
 }
 
 // Embree filter: rejects hits outside the leaf outline, so the ray continues behind it.
@@ -46,13 +48,14 @@ void leaf_filter(const RTCFilterFunctionNArguments* args) {
         const float u = r.u0 + RTCHitN_u(args->hit, args->N, i) * (r.u1 - r.u0);
         const float v = r.v0 + RTCHitN_v(args->hit, args->N, i) * (r.v1 - r.v0);
         bool inside = mask < 0 ? analytic_leaf_inside(2.0f * u - 1.0f, 2.0f * v - 1.0f)
-                                     : mask_inside(data->masks[mask], u, v);
+                               : mask_inside(data->masks[mask], u, v);
         if (inside && rec.opacity < 1.0f) {
             // Stochastic opacity: keep the hit with probability `opacity`, decided by a hash of
             // the ray and the leaf, so the same ray always gets the same answer (any thread).
-            const float o[6] = {RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
-                                RTCRayN_org_z(args->ray, args->N, i), RTCRayN_dir_x(args->ray, args->N, i),
-                                RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i)};
+            const float o[6] = {
+                RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                RTCRayN_org_z(args->ray, args->N, i), RTCRayN_dir_x(args->ray, args->N, i),
+                RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i)};
             std::uint64_t h = prim;
             for (float f : o) h = mix64(h ^ float_bits(f));
             if (static_cast<float>(h >> 40) * 0x1p-24f >= rec.opacity) inside = false;
@@ -66,7 +69,8 @@ float analytic_half_width(float s) { return 3.4f * s * (1.0f - s) * (1.2f - 0.4f
 // The analytic outline spans x in [-w, w], w = max half-width (0.857 at s ≈ 0.47), and all of y.
 FrameScene::UvRect analytic_leaf_bounds() {
     float w = 0.0f;
-    for (int i = 0; i <= 10000; ++i) w = std::max(w, analytic_half_width(static_cast<float>(i) / 10000.0f));
+    for (int i = 0; i <= 10000; ++i)
+        w = std::max(w, analytic_half_width(static_cast<float>(i) / 10000.0f));
     w = std::min(1.0f, w + 1e-3f);  // margin over the sampled maximum
     return {0.5f * (1.0f - w), 0.5f * (1.0f + w), 0.0f, 1.0f};
 }
@@ -77,7 +81,8 @@ FrameScene::UvRect mask_bounds(const FrameScene::LeafMask& m) {
     int x0 = m.width, x1 = -1, y0 = m.height, y1 = -1;
     for (int y = 0; y < m.height; ++y)
         for (int x = 0; x < m.width; ++x)
-            if (m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) + static_cast<std::size_t>(x)]) {
+            if (m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) +
+                         static_cast<std::size_t>(x)]) {
                 x0 = std::min(x0, x);
                 x1 = std::max(x1, x);
                 y0 = std::min(y0, y);
@@ -85,8 +90,8 @@ FrameScene::UvRect mask_bounds(const FrameScene::LeafMask& m) {
             }
     if (x1 < 0) return {};
     const float w = static_cast<float>(m.width), h = static_cast<float>(m.height);
-    return {static_cast<float>(x0) / w, static_cast<float>(x1 + 1) / w, 1.0f - static_cast<float>(y1 + 1) / h,
-            1.0f - static_cast<float>(y0) / h};
+    return {static_cast<float>(x0) / w, static_cast<float>(x1 + 1) / w,
+            1.0f - static_cast<float>(y1 + 1) / h, 1.0f - static_cast<float>(y0) / h};
 }
 }  // namespace
 
@@ -108,8 +113,8 @@ FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage
         m.inside.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
         for (int y = 0; y < img.height; ++y)
             for (int x = 0; x < img.width; ++x)
-                m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)] =
-                    img.at(x, y, c) >= 0.5f ? 1 : 0;
+                m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) +
+                         static_cast<std::size_t>(x)] = img.at(x, y, c) >= 0.5f ? 1 : 0;
         m.bounds = mask_bounds(m);
         m_masks.push_back(std::move(m));
     }
@@ -127,11 +132,14 @@ FrameScene::~FrameScene() {
     if (m_scene) rtcReleaseScene(m_scene);
 }
 
-FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, const scene::Camera& camera,
+FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry,
+                                          const scene::Camera& camera,
                                           const PartMaterials& materials, float gh, float gs) {
     BuildTimes times;
-    // Content hash of the trunks and branches (and ground): re-create the curves only when it changed.
-    std::uint64_t h = hash_words({float_bits(gh), float_bits(gs), static_cast<std::uint64_t>(materials.ground)});
+    // Content hash of the trunks and branches (and ground): re-create the curves only when it
+    // changed.
+    std::uint64_t h =
+        hash_words({float_bits(gh), float_bits(gs), static_cast<std::uint64_t>(materials.ground)});
     for (std::size_t i = 0; i < geometry.trees.size(); ++i) {
         const auto& tree = geometry.trees[i];
         const float* tf = &tree.trunk.p0.x;
@@ -140,7 +148,8 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, 
             const float* bf = &b.p0.x;
             for (int k = 0; k < 14; ++k) h = hash_words({h, float_bits(bf[k])});
         }
-        h = hash_words({h, static_cast<std::uint64_t>(i < materials.bark.size() ? materials.bark[i] : 0)});
+        h = hash_words(
+            {h, static_cast<std::uint64_t>(i < materials.bark.size() ? materials.bark[i] : 0)});
     }
     m_ground_height = gh;
     m_ground_half = gs > 0.0f ? gs : 0.0f;
@@ -159,7 +168,8 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry, 
     return times;
 }
 
-void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials) {
+void FrameScene::build_static(const scene::FrameGeometry& geometry,
+                              const PartMaterials& materials) {
     RTCDevice dev = m_device.handle();
     if (m_curve_attached) rtcDetachGeometry(m_scene, kCurveGeometryId);
     m_curve_attached = false;
@@ -192,20 +202,20 @@ void FrameScene::build_static(const scene::FrameGeometry& geometry, const PartMa
         const auto& tree = geometry.trees[i];
         const int mat = i < materials.bark.size() ? materials.bark[i] : 0;
         const auto& tr = tree.trunk;
-        add_curve([&](float t) { return tr.p0 + (tr.p1 - tr.p0) * t; }, [&](float) { return tr.p1 - tr.p0; },
-                  tr.r0, tr.r1, 1, mat);
+        add_curve([&](float t) { return tr.p0 + (tr.p1 - tr.p0) * t; },
+                  [&](float) { return tr.p1 - tr.p0; }, tr.r0, tr.r1, 1, mat);
         for (const auto& b : tree.branches)
             add_curve([&](float t) { return scene::hermite_point(b.p0, b.m0, b.p1, b.m1, t); },
-                      [&](float t) { return scene::hermite_tangent(b.p0, b.m0, b.p1, b.m1, t); }, b.r0, b.r1,
-                      kBranchSegments, mat);
+                      [&](float t) { return scene::hermite_tangent(b.p0, b.m0, b.p1, b.m1, t); },
+                      b.r0, b.r1, kBranchSegments, mat);
     }
     if (!seg_index.empty()) {
         RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE);
-        auto* v = static_cast<Vec4f*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
-                                                              sizeof(Vec4f), cps.size()));
+        auto* v = static_cast<Vec4f*>(rtcSetNewGeometryBuffer(
+            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(Vec4f), cps.size()));
         std::copy(cps.begin(), cps.end(), v);
-        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT,
-                                                                   sizeof(unsigned), seg_index.size()));
+        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), seg_index.size()));
         std::copy(seg_index.begin(), seg_index.end(), idx);
         rtcCommitGeometry(g);
         rtcAttachGeometryByID(m_scene, g, kCurveGeometryId);
@@ -232,9 +242,11 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
     }
     if (n > m_leaf_capacity) {  // grow only; the buffers are ours and shared with Embree
         m_leaf_capacity = std::max<std::size_t>(n, m_leaf_capacity * 3 / 2);
-        m_leaf_vertices.assign(12 * m_leaf_capacity + 4, 0.0f);  // +4: Embree reads 16 bytes past the last vertex
+        m_leaf_vertices.assign(12 * m_leaf_capacity + 4,
+                               0.0f);  // +4: Embree reads 16 bytes past the last vertex
         m_leaf_indices.resize(4 * m_leaf_capacity);
-        for (std::size_t i = 0; i < m_leaf_indices.size(); ++i) m_leaf_indices[i] = static_cast<unsigned>(i);
+        for (std::size_t i = 0; i < m_leaf_indices.size(); ++i)
+            m_leaf_indices[i] = static_cast<unsigned>(i);
         m_leaf_records.resize(m_leaf_capacity);
     }
     float* v = m_leaf_vertices.data();
@@ -250,8 +262,8 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
         // Cropped to the outline's uv bounds: corner(u, v) = c0 + (c1 - c0) u + (c3 - c0) v.
         const UvRect& r = m_crops[static_cast<std::size_t>(mask + 1)];
         const Vec3f c0 = quad.corners[0], eu = quad.corners[1] - c0, ev = quad.corners[3] - c0;
-        const Vec3f cropped[4] = {c0 + eu * r.u0 + ev * r.v0, c0 + eu * r.u1 + ev * r.v0, c0 + eu * r.u1 + ev * r.v1,
-                                  c0 + eu * r.u0 + ev * r.v1};
+        const Vec3f cropped[4] = {c0 + eu * r.u0 + ev * r.v0, c0 + eu * r.u1 + ev * r.v0,
+                                  c0 + eu * r.u1 + ev * r.v1, c0 + eu * r.u0 + ev * r.v1};
         for (int k = 0; k < 4; ++k) {
             v[12 * i + 3 * k] = cropped[k].x;
             v[12 * i + 3 * k + 1] = cropped[k].y;
@@ -259,10 +271,10 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
         }
     }
     m_filter_data.leaves = m_leaf_records.data();
-    rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m_leaf_vertices.data(), 0,
-                               3 * sizeof(float), 4 * n);
-    rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, m_leaf_indices.data(), 0,
-                               4 * sizeof(unsigned), n);
+    rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                               m_leaf_vertices.data(), 0, 3 * sizeof(float), 4 * n);
+    rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
+                               m_leaf_indices.data(), 0, 4 * sizeof(unsigned), n);
     rtcCommitGeometry(m_leaf_geom);
     if (!m_leaf_attached) rtcAttachGeometryByID(m_scene, m_leaf_geom, kLeafGeometryId);
     m_leaf_attached = true;
@@ -292,7 +304,8 @@ float FrameScene::ground_first(const Vec3f& org, const Vec3f& dir, float tfar, H
 
 // An Embree hit (geometry, primitive, distance, geometric normal) as our Hit; false for a
 // degenerate normal.
-bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng, Hit& hit) const {
+bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng,
+                            Hit& hit) const {
     hit.t = t;
     hit.ng = glm::normalize(ng);
     if (geom_id == kLeafGeometryId) {
@@ -314,8 +327,12 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh;
-    rh.ray.org_x = org.x; rh.ray.org_y = org.y; rh.ray.org_z = org.z;
-    rh.ray.dir_x = dir.x; rh.ray.dir_y = dir.y; rh.ray.dir_z = dir.z;
+    rh.ray.org_x = org.x;
+    rh.ray.org_y = org.y;
+    rh.ray.org_z = org.z;
+    rh.ray.dir_x = dir.x;
+    rh.ray.dir_y = dir.y;
+    rh.ray.dir_z = dir.z;
     rh.ray.tnear = 0.0f;
     rh.ray.tfar = tfar;
     rh.ray.time = 0.0f;
@@ -326,20 +343,27 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(m_scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return ground;
-    return embree_hit(rh.hit.geomID, rh.hit.primID, rh.ray.tfar, Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), hit);
+    return embree_hit(rh.hit.geomID, rh.hit.primID, rh.ray.tfar,
+                      Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), hit);
 }
 
-void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits, bool* found) const {
+void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits,
+                                  bool* found) const {
     alignas(32) int valid[kPacket];
     alignas(32) RTCRayHit8 rh;
     for (int i = 0; i < kPacket; ++i) {
         const bool active = i < count;
         valid[i] = active ? -1 : 0;
-        const Vec3f o = active ? org[i] : Vec3f(0.0f), d = active ? dir[i] : Vec3f(0.0f, 0.0f, 1.0f);
+        const Vec3f o = active ? org[i] : Vec3f(0.0f),
+                    d = active ? dir[i] : Vec3f(0.0f, 0.0f, 1.0f);
         const float tfar = ground_first(o, d, std::numeric_limits<float>::infinity(), hits[i]);
         found[i] = active && hits[i].part == HitPart::Ground;
-        rh.ray.org_x[i] = o.x; rh.ray.org_y[i] = o.y; rh.ray.org_z[i] = o.z;
-        rh.ray.dir_x[i] = d.x; rh.ray.dir_y[i] = d.y; rh.ray.dir_z[i] = d.z;
+        rh.ray.org_x[i] = o.x;
+        rh.ray.org_y[i] = o.y;
+        rh.ray.org_z[i] = o.z;
+        rh.ray.dir_x[i] = d.x;
+        rh.ray.dir_y[i] = d.y;
+        rh.ray.dir_z[i] = d.z;
         rh.ray.tnear[i] = 0.0f;
         rh.ray.tfar[i] = tfar;
         rh.ray.time[i] = 0.0f;
@@ -367,8 +391,12 @@ bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const 
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;
-    ray.org_x = org.x; ray.org_y = org.y; ray.org_z = org.z;
-    ray.dir_x = dir.x; ray.dir_y = dir.y; ray.dir_z = dir.z;
+    ray.org_x = org.x;
+    ray.org_y = org.y;
+    ray.org_z = org.z;
+    ray.dir_x = dir.x;
+    ray.dir_y = dir.y;
+    ray.dir_z = dir.z;
     ray.tnear = 0.0f;
     ray.tfar = tfar;
     ray.time = 0.0f;

@@ -29,18 +29,19 @@ enum class HitPart : std::uint8_t { None, Ground, Bark, Leaf };
 struct Hit {
     HitPart part = HitPart::None;
     float t = 0.0f;
-    Vec3f ng{0.0f};       // unit geometric normal (not yet flipped towards the ray)
-    int material = 0;     // index into the renderer's material table
-    Vec3f albedo{0.0f};   // leaves: per-leaf albedo; others: unused
+    Vec3f ng{0.0f};      // unit geometric normal (not yet flipped towards the ray)
+    int material = 0;    // index into the renderer's material table
+    Vec3f albedo{0.0f};  // leaves: per-leaf albedo; others: unused
 };
 
 // Material indices the scene resolves for each part (filled by the renderer).
 struct PartMaterials {
     int ground = 0;
-    std::vector<int> bark;  // per tree
-    std::vector<int> leaf;  // per tree
+    std::vector<int> bark;       // per tree
+    std::vector<int> leaf;       // per tree
     std::vector<int> leaf_mask;  // per tree: index into masks, -1 = analytic outline
-    std::vector<float> leaf_opacity;  // per tree: geometry_opacity of the leaf material (1 if absent)
+    std::vector<float>
+        leaf_opacity;  // per tree: geometry_opacity of the leaf material (1 if absent)
 };
 
 // Leaf outline in quad coordinates x ∈ [-1,1] (across), y ∈ [-1,1] (stem -> tip):
@@ -73,16 +74,20 @@ public:
     FrameScene& operator=(const FrameScene&) = delete;
 
     // build_ms: curve geometry (when re-created) + leaf quads + the scene commit.
-    struct BuildTimes { double build_ms = 0.0; bool static_rebuilt = false; };
+    struct BuildTimes {
+        double build_ms = 0.0;
+        bool static_rebuilt = false;
+    };
     // Ground: z = ground_height, half-extent ground_size (disabled when ground_size <= 0).
-    BuildTimes update(const scene::FrameGeometry& geometry, const scene::Camera& camera, const PartMaterials& materials,
-                      float ground_height, float ground_size);
+    BuildTimes update(const scene::FrameGeometry& geometry, const scene::Camera& camera,
+                      const PartMaterials& materials, float ground_height, float ground_size);
 
     bool intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;
     // Up to kPacket coherent rays (a pixel's camera rays) as one Embree packet query: the same
     // hits as intersect() ray by ray, traversed together. found[i] as intersect()'s result.
     static constexpr int kPacket = 8;
-    void intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits, bool* found) const;
+    void intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits,
+                          bool* found) const;
     bool occluded(const Vec3f& org, const Vec3f& dir, float tfar) const;
 
     struct LeafRecord {
@@ -100,7 +105,8 @@ public:
 
 private:
     void build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials);
-    void build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera, const PartMaterials& materials);
+    void build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera,
+                      const PartMaterials& materials);
 
     bool ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, float& t) const;
     float ground_first(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;

@@ -24,18 +24,20 @@ Vec3f clamp_max(const Vec3f& c, float limit) {
 
 // Ray origin lifted off the surface on the side of `dir`, so the new ray cannot re-hit it.
 Vec3f offset_origin(const Vec3f& p, const Vec3f& n, const Vec3f& dir) {
-    const float scale = 1e-4f * (1.0f + std::max(std::fabs(p.x), std::max(std::fabs(p.y), std::fabs(p.z))));
+    const float scale =
+        1e-4f * (1.0f + std::max(std::fabs(p.x), std::max(std::fabs(p.y), std::fabs(p.z))));
     return p + (glm::dot(dir, n) >= 0.0f ? n : -n) * scale;
 }
 }  // namespace
 
-PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, bool first_found, Sampler& sampler,
-                             const Vec3f& view_axis) const {
+PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, bool first_found,
+                             Sampler& sampler, const Vec3f& view_axis) const {
     PathResult out;
     const LightSampling mode = m_settings.light_sampling;
     const bool use_nee = mode != LightSampling::BsdfOnly;
     // The sky's strategies: NEE (shadow ray towards a sampled sky direction) and/or BSDF rays.
-    const bool sky_nee = !m_sky.black() && (mode == LightSampling::NeeOnly || (mode == LightSampling::Mis && m_settings.sky_nee));
+    const bool sky_nee = !m_sky.black() && (mode == LightSampling::NeeOnly ||
+                                            (mode == LightSampling::Mis && m_settings.sky_nee));
     Vec3f beta(1.0f);
     Vec3f org = camera_ray.origin, dir = camera_ray.direction;
     float prev_bsdf_pdf = 0.0f;
@@ -43,7 +45,8 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
     for (int depth = 0;; ++depth) {
         Hit hit;
         ++out.rays;
-        const bool found = depth == 0 ? (hit = first_hit, first_found) : m_scene.intersect(org, dir, kInf, hit);
+        const bool found =
+            depth == 0 ? (hit = first_hit, first_found) : m_scene.intersect(org, dir, kInf, hit);
         if (!found) {
             // Escaped: the sky and (inside the disc) the sun. Seen directly from the camera they
             // have no competing strategy; after a bounce, NEE sampled them too, so weight by MIS.
@@ -100,8 +103,10 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
                 ++out.rays;
                 if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf)) return;
                 float w = 1.0f;
-                if (mode == LightSampling::Mis && !last) w = power_heuristic(ls.pdf, bsdf.pdf(wo, ls.wi));
-                // A sky sample inside the sun disc still counts as sky: the two are separate lights.
+                if (mode == LightSampling::Mis && !last)
+                    w = power_heuristic(ls.pdf, bsdf.pdf(wo, ls.wi));
+                // A sky sample inside the sun disc still counts as sky: the two are separate
+                // lights.
                 (void)is_sun;
                 nee += f * ls.radiance * (w / ls.pdf);
             };
@@ -123,7 +128,8 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
             Hit h2;
             ++out.rays;
             if (!m_scene.intersect(org, dir, kInf, h2))
-                out.radiance += clamp_max(beta * (m_sky.radiance(dir) + m_sun.radiance(dir)), m_settings.indirect_clamp);
+                out.radiance += clamp_max(beta * (m_sky.radiance(dir) + m_sun.radiance(dir)),
+                                          m_settings.indirect_clamp);
             break;
         }
         if (depth >= 2) {  // Russian roulette: continue with p = min(0.95, max β), β /= p

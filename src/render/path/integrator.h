@@ -19,14 +19,14 @@ class Sky;
 
 struct PathResult {
     Vec3f radiance{0.0f};
-    bool hit = false;          // the camera ray hit geometry (coverage / alpha)
+    bool hit = false;  // the camera ray hit geometry (coverage / alpha)
     Vec3f albedo{0.0f}, normal{0.0f};
-    float depth = 0.0f;        // along the view axis; only when hit
+    float depth = 0.0f;  // along the view axis; only when hit
     std::uint32_t rays = 0;
 };
 
 struct IntegratorSettings {
-    int max_depth = 8;         // surface vertices after the camera
+    int max_depth = 8;  // surface vertices after the camera
     LightSampling light_sampling = LightSampling::Mis;
     float indirect_clamp = 0.0f;  // 0 = off
     // With Mis: does the sky get a NEE shadow ray at each vertex (else BSDF-sampled rays alone
@@ -36,8 +36,8 @@ struct IntegratorSettings {
 
 class Integrator {
 public:
-    Integrator(const FrameScene& scene, const Sun& sun, const Sky& sky, const std::vector<MaterialParams>& materials,
-               const IntegratorSettings& settings)
+    Integrator(const FrameScene& scene, const Sun& sun, const Sky& sky,
+               const std::vector<MaterialParams>& materials, const IntegratorSettings& settings)
         : m_scene(scene), m_sun(sun), m_sky(sky), m_materials(materials), m_settings(settings) {}
 
     // The path of a camera ray the caller has already intersected (first_hit/first_found, from

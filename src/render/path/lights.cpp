@@ -1,12 +1,12 @@
 #include "render/path/lights.h"
-#include "render/path/fast_trig.h"
-#include "render/path/shading_math.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
 #include "image/image_reader.h"
+#include "render/path/fast_trig.h"
+#include "render/path/shading_math.h"
 
 namespace iamatree::render {
 namespace {
@@ -25,7 +25,8 @@ Sun::Sun(const scene::Sun& desc) {
     const double len = glm::length(desc.direction);
     if (!(len > 0.0)) throw_input_error(SourceLoc{}, "sun.direction must be a non-zero vector");
     if (!(desc.angular_diameter_deg > 0.0 && desc.angular_diameter_deg < 90.0))
-        throw_input_error(SourceLoc{}, "sun.angular_diameter_deg out of range (expected 0 < d < 90)");
+        throw_input_error(SourceLoc{},
+                          "sun.angular_diameter_deg out of range (expected 0 < d < 90)");
     m_direction = Vec3f(desc.direction / len);
     orthonormal_basis(m_direction, m_tangent, m_bitangent);
     const double half = glm::radians(desc.angular_diameter_deg) * 0.5;
@@ -146,8 +147,9 @@ Sky::Sky(const scene::Sky& desc, bool ground_below) {
         for (int u = 0; u < nu; ++u) {
             const Vec2f uv((static_cast<float>(u) + 0.5f) / static_cast<float>(nu),
                            (static_cast<float>(v) + 0.5f) / static_cast<float>(nv));
-            const Vec3f L = m_kind == Kind::Environment ? m_pixels[static_cast<std::size_t>(v) * nu + u]
-                                                        : radiance(uv_to_direction(uv));
+            const Vec3f L = m_kind == Kind::Environment
+                                ? m_pixels[static_cast<std::size_t>(v) * nu + u]
+                                : radiance(uv_to_direction(uv));
             weights[static_cast<std::size_t>(v) * nu + u] = luminance(L) * std::sin(theta);
         }
     }
@@ -158,8 +160,10 @@ Sky::Sky(const scene::Sky& desc, bool ground_below) {
     if (sum > 0.0) {
         const float floor_w = static_cast<float>(0.01 * sum / static_cast<double>(weights.size()));
         for (int v = 0; v < nv; ++v) {
-            const float s = std::sin((static_cast<float>(v) + 0.5f) / static_cast<float>(nv) * kPiF);
-            const bool below = static_cast<float>(v) / static_cast<float>(nv) >= 0.5f;  // whole cell under the horizon
+            const float s =
+                std::sin((static_cast<float>(v) + 0.5f) / static_cast<float>(nv) * kPiF);
+            const bool below = static_cast<float>(v) / static_cast<float>(nv) >=
+                               0.5f;  // whole cell under the horizon
             for (int u = 0; u < nu; ++u) {
                 float& w = weights[static_cast<std::size_t>(v) * nu + u];
                 w = ground_below && below ? 0.0f : w + floor_w * s;
@@ -194,7 +198,8 @@ Vec3f Sky::radiance(const Vec3f& w) const {
         case Kind::Environment: {
             // Bilinear between texel centres: wraps around in φ, clamps at the poles.
             const Vec2f uv = direction_to_uv(w);
-            const float fx = uv.x * static_cast<float>(m_width) - 0.5f, fy = uv.y * static_cast<float>(m_height) - 0.5f;
+            const float fx = uv.x * static_cast<float>(m_width) - 0.5f,
+                        fy = uv.y * static_cast<float>(m_height) - 0.5f;
             const float x0f = std::floor(fx), y0f = std::floor(fy);
             const float tx = fx - x0f, ty = fy - y0f;
             const int x0 = static_cast<int>(x0f), y0 = static_cast<int>(y0f);

@@ -11,9 +11,9 @@
 namespace iamatree::render {
 
 struct LightSample {
-    Vec3f wi{0.0f};        // unit direction towards the light
+    Vec3f wi{0.0f};  // unit direction towards the light
     Vec3f radiance{0.0f};
-    float pdf = 0.0f;      // solid-angle density of wi
+    float pdf = 0.0f;  // solid-angle density of wi
 };
 
 class Sun {
@@ -25,7 +25,9 @@ public:
     LightSample sample(Vec2f u) const;
     // Radiance seen along w (0 outside the disc) and the pdf sample() would give to w.
     Vec3f radiance(const Vec3f& w) const { return contains(w) ? m_radiance : Vec3f(0.0f); }
-    bool contains(const Vec3f& w) const { return m_enabled && glm::dot(w, m_direction) >= m_cos_max; }
+    bool contains(const Vec3f& w) const {
+        return m_enabled && glm::dot(w, m_direction) >= m_cos_max;
+    }
     float pdf() const { return m_pdf; }
     Vec3f direction() const { return m_direction; }
 
@@ -49,8 +51,8 @@ public:
 
 private:
     int m_nu = 0, m_nv = 0;
-    std::vector<float> m_cell;        // m_nv × m_nu weights
-    std::vector<float> m_threshold;   // alias table: keep cell i if fraction < threshold[i]
+    std::vector<float> m_cell;       // m_nv × m_nu weights
+    std::vector<float> m_threshold;  // alias table: keep cell i if fraction < threshold[i]
     std::vector<std::uint32_t> m_alias;
     float m_total = 0.0f;
 };

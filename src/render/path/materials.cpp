@@ -28,7 +28,8 @@ scene::Material builtin(const std::string& name) {
 MaterialParams material_params(const scene::Material& m) {
     MaterialParams p;
     const bool layered = m.specular_weight > 0.0 || m.base_metalness > 0.0;
-    p.kind = m.geometry_thin_walled ? BsdfKind::Leaf : (layered ? BsdfKind::Layered : BsdfKind::Diffuse);
+    p.kind =
+        m.geometry_thin_walled ? BsdfKind::Leaf : (layered ? BsdfKind::Layered : BsdfKind::Diffuse);
     p.base_color = Vec3f(m.base_color);
     p.base_weight = static_cast<float>(m.base_weight);
     p.metalness = static_cast<float>(m.base_metalness);
@@ -59,8 +60,10 @@ MaterialTable build_material_table(const scene::Scene& scene) {
         scene::Material fallback;
         if (!found) {
             if (name != "bark" && name != "leaf" && name != "ground")
-                throw_input_error(SourceLoc{scene.file}, "material '" + name +
-                                                             "' is used but not defined (expected a materials/*.toml entry)");
+                throw_input_error(
+                    SourceLoc{scene.file},
+                    "material '" + name +
+                        "' is used but not defined (expected a materials/*.toml entry)");
             fallback = builtin(name);
             found = &fallback;
         }
@@ -84,8 +87,10 @@ MaterialTable build_material_table(const scene::Scene& scene) {
     // Frames with more trees than the scene lists (hand-built test geometry) use the defaults.
     table.parts.bark.push_back(resolve("bark", false));
     table.parts.leaf.push_back(resolve("leaf", true));
-    table.parts.leaf_mask.push_back(table.params[static_cast<std::size_t>(table.parts.leaf.back())].mask);
-    table.parts.leaf_opacity.push_back(table.params[static_cast<std::size_t>(table.parts.leaf.back())].opacity);
+    table.parts.leaf_mask.push_back(
+        table.params[static_cast<std::size_t>(table.parts.leaf.back())].mask);
+    table.parts.leaf_opacity.push_back(
+        table.params[static_cast<std::size_t>(table.parts.leaf.back())].opacity);
     return table;
 }
 

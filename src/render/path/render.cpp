@@ -18,7 +18,9 @@
 
 namespace iamatree::render {
 namespace {
-bool finite3(const Vec3f& c) { return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b); }
+bool finite3(const Vec3f& c) {
+    return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+}
 
 void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s,
                   const FilterSampler& filter, int x, int y, image::Film& film, TileStats& stats) {
@@ -45,13 +47,15 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             const Vec2f u = sampler.next2();
             const float dx = filter.sample(u.x), dy = filter.sample(u.y);
             const Vec2f lens = sampler.next2();
-            rays[j] = camera.generate({static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
+            rays[j] = camera.generate(
+                {static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
             org[j] = rays[j].origin;
             dir[j] = rays[j].direction;
         }
         integrator.scene().intersect_packet(org, dir, count, first, found);
         for (int j = 0; j < count; ++j) {
-            const PathResult res = integrator.trace(rays[j], first[j], found[j], samplers[j], camera.forward());
+            const PathResult res =
+                integrator.trace(rays[j], first[j], found[j], samplers[j], camera.forward());
             stats.rays += res.rays;
             if (!finite3(res.radiance)) {
                 ++stats.nonfinite;
@@ -69,8 +73,9 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     }
     if (accepted > 0) {
         const glm::dvec3 c = sum / static_cast<double>(accepted);
-        film.beauty[index] = Vec4f(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
-                                   static_cast<float>(hits) / static_cast<float>(accepted));
+        film.beauty[index] =
+            Vec4f(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
+                  static_cast<float>(hits) / static_cast<float>(accepted));
     }
     if (hits > 0) {
         film.albedo[index] = albedo / static_cast<float>(hits);
@@ -82,8 +87,8 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
 }
 }  // namespace
 
-TileStats render_tiles(const Integrator& integrator, const Camera& camera, const TileSettings& s, image::Film& film,
-                       const std::function<void(double)>& progress) {
+TileStats render_tiles(const Integrator& integrator, const Camera& camera, const TileSettings& s,
+                       image::Film& film, const std::function<void(double)>& progress) {
     const int tiles_x = (s.width + kTileSize - 1) / kTileSize;
     const int tiles_y = (s.height + kTileSize - 1) / kTileSize;
     const int tiles = tiles_x * tiles_y;
@@ -105,7 +110,9 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
             }
         }
     };
-    auto run = [&] { tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner()); };
+    auto run = [&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, tiles, 1), body, tbb::simple_partitioner());
+    };
     if (s.threads > 0) {
         tbb::task_arena arena(s.threads);
         arena.execute(run);

@@ -25,7 +25,8 @@ struct TileStats {
     std::uint64_t rays = 0, nonfinite = 0;
 };
 
-TileStats render_tiles(const Integrator& integrator, const Camera& camera, const TileSettings& settings,
-                       image::Film& film, const std::function<void(double)>& progress);
+TileStats render_tiles(const Integrator& integrator, const Camera& camera,
+                       const TileSettings& settings, image::Film& film,
+                       const std::function<void(double)>& progress);
 
 }  // namespace iamatree::render

@@ -35,13 +35,15 @@ struct PathRenderer::Impl {
           frame_scene(device, materials.masks) {
         const auto& r = s.render;
         if (r.width <= 0 || r.height <= 0 || r.width > 16384 || r.height > 16384)
-            throw_input_error(SourceLoc{s.file}, "render resolution out of range (expected 1..16384)");
+            throw_input_error(SourceLoc{s.file},
+                              "render resolution out of range (expected 1..16384)");
         if (r.spp <= 0) throw_input_error(SourceLoc{s.file}, "render.spp must be >= 1");
         if (r.max_depth <= 0) throw_input_error(SourceLoc{s.file}, "render.max_depth must be >= 1");
         filter.kind = image::filter_from_name(r.filter);
         filter.radius = static_cast<float>(r.filter_radius_px);
         if (!(filter.radius >= 0.5f && filter.radius <= 4.0f))
-            throw_input_error(SourceLoc{s.file}, "render.filter_radius_px out of range (expected 0.5..4)");
+            throw_input_error(SourceLoc{s.file},
+                              "render.filter_radius_px out of range (expected 0.5..4)");
         Camera probe(s.camera, r.width, r.height);  // validates the camera now, not at frame 1
         (void)probe;
     }
@@ -62,9 +64,9 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
         if (leaf.tree < 0) throw_internal_error("leaf with a negative tree index");
     const Camera camera(im.scene.camera, r.width, r.height);
     RenderStats stats;
-    const FrameScene::BuildTimes bt =
-        im.frame_scene.update(geometry, im.scene.camera, im.materials.parts, static_cast<float>(im.scene.ground.height),
-                              im.scene.ground.enabled ? static_cast<float>(im.scene.ground.size) : 0.0f);
+    const FrameScene::BuildTimes bt = im.frame_scene.update(
+        geometry, im.scene.camera, im.materials.parts, static_cast<float>(im.scene.ground.height),
+        im.scene.ground.enabled ? static_cast<float>(im.scene.ground.size) : 0.0f);
     stats.bvh_build_ms = bt.build_ms;
     stats.static_rebuilt = bt.static_rebuilt;
 
@@ -90,7 +92,8 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     stats.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats.rays = tiles.rays;
     stats.nonfinite_samples = tiles.nonfinite;
-    stats.mrays_per_s = stats.render_s > 0.0 ? static_cast<double>(stats.rays) / stats.render_s * 1e-6 : 0.0;
+    stats.mrays_per_s =
+        stats.render_s > 0.0 ? static_cast<double>(stats.rays) / stats.render_s * 1e-6 : 0.0;
     return stats;
 }
 

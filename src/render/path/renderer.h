@@ -14,10 +14,11 @@
 namespace iamatree::render {
 
 struct RenderStats {
-    double render_s = 0.0;          // wall time of the tile loop
-    double bvh_build_ms = 0.0;      // curve geometry (when re-created) + leaf quads + the scene commit, this frame
-    bool static_rebuilt = false;    // trunks/branches/ground changed since the last frame
-    std::uint64_t rays = 0;         // closest-hit + shadow rays
+    double render_s = 0.0;  // wall time of the tile loop
+    double bvh_build_ms =
+        0.0;  // curve geometry (when re-created) + leaf quads + the scene commit, this frame
+    bool static_rebuilt = false;  // trunks/branches/ground changed since the last frame
+    std::uint64_t rays = 0;       // closest-hit + shadow rays
     double mrays_per_s = 0.0;
     std::uint64_t nonfinite_samples = 0;  // samples rejected (NaN/inf radiance), never in the film
 };
@@ -36,11 +37,13 @@ enum class SkySampling { Auto, Nee, Bsdf };
 struct RendererOptions {
     LightSampling light_sampling = LightSampling::Mis;
     SkySampling sky_sampling = SkySampling::Auto;
-    double indirect_clamp = 0.0;    // max radiance of a path's contribution after its first bounce; 0 = off
+    double indirect_clamp =
+        0.0;  // max radiance of a path's contribution after its first bounce; 0 = off
     std::string embree_config = "max_isa=avx2";  // extra tokens are appended, never replace the pin
 };
 
-class PathRenderer {  // holds the Embree device and the frame scene (curves re-created only on change) across frames
+class PathRenderer {  // holds the Embree device and the frame scene (curves re-created only on
+                      // change) across frames
 public:
     // Validates the scene's rendering half (materials resolvable, environment readable…);
     // throws Error.

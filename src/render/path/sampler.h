@@ -19,7 +19,7 @@ namespace iamatree::render {
 
 // Dimension layout (documented in docs/RENDERING.md). Each vertex's dimensions form 4 pairs:
 // sun NEE (2), sky NEE (2), BSDF direction (2), BSDF lobe + Russian roulette (2).
-inline constexpr std::uint32_t kCameraDims = 4;   // film xy, lens uv
+inline constexpr std::uint32_t kCameraDims = 4;  // film xy, lens uv
 inline constexpr std::uint32_t kVertexDims = 8;
 inline constexpr std::uint32_t kSobolDims = kCameraDims + 2 * kVertexDims;
 
@@ -31,7 +31,8 @@ inline constexpr std::uint32_t reverse_bits(std::uint32_t x) {  // bits within b
     return __builtin_bswap32(x);
 }
 // Laine-Karras style hash in which every output bit depends only on the same or lower input
-// bits: applied to bit-reversed values, reverse(LK(reverse(x))) is a nested uniform (Owen) scramble.
+// bits: applied to bit-reversed values, reverse(LK(reverse(x))) is a nested uniform (Owen)
+// scramble.
 inline constexpr std::uint32_t laine_karras(std::uint32_t x, std::uint32_t seed) {
     x += seed;
     x ^= x * 0x6c50b47cu;
@@ -56,7 +57,8 @@ struct SecondDimensionTables {
 inline constexpr SecondDimensionTables make_second_dimension_tables() {
     SecondDimensionTables t{};
     for (int k = 0; k < 4; ++k)
-        for (std::uint32_t b = 0; b < 256; ++b) t.byte[k][b] = reverse_bits(second_dimension(b << (8 * k)));
+        for (std::uint32_t b = 0; b < 256; ++b)
+            t.byte[k][b] = reverse_bits(second_dimension(b << (8 * k)));
     return t;
 }
 inline constexpr SecondDimensionTables kSecondDimension = make_second_dimension_tables();
@@ -64,7 +66,9 @@ inline std::uint32_t reversed_second_dimension(std::uint32_t i) {
     return kSecondDimension.byte[0][i & 255u] ^ kSecondDimension.byte[1][(i >> 8) & 255u] ^
            kSecondDimension.byte[2][(i >> 16) & 255u] ^ kSecondDimension.byte[3][i >> 24];
 }
-inline constexpr float to_unit(std::uint32_t x) { return static_cast<float>(x >> 8) * 0x1p-24f; }  // [0,1), 24 bits
+inline constexpr float to_unit(std::uint32_t x) {
+    return static_cast<float>(x >> 8) * 0x1p-24f;
+}  // [0,1), 24 bits
 }  // namespace sobol
 
 // The per-(pixel, pair) scramble seeds: they do not depend on the sample, so the pixel loop
@@ -75,8 +79,8 @@ struct SobolSeeds {
     explicit SobolSeeds(std::uint64_t pixel_key) {
         for (std::uint32_t p = 0; p < kPairs; ++p) seeds(pixel_key, p, index[p], x[p], y[p]);
     }
-    static void seeds(std::uint64_t pixel_key, std::uint32_t pair, std::uint32_t& si, std::uint32_t& sx,
-                      std::uint32_t& sy) {
+    static void seeds(std::uint64_t pixel_key, std::uint32_t pair, std::uint32_t& si,
+                      std::uint32_t& sx, std::uint32_t& sy) {
         const std::uint64_t h = mix64(pixel_key + 0xd1b54a32d192ed03ULL * (pair + 1));
         si = static_cast<std::uint32_t>(h);
         sx = static_cast<std::uint32_t>(h >> 32);
@@ -91,7 +95,8 @@ public:
     Sampler(std::uint64_t seed, std::uint64_t frame_key, std::uint64_t pixel, std::uint64_t sample)
         : Sampler(pixel_key(seed, frame_key, pixel), sample) {}
     // The same, with the pixel's key computed once for all its samples (8 mix64 rounds).
-    static std::uint64_t pixel_key(std::uint64_t seed, std::uint64_t frame_key, std::uint64_t pixel) {
+    static std::uint64_t pixel_key(std::uint64_t seed, std::uint64_t frame_key,
+                                   std::uint64_t pixel) {
         return hash_words({seed, static_cast<std::uint64_t>(RngPurpose::Render), frame_key, pixel});
     }
     // seeds: SobolSeeds(pixel_key), shared by the pixel's samples (nullptr: computed per use).
@@ -131,16 +136,18 @@ private:
         // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto
         // an aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
         // (Owen scrambles written out, with the reversals shared: m_reversed_sample is reverse(k).)
-        const std::uint32_t i = sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
+        const std::uint32_t i =
+            sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
         x = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
-        y = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)));
+        y = sobol::to_unit(
+            sobol::reverse_bits(sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)));
     }
 
     float value(std::uint32_t d) {
         if (!is_sobol(d)) {
             // One SplitMix64 round over a Weyl-style combination (as the SplitMix generator does).
-            const std::uint64_t h =
-                mix64(m_pixel_key + m_sample * 0x9e3779b97f4a7c15ULL + (d + 1) * 0xd1b54a32d192ed03ULL);
+            const std::uint64_t h = mix64(m_pixel_key + m_sample * 0x9e3779b97f4a7c15ULL +
+                                          (d + 1) * 0xd1b54a32d192ed03ULL);
             return static_cast<float>(h >> 40) * 0x1p-24f;
         }
         const std::uint32_t pair = d >> 1;
