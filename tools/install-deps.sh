@@ -8,6 +8,7 @@ packages=(
   libglm-dev libtbb-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer targets
+  clang-format               # tools/check-format.sh (run by run-tests.sh)
   gnuplot-nox                # analyze --plot
 )
 missing=()
