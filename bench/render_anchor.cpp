@@ -11,7 +11,7 @@
 #include <cstring>
 #include <string>
 
-#include "app/exporters.h"
+#include "export/exporters.h"
 #include "image/exr_writer.h"
 #include "image/png_writer.h"
 #include "process_cpu.h"
@@ -60,9 +60,9 @@ int main(int argc, char** argv) {
             s.render.height = height;
         }
         const scene::FrameGeometry g = bench::anchor_frame();
-        app::export_embree_xml(s, g, scene::TessellationOptions{}, dir, "anchor");
-        app::export_obj(s, g, scene::TessellationOptions{}, dir,
-                        "anchor");  // for bench/cycles_anchor.sh
+        exporter::export_embree_xml(s, g, scene::TessellationOptions{}, dir, "anchor");
+        exporter::export_obj(s, g, scene::TessellationOptions{}, dir,
+                             "anchor");  // for bench/cycles_anchor.sh
         render::PathRenderer r(s, options);
         image::Film film;
         r.render(g, 0, film);  // warm-up (first-touch allocations, TBB start-up)

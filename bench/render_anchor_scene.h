@@ -20,7 +20,7 @@ inline scene::Scene anchor_scene() {
     s.camera.fov_deg = 40.0;
     s.sun.direction = glm::normalize(Vec3(0.5, -0.4, 0.77));
     s.sun.irradiance = {3.0, 2.9, 2.7};
-    s.sky.type = "gradient";
+    s.sky.type = scene::SkyType::Gradient;
     s.ground.size = 20.0;
     s.render.width = 640;
     s.render.height = 480;

@@ -7,8 +7,7 @@ add_custom_target(iat_version
   BYPRODUCTS ${IAT_VERSION_HEADER}
   COMMENT "git revision -> version.h" VERBATIM)
 
-# One file per subcommand (cmd_<name>.cpp); helpers of a command add themselves in the
-# area's .cmake file below with target_sources(iamatree PRIVATE ...).
+# The `iamatree` CLI: one file per subcommand (cmd_<name>.cpp), then the helpers they share.
 add_executable(iamatree
   main.cpp
   cmd_info.cpp
@@ -20,16 +19,23 @@ add_executable(iamatree
   cmd_export.cpp
   cmd_color.cpp
   cmd_palette.cpp
-  info_c3d.cpp)
+  # info: C3D details
+  info_c3d.cpp
+  # analyze, calibrate, info: loading and analysis options
+  descriptor_cli.cpp
+  # render: plan, one frame, run statistics; progress; the default scene
+  render_plan.cpp
+  render_frame.cpp
+  render_stats.cpp
+  progress.cpp
+  render_common.cpp)
 target_include_directories(iamatree PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(iamatree PRIVATE
-  iamatree::pipeline iamatree::render_path iamatree::image iamatree::scene iamatree::sim
-  iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion iamatree::core
-  CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb OpenImageIO::OpenImageIO iat_warnings)
+  iamatree::pipeline iamatree::render_path iamatree::export iamatree::image iamatree::scene
+  iamatree::sim iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion
+  iamatree::core CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb iat_warnings)
 set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_dependencies(iamatree iat_version)
-include(motion.cmake OPTIONAL)
-include(descriptors.cmake OPTIONAL)
-include(sim.cmake OPTIONAL)
-include(color.cmake OPTIONAL)
-include(render.cmake OPTIONAL)
+# The default scene (scenes/figure1.toml) is found in the source tree the binary was built from.
+set_property(SOURCE render_common.cpp
+  APPEND PROPERTY COMPILE_DEFINITIONS IAT_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

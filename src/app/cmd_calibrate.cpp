@@ -2,6 +2,7 @@
 // descriptor over a motion set (the paper scales all five motions by the same factors).
 #include <memory>
 
+#include "app/cli_choice.h"
 #include "app/commands.h"
 #include "app/descriptor_cli.h"
 #include "core/log.h"
@@ -13,7 +14,7 @@ namespace {
 struct CalibrateOptions {
     DescriptorCliOptions common;
     std::string output;
-    std::string mode = "robust";
+    descriptors::CalibrationMode mode = descriptors::CalibrationMode::Robust;
 };
 
 int run_calibrate(const CalibrateOptions& o) {
@@ -26,8 +27,8 @@ int run_calibrate(const CalibrateOptions& o) {
     Calibration c = calibrate(ptrs, o.mode);
     c.motions = o.common.motions;
     save_calibration(c, o.output);
-    inform("wrote " + o.output + " (" + c.mode + ", " + std::to_string(tables.size()) +
-           " motions)");
+    inform("wrote " + o.output + " (" + std::string(enum_name(c.mode)) + ", " +
+           std::to_string(tables.size()) + " motions)");
     return 0;
 }
 
@@ -39,9 +40,8 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
                                    "Scaling ranges of every descriptor over a motion set (JSON)");
     add_descriptor_cli_options(*sub, o->common);
     sub->add_option("-o,--output", o->output, "Calibration JSON to write")->required();
-    sub->add_option("--mode", o->mode,
-                    "robust (p1/p99, default) or minmax (the paper's literal min/max)")
-        ->check(CLI::IsMember({"robust", "minmax"}));
+    add_choice_option(*sub, "--mode", o->mode,
+                      "robust (p1/p99) or minmax (the paper's literal min/max)");
     sub->callback([&exit_code, o] { exit_code = run_calibrate(*o); });
 }
 

@@ -5,11 +5,12 @@
 #include <memory>
 #include <optional>
 
+#include "app/cli_choice.h"
 #include "app/commands.h"
-#include "app/exporters.h"
 #include "app/render_common.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "export/exporters.h"
 #include "pipeline/scene_animation.h"
 #include "scene/frame_range.h"
 #include "scene/scene.h"
@@ -21,7 +22,8 @@ namespace iamatree::app {
 namespace {
 
 struct ExportOptions {
-    std::string scene, format = "obj", output = "output/export", cache;
+    std::string scene, output = "output/export", cache;
+    exporter::ExportFormat format = exporter::ExportFormat::Obj;
     std::optional<int> frame;
     int sides = 12, segments = 16;
     std::vector<std::string> defines;
@@ -51,7 +53,6 @@ int run_export(const ExportOptions& o) {
     scene::FrameGeometry geometry;
     if (animation) geometry = animation->frame_geometry(frame);
     geometry.frame = frame;
-    scene::assign_materials(scene, geometry);
 
     scene::TessellationOptions t;
     t.sides = o.sides;
@@ -59,12 +60,14 @@ int run_export(const ExportOptions& o) {
     char stem[256];
     std::snprintf(stem, sizeof stem, "%s.%04d", fs::path(scene.file).stem().string().c_str(),
                   frame);
-    const ExportResult r = o.format == "obj"
-                               ? export_obj(scene, geometry, t, o.output, stem)
-                               : export_embree_xml(scene, geometry, t, o.output, stem);
+    using exporter::ExportFormat;
+    const exporter::ExportResult r =
+        o.format == ExportFormat::Obj
+            ? exporter::export_obj(scene, geometry, t, o.output, stem)
+            : exporter::export_embree_xml(scene, geometry, t, o.output, stem);
     std::printf("Saved: '%s' (%zu bark triangles, %zu leaves)\n",
                 fs::absolute(r.main_file).string().c_str(), r.triangles, r.leaves);
-    if (o.format == "embree-xml")
+    if (o.format == ExportFormat::EmbreeXml)
         std::printf(
             "Render it with: pathtracer -c %s\n",
             fs::absolute(fs::path(o.output) / (std::string(stem) + ".ecs")).string().c_str());
@@ -81,9 +84,8 @@ void add_export_command(CLI::App& app, int& exit_code) {
     sub->add_option("scene", o->scene, "Scene file (TOML); default scenes/figure1.toml");
     sub->add_option("--frame", o->frame,
                     "Frame to export (default: the scene's first render frame)");
-    sub->add_option("--format", o->format,
-                    "obj (Blender & co.) or embree-xml (Embree's pathtracer tutorial)")
-        ->check(CLI::IsMember({"obj", "embree-xml"}));
+    add_choice_option(*sub, "--format", o->format,
+                      "obj (Blender & co.) or embree-xml (Embree's pathtracer tutorial)");
     sub->add_option("-o,--output", o->output, "Output directory (default output/export)");
     sub->add_option("-D,--define", o->defines, "Override a scene value: -D camera.fov_deg=30");
     sub->add_option("--cache", o->cache, "Use a simulation cache instead of simulating");

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/descriptor_cli.h"
 #include "app/info_c3d.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -118,15 +119,7 @@ void add_info_command(CLI::App& app, int& exit_code) {
     args->pose_option = sub->add_option(
         "--pose", args->pose,
         "Also print the world positions (metres, Z up) and CoM of this frame (0-based)");
-    sub->add_option("--units", args->load.units,
-                    "Length unit of the file: m, cm, mm, in or cmu (default: inferred from the "
-                    "stature for BVH, "
-                    "from the file for C3D)");
-    sub->add_option("--up-axis", args->load.up_axis,
-                    "Up axis of the file: x, y or z (default: BVH y, C3D as stored)");
-    sub->add_option("--roles", args->load.roles_file,
-                    "TOML file overriding joint -> role (see docs/MOTION.md)");
-    sub->add_option("--markerset", args->load.markerset, "C3D marker set name or TOML file");
+    add_load_options(*sub, args->load);
     sub->callback([&exit_code, args] { exit_code = run_info(*args); });
 }
 

@@ -1,248 +1,59 @@
 // `iamatree render [SCENE]`: scene file -> simulation (once) -> per frame: FrameGeometry ->
 // path tracer -> EXR (+ PNG through the view transform), each written atomically.
-// Options and output naming: docs/CLI.md.
-#include <OpenImageIO/imageio.h>
-#include <sys/resource.h>
-
+// Options and output naming: docs/CLI.md. The three steps live in render_plan.h (options ->
+// scene, frames, animation), render_frame.h (one frame) and render_stats.h (--stats-json).
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <optional>
 
+#include "app/cli_choice.h"
 #include "app/commands.h"
 #include "app/progress.h"
-#include "app/render_common.h"
+#include "app/render_frame.h"
+#include "app/render_plan.h"
+#include "app/render_stats.h"
 #include "app/version.h"
-#include "core/atomic_file.h"
-#include "core/error.h"
 #include "core/log.h"
-#include "image/exr_writer.h"
-#include "image/png_writer.h"
-#include "image/view_transform.h"
-#include "pipeline/scene_animation.h"
 #include "render/path/renderer.h"
 #include "scene/frame_range.h"
-#include "scene/output_pattern.h"
-#include "scene/scene.h"
-#include "scene/tessellate.h"
-
-namespace fs = std::filesystem;
 
 namespace iamatree::app {
 namespace {
 
-struct RenderOptions {
-    std::string scene;
-    std::string frames, res, output, stats_json, progress = "auto", cache;
-    std::optional<int> spp, threads;
-    std::optional<std::uint64_t> seed;
-    bool lock_seed = false, skip_existing = false, list_frames = false;
-    double progress_interval_s = 10.0;
-    std::vector<std::string> defines;
-};
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double peak_rss_mb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
-// The overrides the options stand for, after the user's own -D (so options win).
-std::vector<std::string> option_defines(const RenderOptions& o) {
-    std::vector<std::string> d = o.defines;
-    if (!o.frames.empty()) d.push_back("render.frames=" + toml_quote(o.frames));
-    if (o.spp) d.push_back("render.spp=" + std::to_string(*o.spp));
-    if (o.threads) d.push_back("render.threads=" + std::to_string(*o.threads));
-    if (o.seed) d.push_back("render.seed=" + std::to_string(*o.seed));
-    if (o.lock_seed) d.push_back("render.lock_seed=true");
-    if (!o.output.empty()) d.push_back("output=" + toml_quote(o.output));
-    if (!o.res.empty()) {
-        unsigned w = 0, h = 0;
-        char tail = 0;
-        if (std::sscanf(o.res.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 ||
-            w > 16384 || h > 16384)
-            throw_input_error(
-                "", 0,
-                "--res '" + o.res + "': expected WIDTHxHEIGHT, e.g. 1280x720 (1 to 16384 each)");
-        d.push_back("render.width=" + std::to_string(w));
-        d.push_back("render.height=" + std::to_string(h));
-    }
-    // On a Slurm allocation, default to the CPUs granted rather than every core of the node.
-    if (!o.threads) {
-        if (const char* s = std::getenv("SLURM_CPUS_PER_TASK"); s && std::atoi(s) > 0)
-            d.push_back(std::string("render.threads=") + std::to_string(std::atoi(s)));
-    }
-    return d;
-}
-
-// A finished frame from an earlier run of the same scene and sample count.
-bool valid_existing(const std::string& exr, const scene::Scene& scene) {
-    std::error_code ec;
-    if (!fs::is_regular_file(exr, ec)) return false;
-    auto in = OIIO::ImageInput::open(exr);
-    if (!in) return false;
-    const OIIO::ImageSpec& spec = in->spec();
-    const bool same = spec.get_string_attribute("sceneHash") == scene.hash &&
-                      spec.get_int_attribute("samplesPerPixel", -1) == scene.render.spp &&
-                      spec.width == scene.render.width && spec.height == scene.render.height;
-    in->close();
-    return same;
-}
-
 int run_render(const RenderOptions& o) {
     const auto t_start = std::chrono::steady_clock::now();
-    const std::string scene_path = o.scene.empty() ? default_scene_path() : o.scene;
-    const std::vector<std::string> defines = option_defines(o);
-    scene::Scene scene = scene::load_scene(scene_path, defines);
-    const double load_s = seconds_since(t_start);
-
-    // Frames: the scene's (or --frames) range; none given -> the middle of the performance.
-    std::vector<int> frames;
-    if (!scene.render.frames.empty())
-        frames = scene::parse_frame_range(scene.render.frames, "frames");
-    std::string pattern = scene.output;
-    const bool png_only = fs::path(pattern).extension() == ".png";
-    auto outputs = [&](int f) {
-        const std::string main = scene::expand_output_pattern(pattern, f);
-        return std::make_pair(png_only ? std::string() : main,
-                              png_only ? main : scene::replace_extension(main, ".png"));
-    };
-
-    if (o.list_frames && !frames.empty()) {
-        std::printf("%s\n", scene::format_frame_range(frames).c_str());
-        return 0;
-    }
-
-    // Simulate once (or read a cache) — every frame of a chunk comes from the same animation,
-    // so frames do not depend on where a farm splits the range.
-    const auto t_sim = std::chrono::steady_clock::now();
-    std::optional<pipeline::SceneAnimation> animation;
-    if (!o.cache.empty()) {
-        animation = pipeline::SceneAnimation::read_cache(o.cache);
-    } else if (!scene.trees.empty()) {
-        inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
-        animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
-    }
-    const double simulate_s = seconds_since(t_sim);
-    const int frame_count = animation ? animation->frame_count() : 0;
-    if (frames.empty()) frames = {frame_count > 0 ? frame_count / 2 : 0};
+    RenderPlan plan = plan_render(o, !o.list_frames);
     if (o.list_frames) {
-        std::printf("%s\n", scene::format_frame_range(frames).c_str());
+        std::printf("%s\n", scene::format_frame_range(plan.frames).c_str());
         return 0;
     }
-    if (animation) {
-        for (int f : frames)
-            if (f < 0 || f >= frame_count)
-                throw_input_error(scene.file, 0,
-                                  "frame " + std::to_string(f) +
-                                      " is outside the animation (frames 0-" +
-                                      std::to_string(frame_count - 1) + " at " +
-                                      std::to_string(scene.render.fps) + " fps)");
-    }
-    if (frames.size() > 1 && !scene::has_frame_token(pattern))
-        pattern = scene::with_frame_token(pattern);
-
-    render::PathRenderer renderer(scene);
-    const image::ViewTransform view{image::view_from_name(scene.render.view),
-                                    scene.render.exposure_ev};
-    const ProgressMode mode = progress_mode_from_name(o.progress);
-    const std::string software = std::string("iamatree ") + kVersion;
-    const std::string command_line = process_command_line();
-
-    nlohmann::json stats = {
-        {"software", software},
-        {"command_line", command_line},
-        {"scene", scene.file},
-        {"scene_hash", scene.hash},
-        {"seed", scene.render.seed},
-        {"lock_seed", scene.render.lock_seed},
-        {"threads", scene.render.threads},
-        {"spp", scene.render.spp},
-        {"resolution", {scene.render.width, scene.render.height}},
-        {"embree_config", renderer.embree_config()},
-        {"frames_requested", scene::format_frame_range(frames)},
-        {"time_s", {{"load", load_s}, {"simulate", simulate_s}}},
-        {"frames", nlohmann::json::array()},
-    };
-    auto save_stats = [&] {
-        if (o.stats_json.empty()) return;
-        stats["peak_rss_mb"] = peak_rss_mb();
-        stats["time_s"]["total"] = seconds_since(t_start);
-        write_file_atomically(o.stats_json, stats.dump(2) + "\n");
-    };
-
+    render::PathRenderer renderer(plan.scene);
+    const FrameContext context{plan,
+                               renderer,
+                               {plan.scene.render.view, plan.scene.render.exposure_ev},
+                               resolve_progress_mode(o.progress),
+                               o.progress_interval_s,
+                               std::string("iamatree ") + kVersion,
+                               process_command_line()};
+    RunStats stats(o.stats_json, plan, renderer.embree_config(), context.software,
+                   context.command_line, t_start);
     image::Film film;
-    int rendered = 0, skipped = 0;
-    for (int f : frames) {
-        const auto [exr, png] = outputs(f);
-        if (o.skip_existing && !exr.empty() && valid_existing(exr, scene)) {
-            std::printf("Skipped: '%s' (already rendered with this scene and spp)\n", exr.c_str());
+    for (int f : plan.frames) {
+        const FrameOutputs out = plan.outputs(f);
+        if (o.skip_existing && frame_is_current(plan, out)) {
+            std::printf("Skipped: '%s' (already rendered with this scene and spp)\n",
+                        out.exr.c_str());
             std::fflush(stdout);
-            ++skipped;
+            stats.add_skipped();
             continue;
         }
-        scene::FrameGeometry geometry;
-        if (animation) geometry = animation->frame_geometry(f);
-        geometry.frame = f;
-        scene::assign_materials(scene, geometry);
-
-        FrameProgress progress(mode, f, scene.render.spp, o.progress_interval_s);
-        const auto t_frame = std::chrono::steady_clock::now();
-        const render::RenderStats rs = renderer.render(
-            geometry, f, film, [&progress](double fraction) { progress.update(fraction); });
-        progress.update(1.0);
-        progress.finish();
-
-        const auto t_write = std::chrono::steady_clock::now();
-        if (!exr.empty()) {
-            image::ExrMetadata meta = renderer.metadata(f, rs);
-            meta.software = software;
-            meta.command_line = command_line;
-            meta.extra.emplace_back("sceneHash", scene.hash);
-            meta.extra.emplace_back("sceneFile", scene.file);
-            meta.extra.emplace_back("viewTransform", view.describe());
-            image::write_exr(film, exr, meta);
-            std::printf("Saved: '%s'\n", exr.c_str());
-        }
-        image::write_png(film, png, view, software);
-        std::printf("Saved: '%s'\n", png.c_str());
-        const double write_s = seconds_since(t_write);
-        const double frame_s = seconds_since(t_frame);
-        std::printf(
-            "Fra:%d | Time:%s (%.2f s) | %.2f Mrays/s | BVH build %.1f ms%s | %zu leaves%s\n", f,
-            format_hms(frame_s).c_str(), frame_s, rs.mrays_per_s, rs.bvh_build_ms,
-            rs.static_rebuilt ? " (static rebuilt)" : "", geometry.leaves.size(),
-            rs.nonfinite_samples
-                ? (" | " + std::to_string(rs.nonfinite_samples) + " non-finite samples rejected")
-                      .c_str()
-                : "");
-        std::fflush(stdout);
-        stats["frames"].push_back({{"frame", f},
-                                   {"exr", exr},
-                                   {"png", png},
-                                   {"leaves", geometry.leaves.size()},
-                                   {"render_s", rs.render_s},
-                                   {"bvh_build_ms", rs.bvh_build_ms},
-                                   {"static_rebuilt", rs.static_rebuilt},
-                                   {"rays", rs.rays},
-                                   {"mrays_per_s", rs.mrays_per_s},
-                                   {"nonfinite_samples", rs.nonfinite_samples},
-                                   {"write_s", write_s},
-                                   {"frame_s", frame_s}});
-        ++rendered;
-        save_stats();
+        stats.add_frame(render_frame(context, f, film));
+        stats.save();
     }
-    save_stats();
-    inform("rendered " + std::to_string(rendered) + " frame(s)" +
-           (skipped ? ", skipped " + std::to_string(skipped) : "") + " in " +
-           format_hms(seconds_since(t_start)));
+    stats.save();
+    inform("rendered " + std::to_string(stats.rendered()) + " frame(s)" +
+           (stats.skipped() ? ", skipped " + std::to_string(stats.skipped()) : "") + " in " +
+           format_hms(stats.elapsed_s()));
     return 0;
 }
 
@@ -276,9 +87,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option("--stats-json", o->stats_json, "Write run and per-frame statistics as JSON");
     sub->add_option("--cache", o->cache,
                     "Use a simulation cache (iamatree simulate -o) instead of simulating");
-    sub->add_option("--progress", o->progress,
-                    "auto (bar on a terminal, else lines), bar, lines, none")
-        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
+    add_choice_option(*sub, "--progress", o->progress,
+                      "auto = a bar on a terminal, else lines (for farm log parsers)");
     sub->add_option("--progress-interval", o->progress_interval_s,
                     "Seconds between progress lines (default 10)")
         ->check(CLI::Range(0.0, 3600.0));

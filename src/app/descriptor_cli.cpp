@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 
+#include "app/cli_choice.h"
 #include "core/error.h"
 
 namespace iamatree::app {
@@ -13,29 +14,31 @@ void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o) {
         ->check(CLI::ExistingFile);
     sub.add_option("--rate", o.analysis.rate_hz, "Analysis rate in Hz (default 200, the paper's)")
         ->check(CLI::Range(1.0, 10000.0));
-    sub.add_option("--weights", o.analysis.weights,
-                   "Joint weights: uniform (default) or mass (de Leva)")
-        ->check(CLI::IsMember({"uniform", "mass"}));
-    sub.add_option("--window", o.analysis.window, "Sliding windows: trailing (default) or centred")
-        ->check(CLI::IsMember({"trailing", "centred", "centered"}));
+    add_choice_option(sub, "--weights", o.analysis.weights,
+                      "Joint weights: uniform or mass (de Leva segment masses)");
+    add_choice_option(sub, "--window", o.analysis.window, "Sliding windows (trailing or centred)");
     sub.add_option(
            "--lowpass", o.lowpass_hz,
            "Zero-phase 4th-order Butterworth on positions at this cutoff (Hz); off by default")
         ->check(CLI::PositiveNumber);
-    sub.add_option("--gaps", o.analysis.gaps, "NaN gaps: fail (default) or skip (NaN rows)")
-        ->check(CLI::IsMember({"fail", "skip"}));
-    sub.add_option("--units", o.load.units, "Input units override: mm, cm, m, in")
-        ->check(CLI::IsMember({"mm", "cm", "m", "in"}));
-    sub.add_option("--up-axis", o.load.up_axis, "Input up axis override: x, y, z")
-        ->check(CLI::IsMember({"x", "y", "z"}));
-    sub.add_option("--markerset", o.load.markerset, "C3D marker set name or TOML file");
-    sub.add_option("--roles", o.load.roles_file, "BVH joint->role override (TOML)");
+    add_choice_option(sub, "--gaps", o.analysis.gaps, "NaN gaps: fail, or skip (NaN rows)");
+    add_load_options(sub, o.load);
+}
+
+void add_load_options(CLI::App& sub, motion::LoadOptions& load) {
+    add_choice_option(sub, "--units", load.units,
+                      "Length unit of the file (default: from the file for C3D, inferred from "
+                      "the stature for BVH)");
+    add_choice_option(sub, "--up-axis", load.up_axis,
+                      "Up axis of the file (default: BVH y, C3D as stored)");
+    sub.add_option("--roles", load.roles_file,
+                   "BVH: TOML file overriding joint -> role (docs/MOTION.md)");
+    sub.add_option("--markerset", load.markerset, "C3D marker set name or TOML file");
 }
 
 descriptors::DescriptorTable load_and_analyze(const std::string& path,
                                               const DescriptorCliOptions& o) {
     descriptors::AnalysisOptions a = o.analysis;
-    if (a.window == "centered") a.window = "centred";
     a.lowpass = o.lowpass_hz > 0.0;
     if (a.lowpass) a.lowpass_hz = o.lowpass_hz;
     const motion::Motion m = motion::load_motion(path, o.load);

@@ -20,6 +20,8 @@ struct DescriptorCliOptions {
 };
 
 void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o);
+// How motions are loaded (--units, --up-axis, --roles, --markerset); `info` uses it too.
+void add_load_options(CLI::App& sub, motion::LoadOptions& load);
 
 // Loads and analyses one motion with the options (lowpass_hz > 0 switches the filter on).
 descriptors::DescriptorTable load_and_analyze(const std::string& path,

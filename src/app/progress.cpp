@@ -11,12 +11,9 @@
 
 namespace iamatree::app {
 
-ProgressMode progress_mode_from_name(const std::string& name) {
-    if (name == "auto") return isatty(STDERR_FILENO) ? ProgressMode::Bar : ProgressMode::Lines;
-    if (name == "bar") return ProgressMode::Bar;
-    if (name == "lines") return ProgressMode::Lines;
-    if (name == "none") return ProgressMode::None;
-    throw_input_error("", 0, "--progress '" + name + "': expected auto, bar, lines or none");
+ProgressMode resolve_progress_mode(ProgressMode mode) {
+    if (mode != ProgressMode::Auto) return mode;
+    return isatty(STDERR_FILENO) ? ProgressMode::Bar : ProgressMode::Lines;
 }
 
 std::string format_hms(double seconds) {

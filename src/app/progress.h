@@ -6,12 +6,23 @@
 //      Fra:12 Sample 32/64 | Elapsed:00:00:10 | Remaining:00:00:10
 //    which is what Deadline/OpenCue progress parsers scrape.
 #include <chrono>
+#include <span>
 #include <string>
+
+#include "core/enum_names.h"
 
 namespace iamatree::app {
 
 enum class ProgressMode { Auto, Bar, Lines, None };
-ProgressMode progress_mode_from_name(const std::string& name);  // auto|bar|lines|none
+inline constexpr EnumName<ProgressMode> kProgressModeNames[] = {{ProgressMode::Auto, "auto"},
+                                                                {ProgressMode::Bar, "bar"},
+                                                                {ProgressMode::Lines, "lines"},
+                                                                {ProgressMode::None, "none"}};
+constexpr std::span<const EnumName<ProgressMode>> enum_names(ProgressMode) {
+    return kProgressModeNames;
+}
+// Auto resolved: a bar when stderr is a terminal, else lines.
+ProgressMode resolve_progress_mode(ProgressMode mode);
 
 std::string format_hms(double seconds);  // 00:01:02 (hours grow past 99)
 

@@ -152,13 +152,11 @@ LeafPalette parse_leaf_palette(const TomlTable& root) {
     if (auto value = root.table("value")) {
         p.value_lo = value->number("low", p.value_lo, 0.0, 10.0);
         p.value_hi = value->number("high", p.value_hi, 0.0, 10.0);
-        const std::string dir = value->choice("direction", "result", {"result", "text"});
-        p.value_direction = dir == "text" ? ValueDirection::Text : ValueDirection::Result;
+        p.value_direction = value->choice("direction", p.value_direction);
         value->reject_unknown();
     }
     if (auto chroma = root.table("chroma")) {
-        const std::string mode = chroma->choice("mode", "fixed", {"fixed", "ellipse"});
-        p.chroma_mode = mode == "ellipse" ? ChromaMode::Ellipse : ChromaMode::Fixed;
+        p.chroma_mode = chroma->choice("mode", p.chroma_mode);
         // Every key is read in both modes, so switching `mode` is a one-word edit.
         p.chroma = chroma->number("value", p.chroma, 0.0, 50.0);
         p.ellipse_major = chroma->number("major", p.ellipse_major, 0.0, 50.0);

@@ -11,10 +11,12 @@
 //          i.e. every constant-value slice is an ellipse (semi-axes a, b, major axis at hue θm),
 //          every constant-hue slice an ellipse in (chroma, value); h = 0 means no value term.
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "color/munsell_spec.h"
+#include "core/enum_names.h"
 #include "core/math.h"
 
 namespace iamatree {
@@ -24,7 +26,15 @@ class TomlTable;
 namespace iamatree::color {
 
 enum class ValueDirection { Result, Text };
+inline constexpr EnumName<ValueDirection> kValueDirectionNames[] = {
+    {ValueDirection::Result, "result"}, {ValueDirection::Text, "text"}};
+constexpr std::span<const EnumName<ValueDirection>> enum_names(ValueDirection) {
+    return kValueDirectionNames;
+}
 enum class ChromaMode { Fixed, Ellipse };
+inline constexpr EnumName<ChromaMode> kChromaModeNames[] = {{ChromaMode::Fixed, "fixed"},
+                                                            {ChromaMode::Ellipse, "ellipse"}};
+constexpr std::span<const EnumName<ChromaMode>> enum_names(ChromaMode) { return kChromaModeNames; }
 
 struct LeafPalette {
     std::string name = "autumn-to-spring";

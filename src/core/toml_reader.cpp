@@ -5,14 +5,10 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/strings.h"
 
 namespace iamatree {
 namespace {
-std::string join(const std::vector<std::string>& items) {
-    std::string s;
-    for (size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + items[i];
-    return s;
-}
 std::string fmt_num(double x) {
     std::ostringstream os;
     os.precision(10);
@@ -99,14 +95,6 @@ std::string TomlTable::string(const std::string& key, const std::string& default
 std::string TomlTable::required_string(const std::string& key) const {
     if (!has(key)) fail(key, "missing (expected a string)");
     return string(key, "");
-}
-
-std::string TomlTable::choice(const std::string& key, const std::string& default_value,
-                              const std::vector<std::string>& choices) const {
-    std::string v = string(key, default_value);
-    for (const auto& c : choices)
-        if (c == v) return v;
-    fail(key, "unknown value '" + v + "' (expected one of: " + join(choices) + ")");
 }
 
 std::vector<double> TomlTable::number_array(const std::string& key) const {

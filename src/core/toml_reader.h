@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/math.h"
 
 namespace iamatree {
@@ -33,9 +34,14 @@ public:
     bool boolean(const std::string& key, bool default_value) const;
     std::string string(const std::string& key, const std::string& default_value) const;
     std::string required_string(const std::string& key) const;
-    // One of `choices` (error lists them).
-    std::string choice(const std::string& key, const std::string& default_value,
-                       const std::vector<std::string>& choices) const;
+    // One value of a closed vocabulary (core/enum_names.h); an unknown name is an error that
+    // lists the accepted ones.
+    template <class E>
+    E choice(const std::string& key, E default_value) const {
+        const std::string v = string(key, std::string(enum_name(default_value)));
+        if (auto e = enum_from_name<E>(v)) return *e;
+        fail(key, "unknown value '" + v + "' (expected one of: " + enum_choices_text<E>() + ")");
+    }
     // [x, y, z] of numbers.
     Vec3 vec3(const std::string& key, const Vec3& default_value) const;
     Vec3 required_vec3(const std::string& key) const;

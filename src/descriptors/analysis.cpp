@@ -28,11 +28,6 @@ using motion::Role;
 void check_options(const AnalysisOptions& o) {
     auto bad = [](const std::string& what) { throw_input_error("", 0, what); };
     if (!(o.rate_hz > 0.0 && o.rate_hz <= 10000.0)) bad("analysis rate must be in (0, 10000] Hz");
-    if (o.weights != "uniform" && o.weights != "mass")
-        bad("unknown weights '" + o.weights + "' (expected uniform or mass)");
-    window_align_from_name(o.window);
-    if (o.gaps != "fail" && o.gaps != "skip")
-        bad("unknown gap policy '" + o.gaps + "' (expected fail or skip)");
     for (double w :
          {o.flow_window_s, o.time_window_s, o.space_window_s, o.weight_window_s, o.shape_block_s})
         if (!(w > 0.0 && w <= 60.0)) bad("descriptor windows must be in (0, 60] s");
@@ -74,9 +69,18 @@ int window_frames(double seconds, double rate_hz) {
     return n < 1 ? 1 : static_cast<int>(n);
 }
 
+std::map<std::string, int> column_windows(const AnalysisOptions& o) {
+    return {{"shape_directional", window_frames(o.shape_block_s, o.rate_hz)},
+            {"flow_effort", window_frames(o.flow_window_s, o.rate_hz)},
+            {"time_effort", window_frames(o.time_window_s, o.rate_hz)},
+            {"time_effort_1", 1},
+            {"space_effort", window_frames(o.space_window_s, o.rate_hz)},
+            {"weight_effort", window_frames(o.weight_window_s, o.rate_hz)}};
+}
+
 DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOptions& o) {
     check_options(o);
-    const WindowAlign align = window_align_from_name(o.window);
+    const WindowAlign align = o.window;
     if (input.frame_count < 2 || input.point_count() == 0)
         throw_input_error(input.source, 0,
                           "motion has fewer than 2 frames or no points; nothing to analyse");
@@ -124,7 +128,7 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     used.push_back(root);
     if (lhip >= 0) used.push_back(lhip);
     if (rhip >= 0) used.push_back(rhip);
-    if (o.gaps == "fail") fail_on_gap(m, used, o.rate_hz);
+    if (o.gaps == GapPolicy::Fail) fail_on_gap(m, used, o.rate_hz);
 
     if (o.lowpass) lowpass_positions(owned.positions, n, m.point_count(), o.rate_hz, o.lowpass_hz);
 
@@ -134,16 +138,16 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     std::vector<double> point_weights;
     try {
         com = motion::center_of_mass(m);
-        if (o.weights == "mass") point_weights = motion::point_mass_weights(m);
+        if (o.weights == JointWeights::Mass) point_weights = motion::point_mass_weights(m);
     } catch (const Error& e) {
-        if (o.weights == "mass") throw;
+        if (o.weights == JointWeights::Mass) throw;
         warn(m.source + ": " + e.message() + "; CoM falls back to the mean of the joints");
         com.assign(static_cast<std::size_t>(n), Vec3(0.0));
         for (int k = 0; k < n; ++k)
             for (int q = 0; q < joints.size(); ++q)
                 com[static_cast<std::size_t>(k)] += joints.alpha[q] * m.at(k, joints.index[q]);
     }
-    if (o.weights == "mass") reweight(joints, point_weights);
+    if (o.weights == JointWeights::Mass) reweight(joints, point_weights);
 
     const SeriesView x{m.positions.data(), n, m.point_count()};
     // Per-thread buffers reused across calls: the v/a/j arrays are ~10 MB for a 30 s capture and
@@ -153,6 +157,7 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
 
     DescriptorTable t;
     t.rate_hz = o.rate_hz;
+    t.window_frames = column_windows(o);
     t.time_s.resize(static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k) t.time_s[static_cast<std::size_t>(k)] = k / o.rate_hz;
     auto col = [&t](const char* name) -> std::vector<double>& { return t.columns[name]; };

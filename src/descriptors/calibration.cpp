@@ -11,10 +11,7 @@
 
 namespace iamatree::descriptors {
 
-Calibration calibrate(const std::vector<const DescriptorTable*>& tables, const std::string& mode) {
-    if (mode != "robust" && mode != "minmax")
-        throw_input_error("", 0,
-                          "unknown calibration mode '" + mode + "' (expected robust or minmax)");
+Calibration calibrate(const std::vector<const DescriptorTable*>& tables, CalibrationMode mode) {
     if (tables.empty()) throw_input_error("", 0, "calibration needs at least one motion");
     Calibration c;
     c.mode = mode;
@@ -36,8 +33,8 @@ Calibration calibrate(const std::vector<const DescriptorTable*>& tables, const s
         r.max = values.back();
         r.p1 = percentile_sorted(values, 1.0);
         r.p99 = percentile_sorted(values, 99.0);
-        r.lo = mode == "robust" ? r.p1 : r.min;
-        r.hi = mode == "robust" ? r.p99 : r.max;
+        r.lo = mode == CalibrationMode::Robust ? r.p1 : r.min;
+        r.hi = mode == CalibrationMode::Robust ? r.p99 : r.max;
         c.ranges[name] = r;
     }
     return c;
@@ -48,7 +45,7 @@ void save_calibration(const Calibration& c, const std::string& path) {
     j["format"] = "iamatree-calibration";
     j["version"] = c.version;
     j["rate_hz"] = c.rate_hz;
-    j["mode"] = c.mode;
+    j["mode"] = std::string(enum_name(c.mode));
     nlohmann::ordered_json d = nlohmann::ordered_json::object();
     for (const std::string& name : descriptor_names()) {
         auto it = c.ranges.find(name);
@@ -83,8 +80,9 @@ Calibration load_calibration(const std::string& path) {
     if (!j.contains("rate_hz") || !j["rate_hz"].is_number() || !(j["rate_hz"].get<double>() > 0.0))
         fail("\"rate_hz\" missing or not a positive number");
     c.rate_hz = j["rate_hz"].get<double>();
-    c.mode = j.value("mode", std::string("robust"));
-    if (c.mode != "robust" && c.mode != "minmax") fail("\"mode\" must be robust or minmax");
+    const auto mode = enum_from_name<CalibrationMode>(j.value("mode", std::string("robust")));
+    if (!mode) fail("\"mode\" must be one of: " + enum_choices_text<CalibrationMode>());
+    c.mode = *mode;
     if (!j.contains("descriptors") || !j["descriptors"].is_object())
         fail("\"descriptors\" object missing");
     for (const auto& [name, v] : j["descriptors"].items()) {

@@ -13,7 +13,7 @@ namespace iamatree::descriptors {
 // mode "robust": lo/hi = p1/p99 over all finite frames of all tables; "minmax": lo/hi = min/max.
 // All tables must share one rate. Throws an input error for an unknown mode or empty input.
 Calibration calibrate(const std::vector<const DescriptorTable*>& tables,
-                      const std::string& mode = "robust");
+                      CalibrationMode mode = CalibrationMode::Robust);
 
 // Versioned JSON; errors name the file.
 Calibration load_calibration(const std::string& path);

@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "descriptors/analysis.h"
 
 namespace iamatree::descriptors {
 namespace {
@@ -62,6 +63,11 @@ DescriptorTable read_descriptor_csv(const std::string& path, double rate_hz) {
                           "not a descriptor CSV (expected the header '" + csv_header(false) + "')");
     DescriptorTable t;
     t.rate_hz = rate_hz;
+    // A CSV does not record its options; its columns are taken as analysed with the defaults
+    // (the summary JSON beside it has the options actually used).
+    AnalysisOptions defaults;
+    defaults.rate_hz = rate_hz;
+    t.window_frames = column_windows(defaults);
     const auto& names = descriptor_names();
     for (const auto& n : names) t.columns[n];
     int lineno = 1;

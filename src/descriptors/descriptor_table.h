@@ -3,8 +3,11 @@
 // descriptor (names = the CSV header of `iamatree analyze`), plus the calibration that scales
 // them to [0, 1]. The mapping reads columns by name, so any descriptor can drive any parameter.
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
+
+#include "core/enum_names.h"
 
 namespace iamatree::descriptors {
 
@@ -22,6 +25,13 @@ struct DescriptorTable {
     double rate_hz = 200.0;
     std::vector<double> time_s;                          // one per analysis frame
     std::map<std::string, std::vector<double>> columns;  // name -> values (same length as time_s)
+    // The window each column was computed with, in frames at rate_hz, written by the analysis
+    // (descriptors::column_windows) and read by the mapping; absent = 1 (per frame).
+    std::map<std::string, int> window_frames;
+    int window_of(const std::string& name) const {
+        auto it = window_frames.find(name);
+        return it == window_frames.end() ? 1 : it->second;
+    }
     int frame_count() const { return static_cast<int>(time_s.size()); }
     // Throws an input error naming the column if absent.
     const std::vector<double>& column(const std::string& name) const;
@@ -33,10 +43,19 @@ struct Range {
     // Statistics over the calibration set (informative; lo/hi are min/max or p1/p99 of these).
     double min = 0.0, max = 1.0, p1 = 0.0, p99 = 1.0;
 };
+// How a calibration picks each descriptor's range: p1/p99 (robust to outliers) or min/max
+// (the paper's literal wording).
+enum class CalibrationMode { Robust, MinMax };
+inline constexpr EnumName<CalibrationMode> kCalibrationModeNames[] = {
+    {CalibrationMode::Robust, "robust"}, {CalibrationMode::MinMax, "minmax"}};
+constexpr std::span<const EnumName<CalibrationMode>> enum_names(CalibrationMode) {
+    return kCalibrationModeNames;
+}
+
 struct Calibration {
     int version = 1;
     double rate_hz = 200.0;
-    std::string mode = "robust";  // "robust" (p1/p99) or "minmax"
+    CalibrationMode mode = CalibrationMode::Robust;
     std::map<std::string, Range> ranges;
     std::vector<std::string> motions;  // sources of the calibration set (informative)
     // clamp((x - lo) / (hi - lo), 0, 1); hi == lo gives 0.5. Throws if name is absent.

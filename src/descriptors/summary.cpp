@@ -48,8 +48,8 @@ std::string summary_json(const DescriptorTable& t, const std::string& source,
     j["rate_hz"] = t.rate_hz;
     j["frames"] = t.frame_count();
     j["interpolant"] = "natural cubic spline";
-    j["options"] = {{"weights", o.weights},
-                    {"window", o.window},
+    j["options"] = {{"weights", std::string(enum_name(o.weights))},
+                    {"window", std::string(enum_name(o.window))},
                     {"flow_window_s", o.flow_window_s},
                     {"time_window_s", o.time_window_s},
                     {"time_1_window_frames", 1},
@@ -59,7 +59,7 @@ std::string summary_json(const DescriptorTable& t, const std::string& source,
                     {"shape_joints", "hands"},
                     {"lowpass", o.lowpass ? nlohmann::ordered_json(o.lowpass_hz)
                                           : nlohmann::ordered_json(nullptr)},
-                    {"gaps", o.gaps},
+                    {"gaps", std::string(enum_name(o.gaps))},
                     {"com_model", "de Leva male"}};
     nlohmann::ordered_json d = nlohmann::ordered_json::object();
     auto num = [](double v) {

@@ -8,13 +8,6 @@
 
 namespace iamatree::descriptors {
 
-WindowAlign window_align_from_name(const std::string& name) {
-    if (name == "trailing") return WindowAlign::Trailing;
-    if (name == "centred" || name == "centered") return WindowAlign::Centred;
-    throw_input_error("", 0,
-                      "unknown window alignment '" + name + "' (expected trailing or centred)");
-}
-
 FrameRange window_range(int k, int T, WindowAlign align, int kmin, int kmax) {
     int lo, hi;
     if (align == WindowAlign::Trailing) {

@@ -4,13 +4,21 @@
 //   centred:  W_T(k) = { k-⌊T/2⌋, …, k+⌈T/2⌉-1 }
 // Both are clipped to the frames where the quantity is valid ([kmin, kmax]), so a window shrinks
 // at the sequence ends and is never padded (T = 1 is the instantaneous value).
-#include <string>
+#include <span>
 #include <vector>
+
+#include "core/enum_names.h"
 
 namespace iamatree::descriptors {
 
 enum class WindowAlign { Trailing, Centred };
-WindowAlign window_align_from_name(const std::string& name);  // throws for an unknown label
+inline constexpr EnumName<WindowAlign> kWindowAlignNames[] = {
+    {WindowAlign::Trailing, "trailing"},
+    {WindowAlign::Centred, "centred"},
+    {WindowAlign::Centred, "centered", kAlias}};
+constexpr std::span<const EnumName<WindowAlign>> enum_names(WindowAlign) {
+    return kWindowAlignNames;
+}
 
 struct FrameRange {
     int lo = 0, hi = 0;  // inclusive

@@ -32,27 +32,4 @@ float Filter::evaluate_1d(float x) const {
     return 0.0f;
 }
 
-FilterKind filter_from_name(const std::string& name) {
-    if (name == "box") return FilterKind::Box;
-    if (name == "triangle") return FilterKind::Triangle;
-    if (name == "gaussian") return FilterKind::Gaussian;
-    if (name == "blackman-harris") return FilterKind::BlackmanHarris;
-    throw_input_error(SourceLoc{}, "unknown reconstruction filter '" + name +
-                                       "' (expected box, triangle, gaussian or blackman-harris)");
-}
-
-const char* filter_name(FilterKind kind) {
-    switch (kind) {
-        case FilterKind::Box:
-            return "box";
-        case FilterKind::Triangle:
-            return "triangle";
-        case FilterKind::Gaussian:
-            return "gaussian";
-        case FilterKind::BlackmanHarris:
-            return "blackman-harris";
-    }
-    return "?";
-}
-
 }  // namespace iamatree::image

@@ -3,11 +3,19 @@
 // centre with density ∝ the filter over its support [-radius, radius]² (filter importance
 // sampling), so the pixel is the plain mean of its samples, stored in that pixel only (no
 // splatting into neighbours, so tiles never race). All filters here are non-negative.
-#include <string>
+#include <span>
+
+#include "core/enum_names.h"
 
 namespace iamatree::image {
 
 enum class FilterKind { Box, Triangle, Gaussian, BlackmanHarris };
+inline constexpr EnumName<FilterKind> kFilterKindNames[] = {
+    {FilterKind::Box, "box"},
+    {FilterKind::Triangle, "triangle"},
+    {FilterKind::Gaussian, "gaussian"},
+    {FilterKind::BlackmanHarris, "blackman-harris"}};
+constexpr std::span<const EnumName<FilterKind>> enum_names(FilterKind) { return kFilterKindNames; }
 
 struct Filter {
     FilterKind kind = FilterKind::BlackmanHarris;
@@ -17,9 +25,5 @@ struct Filter {
     float evaluate(float dx, float dy) const { return evaluate_1d(dx) * evaluate_1d(dy); }
     float evaluate_1d(float x) const;
 };
-
-// "box" | "triangle" | "gaussian" | "blackman-harris"; throws an input error otherwise.
-FilterKind filter_from_name(const std::string& name);
-const char* filter_name(FilterKind kind);
 
 }  // namespace iamatree::image

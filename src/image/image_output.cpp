@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/strings.h"
 #include "image/image_output_oiio.h"
 
 namespace iamatree::image {
@@ -31,9 +32,7 @@ void write_oiio_atomically(const std::filesystem::path& path, const std::string&
 void write_srgb8_image(const std::filesystem::path& path, int width, int height,
                        const std::vector<std::uint8_t>& rgb,
                        const std::vector<std::pair<std::string, std::string>>& attributes) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lower(path.extension().string());
     std::string format;
     if (ext == ".png")
         format = "png";

@@ -40,11 +40,4 @@ std::string ViewTransform::describe() const {
     return buf;
 }
 
-ViewKind view_from_name(const std::string& name) {
-    if (name == "srgb") return ViewKind::Srgb;
-    if (name == "filmic") return ViewKind::Filmic;
-    throw_input_error(SourceLoc{},
-                      "unknown view transform '" + name + "' (expected srgb or filmic)");
-}
-
 }  // namespace iamatree::image

@@ -6,13 +6,18 @@
 //   filmic: Narkowicz's fit of the ACES RRT+ODT per channel on 0.6·v (so mid-grey 0.18 maps
 //           near the sRGB view's value): f(x) = x(2.51x + 0.03) / (x(2.43x + 0.59) + 0.14),
 //           clamped to [0,1], then the sRGB OETF. Highlights roll off instead of clipping.
+#include <span>
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/math.h"
 
 namespace iamatree::image {
 
 enum class ViewKind { Srgb, Filmic };
+inline constexpr EnumName<ViewKind> kViewKindNames[] = {{ViewKind::Filmic, "filmic"},
+                                                        {ViewKind::Srgb, "srgb"}};
+constexpr std::span<const EnumName<ViewKind>> enum_names(ViewKind) { return kViewKindNames; }
 
 struct ViewTransform {
     ViewKind kind = ViewKind::Filmic;
@@ -22,7 +27,6 @@ struct ViewTransform {
     std::string describe() const;  // for PNG metadata, e.g. "filmic (ACES fit), exposure +0.0 EV"
 };
 
-ViewKind view_from_name(const std::string& name);  // "srgb" | "filmic"; throws an input error
 float srgb_oetf(float v);
 
 }  // namespace iamatree::image

@@ -10,17 +10,9 @@
 namespace iamatree::mapping {
 
 ControlSample lerp(const ControlSample& a, const ControlSample& b, double t) {
-    auto l = [t](double x, double y) { return x + (y - x) * t; };
     ControlSample s;
-    s.center_offset = a.center_offset + (b.center_offset - a.center_offset) * t;
-    s.rest_length_scale = l(a.rest_length_scale, b.rest_length_scale);
-    s.spring_factor = l(a.spring_factor, b.spring_factor);
-    s.m1_z = l(a.m1_z, b.m1_z);
-    s.leaf_rate = l(a.leaf_rate, b.leaf_rate);
-    s.leaf_vz = l(a.leaf_vz, b.leaf_vz);
-    s.leaf_spread = l(a.leaf_spread, b.leaf_spread);
-    s.leaf_hue = l(a.leaf_hue, b.leaf_hue);
-    s.leaf_value = l(a.leaf_value, b.leaf_value);
+    for_each_control_field(
+        [&](Parameter, auto member) { s.*member = a.*member + (b.*member - a.*member) * t; });
     return s;
 }
 
@@ -55,32 +47,28 @@ ControlSample Controls::at_time(double t_s) const {
     return at(static_cast<long long>(k), x - k);
 }
 
-namespace {
-
-// The window (frames at 200 Hz) `iamatree analyze` computes each column with (paper windows).
-int native_window(const std::string& column) {
-    static const std::map<std::string, int> k = {{"flow_effort", 20},   {"time_effort", 10},
-                                                 {"time_effort_1", 1},  {"space_effort", 10},
-                                                 {"weight_effort", 20}, {"shape_directional", 10}};
-    auto it = k.find(column);
-    return it == k.end() ? 1 : it->second;
-}
-
-}  // namespace
-
-ColumnSource resolve_column(const MappingRow& row, const std::string& base, double rate_hz) {
-    const int native = native_window(base);
-    if (row.window == native) return {base, 1};
-    // A different window is built from the per-frame column by a trailing mean in the mapping.
-    std::string per_frame = base == "time_effort" ? "time_effort_1" : (native == 1 ? base : "");
-    if (per_frame.empty())
-        throw_input_error(
-            row.file, row.line,
-            "descriptor " + base + " is computed by analyze with a window of " +
-                std::to_string(native) + " frames; window " + std::to_string(row.window) +
-                " is not available (expected window = " + std::to_string(native) + ")");
-    const int extra = std::max(1, static_cast<int>(std::lround(row.window * rate_hz / 200.0)));
-    return {per_frame, extra};
+ColumnSource resolve_column(const MappingRow& row, const std::string& base,
+                            const descriptors::DescriptorTable& table) {
+    // Rows give windows in frames at 200 Hz (the paper's); the table's are at its own rate.
+    const double per_200 = table.rate_hz / 200.0;
+    const int native = table.window_of(base);
+    const int wanted = std::max(1, static_cast<int>(std::lround(row.window * per_200)));
+    if (wanted == native) return {base, 1};
+    // A different window is built from the per-frame column by a trailing mean in the mapping:
+    // the column itself when it is per-frame, else its per-frame twin `<base>_1` if analysed.
+    std::string per_frame;
+    if (native == 1)
+        per_frame = base;
+    else if (table.columns.count(base + "_1") && table.window_of(base + "_1") == 1)
+        per_frame = base + "_1";
+    if (per_frame.empty()) {
+        const std::string n200 = std::to_string(std::lround(native / per_200));
+        throw_input_error(row.file, row.line,
+                          "descriptor " + base + " is computed by analyze with a window of " +
+                              n200 + " frames; window " + std::to_string(row.window) +
+                              " is not available (expected window = " + n200 + ")");
+    }
+    return {per_frame, wanted};
 }
 
 namespace {
@@ -131,36 +119,13 @@ double apply_row(const MappingRow& row, const descriptors::Range& r, double x) {
                           : row.range_lo + n * (row.range_hi - row.range_lo);
 }
 
+void set_component(Vec3& field, int component, double v) { field[component] = v; }
+void set_component(double& field, int, double v) { field = v; }
+
 void assign(ControlSample& s, Parameter p, int component, double v) {
-    switch (p) {
-        case Parameter::CenterOffset:
-            s.center_offset[component] = v;
-            break;
-        case Parameter::RestLengthScale:
-            s.rest_length_scale = v;
-            break;
-        case Parameter::SpringFactor:
-            s.spring_factor = v;
-            break;
-        case Parameter::M1Z:
-            s.m1_z = v;
-            break;
-        case Parameter::LeafRate:
-            s.leaf_rate = v;
-            break;
-        case Parameter::LeafVz:
-            s.leaf_vz = v;
-            break;
-        case Parameter::LeafSpread:
-            s.leaf_spread = v;
-            break;
-        case Parameter::LeafHue:
-            s.leaf_hue = v;
-            break;
-        case Parameter::LeafValue:
-            s.leaf_value = v;
-            break;
-    }
+    for_each_control_field([&](Parameter q, auto member) {
+        if (q == p) set_component(s.*member, component, v);
+    });
 }
 
 }  // namespace
@@ -170,11 +135,11 @@ Controls compute_controls(const Mapping& mapping, const descriptors::DescriptorT
     const std::size_t n = table.time_s.size();
     std::vector<ControlSample> samples(std::max<std::size_t>(n, 1));
     for (const MappingRow& row : mapping.rows) {
-        const bool vector = row.parameter == Parameter::CenterOffset;
-        const int components = vector ? 3 : 1;
+        const int components = parameter_components(row.parameter);
+        const bool vector = components == 3;
         for (int c = 0; c < components; ++c) {
             const std::string base = vector ? row.descriptor + "_" + "xyz"[c] : row.descriptor;
-            const ColumnSource src = resolve_column(row, base, table.rate_hz);
+            const ColumnSource src = resolve_column(row, base, table);
             const std::vector<double> x = read_series(row, table, src);
             const descriptors::Range& r = range_of(row, calibration, src.column);
             // Gaps (NaN) hold the last valid control; before the first, the neutral value.

@@ -6,21 +6,10 @@
 
 #include "core/math.h"
 #include "descriptors/descriptor_table.h"
+#include "mapping/control_fields.h"
 #include "mapping/mapping.h"
 
 namespace iamatree::mapping {
-
-// Neutral values are what an unmapped parameter keeps (and the "no input" state).
-struct ControlSample {
-    Vec3 center_offset{0.0};  // [m]
-    double rest_length_scale = 1.0;
-    double spring_factor = 0.02;  // f (ks = kd = 1e-3 f)
-    double m1_z = -1.0;           // paper: m1 initially (0, 0, -1)
-    double leaf_rate = 0.0;       // fraction of rate_max
-    double leaf_vz = -1.0;        // paper: unit velocity (0, 0, -1)
-    double leaf_spread = 0.0;
-    double leaf_hue = 0.5, leaf_value = 0.5;
-};
 
 // a + (b - a) t, field by field.
 ControlSample lerp(const ControlSample& a, const ControlSample& b, double t);
@@ -60,6 +49,7 @@ struct ColumnSource {
     std::string column;
     int extra_window = 1;
 };
-ColumnSource resolve_column(const MappingRow& row, const std::string& column_base, double rate_hz);
+ColumnSource resolve_column(const MappingRow& row, const std::string& column_base,
+                            const descriptors::DescriptorTable& table);
 
 }  // namespace iamatree::mapping

@@ -9,17 +9,6 @@
 
 namespace iamatree::mapping {
 
-const std::vector<std::string>& parameter_names() {
-    static const std::vector<std::string> k = {
-        "center_offset", "rest_length_scale", "spring_factor", "m1_z",      "leaf_rate",
-        "leaf_vz",       "leaf_spread",       "leaf_hue",      "leaf_value"};
-    return k;
-}
-
-std::string parameter_name(Parameter p) {
-    return parameter_names().at(static_cast<std::size_t>(p));
-}
-
 const std::string& default_mapping_text() {
     static const std::string k =
 #include "mapping/table1_embedded.inc"
@@ -41,18 +30,36 @@ std::string known_descriptors(bool vector) {
     return s;
 }
 
+// A row's output range must stay inside its parameter's domain (mapping/control_fields.h).
+void check_domain(const TomlTable& t, const std::string& param, Domain d, double a, double b) {
+    const double lo = std::min(a, b), hi = std::max(a, b);
+    switch (d) {
+        case Domain::Any:
+            return;
+        case Domain::Positive:
+            if (lo <= 0.0)
+                t.fail("range", param + " must stay positive (expected e.g. [0.8, 1.2])");
+            return;
+        case Domain::NonNegative:
+            if (lo < 0.0) t.fail("range", param + " must not be negative");
+            return;
+        case Domain::Fraction:
+            if (lo < 0.0 || hi > 1.0)
+                t.fail("range", param + " is a fraction (expected a range within [0, 1])");
+            return;
+    }
+}
+
 MappingRow parse_row(const TomlTable& t) {
     MappingRow r;
     r.file = t.file();
     r.line = t.line();
-    const std::string param = t.choice("parameter", "", parameter_names());
-    if (param.empty())
-        t.fail("parameter", "missing (expected one of the parameters of docs/MAPPING.md)");
-    r.parameter = static_cast<Parameter>(
-        std::find(parameter_names().begin(), parameter_names().end(), param) -
-        parameter_names().begin());
+    if (!t.has("parameter"))
+        t.fail("parameter", "missing (expected one of: " + enum_choices_text<Parameter>() + ")");
+    r.parameter = t.choice("parameter", Parameter{});
+    const std::string param(enum_name(r.parameter));
     r.descriptor = t.required_string("descriptor");
-    const bool vector = r.parameter == Parameter::CenterOffset;
+    const bool vector = parameter_components(r.parameter) == 3;
     const bool ok = vector ? is_column(r.descriptor + "_x") && is_column(r.descriptor + "_y") &&
                                  is_column(r.descriptor + "_z")
                            : is_column(r.descriptor);
@@ -60,15 +67,12 @@ MappingRow parse_row(const TomlTable& t) {
         t.fail("descriptor", "unknown descriptor '" + r.descriptor + "' for " + param +
                                  " (expected one of: " + known_descriptors(vector) + ")");
     r.window = static_cast<int>(t.integer("window", 1, 1, 2000));
-    r.scaling = t.choice("scaling", "calibrated", {"calibrated", "raw"}) == "raw"
-                    ? Scaling::Raw
-                    : Scaling::Calibrated;
+    r.scaling = t.choice("scaling", Scaling::Calibrated);
     const auto range = t.number_array("range");
     if (range.size() != 2) t.fail("range", "expected [lo, hi] (2 numbers)");
     r.range_lo = range[0];
     r.range_hi = range[1];
-    const std::string dir = t.choice("direction", "increasing", {"increasing", "decreasing"});
-    r.decreasing = dir == "decreasing";
+    r.decreasing = t.choice("direction", Direction::Increasing) == Direction::Decreasing;
     r.clamp = t.boolean("clamp", true);
     r.scale = t.number("scale", 1.0, -1e12, 1e12);
     r.effect = t.string("effect", "");
@@ -84,16 +88,7 @@ MappingRow parse_row(const TomlTable& t) {
     } else if (t.has("scale")) {
         t.fail("scale", "scale applies to raw scaling only (calibrated rows use range)");
     }
-    if (r.parameter == Parameter::RestLengthScale && std::min(r.range_lo, r.range_hi) <= 0.0)
-        t.fail("range", "rest_length_scale must stay positive (expected e.g. [0.8, 1.2])");
-    if (r.parameter == Parameter::SpringFactor && std::min(r.range_lo, r.range_hi) < 0.0)
-        t.fail("range", "spring_factor must not be negative");
-    if ((r.parameter == Parameter::LeafRate || r.parameter == Parameter::LeafHue ||
-         r.parameter == Parameter::LeafValue) &&
-        (std::min(r.range_lo, r.range_hi) < 0.0 || std::max(r.range_lo, r.range_hi) > 1.0))
-        t.fail("range", param + " is a fraction (expected a range within [0, 1])");
-    if (r.parameter == Parameter::LeafSpread && std::min(r.range_lo, r.range_hi) < 0.0)
-        t.fail("range", "leaf_spread must not be negative");
+    check_domain(t, param, parameter_domain(r.parameter), r.range_lo, r.range_hi);
     t.reject_unknown();
     return r;
 }
@@ -115,7 +110,7 @@ Mapping parse_mapping(const TomlTable& root) {
         MappingRow r = parse_row(t);
         if (!seen.insert(r.parameter).second)
             throw_input_error(r.file, r.line,
-                              "parameter " + parameter_name(r.parameter) +
+                              "parameter " + std::string(enum_name(r.parameter)) +
                                   " is already driven by an earlier row (one row per parameter)");
         m.rows.push_back(std::move(r));
     }

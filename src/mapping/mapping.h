@@ -1,30 +1,26 @@
 #pragma once
 // The descriptor -> physical parameter mapping (the paper's Table 1) as data, read from TOML
 // (docs/MAPPING.md; default scenes/mappings/table1.toml, embedded in the binary).
+#include <span>
 #include <string>
 #include <vector>
 
 #include "core/toml_reader.h"
+#include "mapping/control_fields.h"
 
 namespace iamatree::mapping {
 
-// What a row drives. Each parameter is driven by at most one row; an unmapped parameter keeps
-// its neutral value (ControlSample defaults).
-enum class Parameter {
-    CenterOffset,     // Vec3 [m] added to the centre particle's rest position (vector row)
-    RestLengthScale,  // L = L0 * scale, all 9 springs
-    SpringFactor,     // f: ks = kd = 1e-3 * f (paper units, sim/lattice.h)
-    M1Z,              // m1.z of every branch spline
-    LeafRate,         // fraction of leaves.rate_max (particles/s per emitter)
-    LeafVz,           // v.z at birth [paper velocity units]
-    LeafSpread,       // v.x, v.y uniform in [-spread, spread] at birth [paper velocity units]
-    LeafHue,          // hue control in [0, 1] (the palette maps it to a Munsell hue)
-    LeafValue,        // value control in [0, 1] (the palette maps it to a Munsell value)
-};
-const std::vector<std::string>& parameter_names();  // TOML names, in enum order
-std::string parameter_name(Parameter p);
-
+// How a row turns a descriptor value into the parameter (docs/MAPPING.md "Scaling").
 enum class Scaling { Calibrated, Raw };
+inline constexpr EnumName<Scaling> kScalingNames[] = {{Scaling::Calibrated, "calibrated"},
+                                                      {Scaling::Raw, "raw"}};
+constexpr std::span<const EnumName<Scaling>> enum_names(Scaling) { return kScalingNames; }
+
+// Calibrated rows: does the parameter grow or shrink with the descriptor?
+enum class Direction { Increasing, Decreasing };
+inline constexpr EnumName<Direction> kDirectionNames[] = {{Direction::Increasing, "increasing"},
+                                                          {Direction::Decreasing, "decreasing"}};
+constexpr std::span<const EnumName<Direction>> enum_names(Direction) { return kDirectionNames; }
 
 struct MappingRow {
     std::string descriptor;  // column of the descriptor table ("com_offset" -> _x/_y/_z)

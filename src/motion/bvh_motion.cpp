@@ -4,18 +4,13 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/strings.h"
 #include "motion/forward_kinematics.h"
 #include "motion/resample.h"
 #include "motion/units.h"
 
 namespace iamatree::motion {
 namespace {
-
-std::string lower(std::string s) {
-    for (char& c : s)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return s;
-}
 
 bool zero_length_end_site(const BvhJoint& j) { return j.end_site && glm::length(j.offset) <= 1e-9; }
 
@@ -75,7 +70,8 @@ double bvh_stature_raw(const BvhFile& bvh, const RoleArray& r) {
 
 Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
     const int nj = static_cast<int>(bvh.joints.size());
-    const AxisMap axes = axis_map(options.up_axis.empty() ? "y" : options.up_axis, bvh.source);
+    const std::string up = options.up_axis ? std::string(enum_name(*options.up_axis)) : "y";
+    const AxisMap axes = axis_map(up, bvh.source);
 
     // Body points: not dummy roots, not zero-length End Sites.
     std::vector<SkeletonNode> nodes(nj);
@@ -101,7 +97,7 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
     if (std::abs(m.fps - std::round(m.fps)) <= 1e-9 * m.fps)
         m.fps = std::round(m.fps);  // 30, not 30.000000000000004
     m.frame_count = bvh.frame_count;
-    m.up_axis_in = options.up_axis.empty() ? "y" : lower(options.up_axis);
+    m.up_axis_in = up;
 
     std::vector<int> point_of(nj, -1);
     for (int i = 0; i < nj; ++i)
@@ -155,7 +151,8 @@ Motion bvh_to_motion(const BvhFile& bvh, const LoadOptions& options) {
                          extent.end());
         raw_height = extent[k];
     }
-    m.units_in = options.units.empty() ? infer_units_from_stature(raw_height) : options.units;
+    m.units_in = options.units ? std::string(enum_name(*options.units))
+                               : infer_units_from_stature(raw_height);
     const double scale = metres_per_unit(m.units_in, bvh.source);
     m.stature_m = raw_height * scale;
     for (Vec3& p : m.positions) p *= scale;

@@ -8,26 +8,22 @@
 
 #include "core/error.h"
 #include "core/log.h"
+#include "core/strings.h"
 #include "motion/marker_set.h"
 
 namespace iamatree::motion {
 namespace {
 
-std::string lower(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 // Metres per file unit: the --units option wins, else POINT:UNITS, else millimetres.
 double metres_per_unit(const C3dFile& f, const LoadOptions& o, std::string& units_in) {
-    const std::string u = lower(o.units.empty() ? f.units : o.units);
+    if (o.units == LengthUnit::Cmu)
+        throw_input_error(SourceLoc{}, "--units cmu is a BVH unit (expected mm, cm, m or in)");
+    const std::string u = o.units ? std::string(enum_name(*o.units)) : lower(f.units);
     units_in = u;
     if (u == "mm" || u == "millimeters" || u == "millimetres") return 0.001;
     if (u == "cm" || u == "centimeters" || u == "centimetres") return 0.01;
     if (u == "m" || u == "meters" || u == "metres") return 1.0;
     if (u == "in" || u == "inch" || u == "inches") return 0.0254;
-    if (!o.units.empty())
-        throw_input_error(SourceLoc{}, "--units '" + o.units + "' (expected mm, cm, m or in)");
     if (!u.empty())
         warn(f.name + ": POINT:UNITS '" + f.units + "' is not mm/cm/m/in; assuming millimetres");
     units_in = "mm";
@@ -104,10 +100,7 @@ Motion c3d_to_motion(const C3dFile& f, const LoadOptions& o, C3dLoadReport* repo
     m.fps = f.rate_hz;
     m.frame_count = f.frame_count;
     rep.metres_per_unit = metres_per_unit(f, o, m.units_in);
-    const std::string up = lower(o.up_axis);
-    if (!up.empty() && up != "x" && up != "y" && up != "z")
-        throw_input_error(SourceLoc{}, "--up-axis '" + o.up_axis + "' (expected x, y or z)");
-    m.up_axis_in = up.empty() ? "z" : up;
+    m.up_axis_in = o.up_axis ? std::string(enum_name(*o.up_axis)) : "z";
     const char up_c = m.up_axis_in[0];
 
     std::vector<MarkerSet> owned;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/strings.h"
 
 namespace iamatree::motion {
 
@@ -19,8 +20,6 @@ extern const int kEmbeddedMarkerSetCount;
 }  // namespace detail
 
 namespace {
-
-char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 
 // Iterative glob with backtracking to the last '*': linear-ish, no recursion.
 bool glob(std::string_view p, std::string_view s) {

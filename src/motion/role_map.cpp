@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/error.h"
+#include "core/strings.h"
 #include "core/toml_reader.h"
 
 namespace iamatree::motion {
@@ -51,12 +52,6 @@ Limb limb_of(const std::string& base) {
 }
 
 bool is_separator(char c) { return c == '_' || c == '-' || c == '.' || c == ' ' || c == '|'; }
-
-std::string lower(std::string s) {
-    for (char& c : s)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return s;
-}
 
 std::string strip_separators(const std::string& s) {
     std::string out;

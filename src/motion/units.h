@@ -1,11 +1,29 @@
 #pragma once
 // Length units and up axes of input files, and their conversion to the project frame
 // (right-handed, Z up, metres).
+#include <span>
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/math.h"
 
 namespace iamatree::motion {
+
+// What a user may name with --units.
+// cmu: the CMU mocap database's BVH unit (inches / 0.45 = 5.644 cm), BVH only.
+enum class LengthUnit { Mm, Cm, M, In, Cmu };
+inline constexpr EnumName<LengthUnit> kLengthUnitNames[] = {{LengthUnit::Mm, "mm"},
+                                                            {LengthUnit::Cm, "cm"},
+                                                            {LengthUnit::M, "m"},
+                                                            {LengthUnit::In, "in"},
+                                                            {LengthUnit::Cmu, "cmu"}};
+constexpr std::span<const EnumName<LengthUnit>> enum_names(LengthUnit) { return kLengthUnitNames; }
+
+// The file's up axis, for --up-axis / `up_axis`.
+enum class UpAxis { X, Y, Z };
+inline constexpr EnumName<UpAxis> kUpAxisNames[] = {
+    {UpAxis::X, "x"}, {UpAxis::Y, "y"}, {UpAxis::Z, "z"}};
+constexpr std::span<const EnumName<UpAxis>> enum_names(UpAxis) { return kUpAxisNames; }
 
 // Metres per unit for "m", "cm", "mm", "in", "cmu" (CMU mocap: inches / 0.45 = 5.644 cm); any
 // other name is an input error naming `context`.

@@ -49,11 +49,11 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     // 2. Calibration: "scene" = over all the scene's motions (the paper: the same scaling for all).
     std::unique_ptr<descriptors::Calibration> scene_calibration;
     for (const scene::TreeSpec& spec : trees)
-        if (spec.calibration == "scene" && !scene_calibration) {
+        if (spec.calibration.is_scene() && !scene_calibration) {
             std::vector<const descriptors::DescriptorTable*> all;
             for (const auto& t : tables) all.push_back(&t);
-            scene_calibration =
-                std::make_unique<descriptors::Calibration>(descriptors::calibrate(all, "robust"));
+            scene_calibration = std::make_unique<descriptors::Calibration>(
+                descriptors::calibrate(all, descriptors::CalibrationMode::Robust));
         }
 
     // 3. Mapping -> controls -> simulations.
@@ -64,11 +64,11 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     for (std::size_t i = 0; i < trees.size(); ++i) {
         const scene::TreeSpec& spec = trees[i];
         descriptors::Calibration cal;
-        if (spec.calibration == "scene") {
+        if (spec.calibration.is_scene()) {
             cal = *scene_calibration;
         } else {
-            cal = descriptors::load_calibration(spec.calibration);
-            descriptors::check_compatible(cal, tables[i], spec.calibration);
+            cal = descriptors::load_calibration(spec.calibration.file);
+            descriptors::check_compatible(cal, tables[i], spec.calibration.file);
         }
         if (tables[i].rate_hz != rate)
             throw_internal_error("descriptor tables of one scene have different rates");

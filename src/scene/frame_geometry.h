@@ -10,12 +10,11 @@
 namespace iamatree::scene {
 
 // The trunk: a straight generalized cylinder, radius linear from r0 (at p0) to r1 (at p1).
-// Material fields are indices the renderer resolves; the pipeline leaves them 0 and the
-// renderer maps each tree's TreeSpec::bark_material / leaf_material names to its own table.
+// Materials are not here: the renderer maps each tree's TreeSpec::bark_material /
+// leaf_material names (FrameGeometry::trees[i] is the scene's trees[i]) to its own table.
 struct TrunkGeometry {
     Vec3f p0{0.0f}, p1{0.0f, 0.0f, 1.0f};
     float r0 = 0.05f, r1 = 0.03f;
-    int material = 0;  // index into Scene::materials
 };
 
 // A branch: generalized cylinder around the cubic Hermite curve of the paper's equation (1),
@@ -23,7 +22,6 @@ struct TrunkGeometry {
 struct BranchGeometry {
     Vec3f p0{0.0f}, m0{0.0f, 0.0f, 1.0f}, p1{0.0f}, m1{0.0f, 0.0f, -1.0f};
     float r0 = 0.03f, r1 = 0.01f;
-    int material = 0;
 };
 
 // A leaf billboard. The renderer faces it to the camera and rotates it about the view axis by

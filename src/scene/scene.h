@@ -4,10 +4,14 @@
 // (scene/scene_file.cpp); every path is absolute after loading. Units: metres, degrees,
 // W/m² (linear Rec.709 per channel). World: right-handed, Z up.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/math.h"
+#include "image/filter.h"
+#include "image/view_transform.h"
 #include "scene/tree_spec.h"
 
 namespace iamatree::scene {
@@ -30,9 +34,17 @@ struct Sun {
     Vec3 irradiance{3.0, 3.0, 3.0};  // on a plane facing the sun, per channel [W/m²]
 };
 
+// What the sky is: "none" is read as a black constant sky (only the sun lights the scene).
+enum class SkyType { Gradient, Constant, Environment, None };
+inline constexpr EnumName<SkyType> kSkyTypeNames[] = {{SkyType::Gradient, "gradient"},
+                                                      {SkyType::Constant, "constant"},
+                                                      {SkyType::Environment, "environment"},
+                                                      {SkyType::None, "none"}};
+constexpr std::span<const EnumName<SkyType>> enum_names(SkyType) { return kSkyTypeNames; }
+
 // Radiance arriving from infinitely far away (every direction the sun disc does not cover).
 struct Sky {
-    std::string type = "gradient";  // "gradient" | "constant" | "environment"
+    SkyType type = SkyType::Gradient;  // never None after loading (see SkyType)
     // gradient: radiance blends horizon -> zenith with the elevation (sin of it) above the
     // horizon; every direction below the horizon sees `ground`.
     Vec3 zenith{0.25, 0.45, 0.9};
@@ -77,17 +89,17 @@ struct Material {
 
 struct RenderSettings {
     int width = 1280, height = 720;
-    int spp = 64;                            // samples per pixel
-    int max_depth = 8;                       // path vertices after the camera
-    std::string filter = "blackman-harris";  // "box" | "triangle" | "gaussian" | "blackman-harris"
+    int spp = 64;       // samples per pixel
+    int max_depth = 8;  // path vertices after the camera
+    image::FilterKind filter = image::FilterKind::BlackmanHarris;
     double filter_radius_px = 1.5;
     std::uint64_t seed = 0;
-    bool lock_seed = false;       // same noise pattern every frame
-    int threads = 0;              // 0 = all available
-    double exposure_ev = 0.0;     // applied in the PNG view transform only
-    std::string view = "filmic";  // PNG view transform: "filmic" | "srgb"
-    std::string frames;           // RANGE (scene/frame_range.h); "" = the scene's default frame
-    double fps = 25.0;            // output frame rate
+    bool lock_seed = false;                          // same noise pattern every frame
+    int threads = 0;                                 // 0 = all available
+    double exposure_ev = 0.0;                        // applied in the PNG view transform only
+    image::ViewKind view = image::ViewKind::Filmic;  // PNG view transform
+    std::string frames;  // RANGE (scene/frame_range.h); "" = the scene's default frame
+    double fps = 25.0;   // output frame rate
 };
 
 struct Scene {

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/hash.h"
 #include "scene/frame_range.h"
 #include "scene/material_library.h"
 
@@ -17,12 +18,6 @@ namespace {
 
 [[noreturn]] void define_error(const std::string& define, const std::string& message) {
     throw_input_error("", 0, "-D " + define + ": " + message);
-}
-
-// FNV-1a, 64 bit: h = (h ^ byte) * 1099511628211.
-std::uint64_t fnv1a(std::uint64_t h, const std::string& s) {
-    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
-    return h;
 }
 
 Vec3 nonnegative3(const TomlTable& t, const std::string& key, const Vec3& def) {
@@ -158,7 +153,7 @@ Sun parse_sun(const TomlTable& t) {
 
 Sky parse_sky(const TomlTable& t, const std::string& scene_dir) {
     Sky s;
-    s.type = t.choice("type", s.type, {"gradient", "constant", "environment", "none"});
+    s.type = t.choice("type", s.type);
     s.zenith = nonnegative3(t, "zenith", s.zenith);
     s.horizon = nonnegative3(t, "horizon", s.horizon);
     s.ground = nonnegative3(t, "ground", s.ground);
@@ -173,10 +168,10 @@ Sky parse_sky(const TomlTable& t, const std::string& scene_dir) {
         if (!fs::is_regular_file(p)) t.fail("environment", "file not found: " + p.string());
         s.environment = p.string();
     }
-    if (s.type == "environment" && s.environment.empty())
+    if (s.type == SkyType::Environment && s.environment.empty())
         t.fail("type", "type = \"environment\" needs environment = \"FILE.exr\"");
-    if (s.type == "none") {  // black sky: only the sun lights the scene
-        s.type = "constant";
+    if (s.type == SkyType::None) {  // black sky: only the sun lights the scene
+        s.type = SkyType::Constant;
         s.constant = Vec3(0.0);
     }
     t.reject_unknown();
@@ -199,13 +194,13 @@ RenderSettings parse_render_settings(const TomlTable& t) {
     r.height = static_cast<int>(t.integer("height", r.height, 1, 16384));
     r.spp = static_cast<int>(t.integer("spp", r.spp, 1, 1 << 20));
     r.max_depth = static_cast<int>(t.integer("max_depth", r.max_depth, 1, 1024));
-    r.filter = t.choice("filter", r.filter, {"box", "triangle", "gaussian", "blackman-harris"});
+    r.filter = t.choice("filter", r.filter);
     r.filter_radius_px = t.number("filter_radius_px", r.filter_radius_px, 0.5, 4.0);
     r.seed = static_cast<std::uint64_t>(t.integer("seed", 0, 0, INT64_MAX));
     r.lock_seed = t.boolean("lock_seed", r.lock_seed);
     r.threads = static_cast<int>(t.integer("threads", r.threads, 0, 4096));
     r.exposure_ev = t.number("exposure_ev", r.exposure_ev, -20.0, 20.0);
-    r.view = t.choice("view", r.view, {"filmic", "srgb"});
+    r.view = t.choice("view", r.view);
     t.accept("frames");  // listed among the known keys in messages even when absent
     if (t.has("frames")) {
         const toml::node* n = t.raw().get("frames");
@@ -249,16 +244,19 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
 
     const std::string text = read_file(scene.file, 64u << 20);
     TomlDocument doc = parse_toml_string(text, path);
-    std::uint64_t h = fnv1a(1469598103934665603ull, text);
+    // Seeded with 1469598103934665603 (a digit short of FNV's offset basis), as every scene
+    // hash so far was, so existing frames stay current for --skip-existing.
+    std::uint64_t h = fnv1a(text, 1469598103934665603ull);
     for (const auto& d : defines) {
         apply_define(doc.table, d);
-        h = fnv1a(h, "\n-D " + d);
+        h = fnv1a("\n-D " + d, h);
     }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    scene.hash = hex;
+    scene.hash = hex16(h);
 
+    // Top-level typos first (before any section's own messages): the sections are listed once.
     const TomlTable root = doc.root();
+    for (const SceneSection& s : kSceneSections) root.accept(std::string(s.key));
+    root.reject_unknown();
     root.string("title", "");
     root.string("description", "");
     for (const auto& tree : root.table_array("tree"))
@@ -299,7 +297,6 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
         if (auto g = root.table("ground")) line = g->line_of("material");
         need(scene.ground.material, line);
     }
-    root.reject_unknown();
     return scene;
 }
 

@@ -4,12 +4,32 @@
 #include <toml++/toml.h>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/toml_reader.h"
 #include "scene/scene.h"
 
 namespace iamatree::scene {
+
+// The top-level keys of a scene file, each read by load_scene alone (docs/SCENES.md); any
+// other key is an error with file:line.
+struct SceneSection {
+    std::string_view key;
+    std::string_view what;
+};
+inline constexpr SceneSection kSceneSections[] = {
+    {"title", "free text"},
+    {"description", "free text"},
+    {"output", "output pattern of render"},
+    {"tree", "[[tree]]: a motion and its tree"},
+    {"camera", "[camera]"},
+    {"sun", "[sun]"},
+    {"sky", "[sky]"},
+    {"ground", "[ground]"},
+    {"render", "[render]: settings of the renderer and of the animation's frame rate"},
+    {"material", "[[material]]: inline materials"},
+};
 
 // Applies one "-D key=value": `key` is a dotted path whose parts may carry an index into an
 // array of tables ("tree[0].branch[2].length"); missing tables are created, array elements must

@@ -104,12 +104,4 @@ LeafQuad leaf_quad(const LeafGeometry& leaf, const Camera& camera) {
     return q;
 }
 
-void assign_materials(const Scene& scene, FrameGeometry& geometry) {
-    for (std::size_t i = 0; i < geometry.trees.size() && i < scene.trees.size(); ++i) {
-        const int bark = std::max(0, scene.material_index(scene.trees[i].bark_material));
-        geometry.trees[i].trunk.material = bark;
-        for (auto& b : geometry.trees[i].branches) b.material = bark;
-    }
-}
-
 }  // namespace iamatree::scene

@@ -40,8 +40,4 @@ struct LeafQuad {
 };
 LeafQuad leaf_quad(const LeafGeometry& leaf, const Camera& camera);
 
-// Sets the material indices of trunks and branches from the scene's trees (bark_material) so
-// FrameGeometry material fields index Scene::materials.
-void assign_materials(const Scene& scene, FrameGeometry& geometry);
-
 }  // namespace iamatree::scene

@@ -63,7 +63,9 @@ TreeSpec parse_tree_spec(const TomlTable& t, const std::string& scene_dir) {
     s.name = t.string("name", fs::path(motion).stem().string());
     if (s.name.empty()) t.fail("name", "must not be empty");
     const std::string cal = t.string("calibration", "scene");
-    s.calibration = cal == "scene" ? cal : existing_file(t, "calibration", cal, scene_dir);
+    if (cal != "scene")
+        s.calibration = {CalibrationSource::Kind::File,
+                         existing_file(t, "calibration", cal, scene_dir)};
     const std::string mapping = t.string("mapping", "");
     s.mapping = mapping.empty() ? "" : existing_file(t, "mapping", mapping, scene_dir);
     const std::string palette = t.string("palette", "");

@@ -24,13 +24,24 @@ struct LeafSpec {
     double lifetime_s = 0.0;     // 0 = until the leaf reaches the ground
 };
 
+// Where a tree's descriptor scaling comes from (`calibration = "scene"` or a file).
+struct CalibrationSource {
+    enum class Kind {
+        Scene,  // over all the scene's motions with calibration "scene" (the paper's rule)
+        File,   // a `iamatree calibrate` JSON
+    };
+    Kind kind = Kind::Scene;
+    std::string file;  // Kind::File: absolute path
+    bool is_scene() const { return kind == Kind::Scene; }
+};
+
 struct TreeSpec {
     std::string name;
-    std::string motion;       // motion file (BVH/C3D), absolute after loading
-    std::string calibration;  // "scene" (over all trees' motions, the paper) or a JSON file
-    std::string mapping;      // mapping TOML (Table 1 by default)
-    std::string palette;      // leaf palette TOML (materials/leaves.toml by default)
-    Vec3 position{0.0};       // trunk base on the ground
+    std::string motion;  // motion file (BVH/C3D), absolute after loading
+    CalibrationSource calibration;
+    std::string mapping;  // mapping TOML (Table 1 by default)
+    std::string palette;  // leaf palette TOML (materials/leaves.toml by default)
+    Vec3 position{0.0};   // trunk base on the ground
     double trunk_height = 1.0;
     double trunk_radius_base = 0.07, trunk_radius_top = 0.045;
     std::vector<BranchSpec> branches;  // exactly three

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/hash.h"
 
 namespace iamatree::sim {
 
@@ -18,16 +19,6 @@ namespace {
 
 constexpr char kMagic[8] = {'I', 'A', 'T', 'C', 'A', 'C', 'H', 'E'};
 constexpr char kTrailer[8] = {'I', 'A', 'T', 'E', 'N', 'D', '\0', '\0'};
-
-// FNV-1a 64 over the bytes: detects truncated or corrupted files.
-std::uint64_t fnv1a(const char* p, std::size_t n) {
-    std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (std::size_t i = 0; i < n; ++i) {
-        h ^= static_cast<unsigned char>(p[i]);
-        h *= 0x100000001b3ULL;
-    }
-    return h;
-}
 
 class Writer {
 public:
@@ -96,19 +87,21 @@ private:
     std::size_t m_pos = 0;
 };
 
+// Controls: every field of mapping/control_fields.h in declaration order (Vec3 as 3 doubles).
+void put_field(Writer& w, const Vec3& v) { w.vec(v); }
+void put_field(Writer& w, double v) { w.put(v); }
+void get_field(Reader& r, Vec3& v) { v = r.vec(); }
+void get_field(Reader& r, double& v) { v = r.get<double>(); }
+
 void put_controls(Writer& w, const ControlSnapshot& c) {
-    w.vec(c.center_offset);
-    for (double v : {c.rest_length_scale, c.spring_factor, c.m1_z, c.leaf_rate, c.leaf_vz,
-                     c.leaf_spread, c.leaf_hue, c.leaf_value})
-        w.put(v);
+    mapping::for_each_control_field(
+        [&](mapping::Parameter, auto member) { put_field(w, c.*member); });
 }
 
 ControlSnapshot get_controls(Reader& r) {
     ControlSnapshot c;
-    c.center_offset = r.vec();
-    for (double* v : {&c.rest_length_scale, &c.spring_factor, &c.m1_z, &c.leaf_rate, &c.leaf_vz,
-                      &c.leaf_spread, &c.leaf_hue, &c.leaf_value})
-        *v = r.get<double>();
+    mapping::for_each_control_field(
+        [&](mapping::Parameter, auto member) { get_field(r, c.*member); });
     return c;
 }
 
@@ -198,7 +191,7 @@ std::string encode_cache(const CacheData& d) {
                                  " has the wrong number of trees");
         put_frame(w, d.frames[i]);
     }
-    const std::uint64_t sum = fnv1a(w.out().data(), w.out().size());
+    const std::uint64_t sum = fnv1a(w.out());
     w.raw(kTrailer, 8);
     w.put(sum);
     return std::move(w.out());
@@ -223,7 +216,8 @@ CacheData decode_cache(const std::string& bytes, const std::string& name) {
         r.fail("truncated cache (no end marker); re-run 'iamatree simulate'");
     std::uint64_t sum;
     std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
-    if (sum != fnv1a(bytes.data(), bytes.size() - 16)) r.fail("corrupt cache (checksum mismatch)");
+    if (sum != fnv1a(std::string_view(bytes).substr(0, bytes.size() - 16)))
+        r.fail("corrupt cache (checksum mismatch)");
     CacheData d;
     d.fps = r.get<double>();
     d.rate_hz = r.get<double>();
@@ -260,6 +254,8 @@ void write_cache_binary(const CacheData& data, const std::string& path) {
 namespace {
 nlohmann::json j3(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 nlohmann::json j3(const Vec3f& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::json json_value(const Vec3& v) { return j3(v); }
+nlohmann::json json_value(double v) { return v; }
 }  // namespace
 
 void write_cache_json(const CacheData& d, const std::string& path) {
@@ -304,20 +300,14 @@ void write_cache_json(const CacheData& d, const std::string& path) {
                                   {"hue_control", l.hue_control},
                                   {"value_control", l.value_control},
                                   {"albedo", j3(l.albedo)}});
-            const ControlSnapshot& c = t.controls;
+            nlohmann::json controls;
+            mapping::for_each_control_field([&](mapping::Parameter p, auto member) {
+                controls[std::string(enum_name(p))] = json_value(t.controls.*member);
+            });
             jt.push_back({{"particles", parts},
                           {"velocities", vels},
                           {"splines", splines},
-                          {"controls",
-                           {{"center_offset", j3(c.center_offset)},
-                            {"rest_length_scale", c.rest_length_scale},
-                            {"spring_factor", c.spring_factor},
-                            {"m1_z", c.m1_z},
-                            {"leaf_rate", c.leaf_rate},
-                            {"leaf_vz", c.leaf_vz},
-                            {"leaf_spread", c.leaf_spread},
-                            {"leaf_hue", c.leaf_hue},
-                            {"leaf_value", c.leaf_value}}},
+                          {"controls", controls},
                           {"leaves", leaves}});
         }
         frames.push_back(

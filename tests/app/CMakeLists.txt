@@ -3,8 +3,31 @@ iat_add_tests(app
   SOURCES main_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_tests iamatree)
-include(motion.cmake OPTIONAL)
-include(descriptors.cmake OPTIONAL)
-include(sim.cmake OPTIONAL)
-include(color.cmake OPTIONAL)
-include(render.cmake OPTIONAL)
+# `iamatree info` CLI tests (BVH part): JSON fields, --pose, malformed fixtures -> exit 2.
+iat_add_tests(app_motion
+  SOURCES info_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_motion_tests iamatree)
+target_compile_definitions(iat_app_motion_tests PRIVATE IAT_BVH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/bvh")
+# CLI tests of `analyze` and `calibrate` (run the real binary).
+iat_add_tests(app_descriptors
+  SOURCES descriptors_cli_test.cpp
+  DEPS iamatree::core nlohmann_json::nlohmann_json)
+add_dependencies(iat_app_descriptors_tests iamatree)
+# `iamatree simulate` end to end (suite app_sim).
+iat_add_tests(app_sim
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/simulate_cli_test.cpp
+  DEPS iamatree::core nlohmann_json::nlohmann_json)
+add_dependencies(iat_app_sim_tests iamatree)
+# CLI tests of `iamatree color` and `iamatree palette` (run the real binary).
+iat_add_tests(app_color
+  SOURCES color_cli_test.cpp
+  DEPS iamatree::core nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+add_dependencies(iat_app_color_tests iamatree)
+target_compile_definitions(iat_app_color_tests PRIVATE
+  IAT_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
+# CLI tests of `iamatree render` and `iamatree export` (small renders, bad input, exports).
+iat_add_tests(app_render
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_render_tests iamatree)

@@ -6,6 +6,27 @@
 
 namespace iamatree {
 
+enum class Fruit { Apple, Pear };
+inline constexpr EnumName<Fruit> kFruitNames[] = {
+    {Fruit::Apple, "apple"}, {Fruit::Pear, "pear"}, {Fruit::Pear, "poire", kAlias}};
+constexpr std::span<const EnumName<Fruit>> enum_names(Fruit) { return kFruitNames; }
+
+TEST(TomlReader, ChoiceReadsAClosedVocabularyFromItsNameTable) {
+    auto doc = parse_toml_string("a = \"pear\"\nb = \"poire\"\nc = \"fig\"\n", "f.toml");
+    auto root = doc.root();
+    EXPECT_EQ(root.choice("a", Fruit::Apple), Fruit::Pear);
+    EXPECT_EQ(root.choice("b", Fruit::Apple), Fruit::Pear);   // alias
+    EXPECT_EQ(root.choice("z", Fruit::Apple), Fruit::Apple);  // missing: the default
+    try {
+        root.choice("c", Fruit::Apple);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.loc().line, 3);
+        EXPECT_NE(std::string(e.what()).find("expected one of: apple, pear"), std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(TomlReader, ReadsTypedValues) {
     auto doc =
         parse_toml_string("a = 1\nb = 2.5\nc = \"x\"\nv = [1, 2, 3]\n[t]\nk = true\n", "s.toml");
@@ -39,7 +60,7 @@ TEST(TomlReader, RangeTypeAndSyntaxErrors) {
     auto root = doc.root();
     EXPECT_THROW(root.number("a", 0, 0, 1), Error);
     EXPECT_THROW(root.string("s", ""), Error);
-    EXPECT_THROW(root.choice("s", "x", {"x", "y"}), Error);
+    EXPECT_THROW(root.choice("s", Fruit::Apple), Error);  // not a string
     try {
         parse_toml_string("a = \n", "bad.toml");
         FAIL();

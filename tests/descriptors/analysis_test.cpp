@@ -98,7 +98,7 @@ TEST(Analysis, GapsFailByDefaultAndSkipGivesNanRows) {
         EXPECT_NE(std::string(e.what()).find("Hand_L"), std::string::npos) << e.what();
     }
     AnalysisOptions o;
-    o.gaps = "skip";
+    o.gaps = GapPolicy::Skip;
     const DescriptorTable t = analyze_motion(m, o);
     ASSERT_EQ(t.frame_count(), 400);
     for (int k = 200; k < 205; ++k)
@@ -115,18 +115,18 @@ TEST(Analysis, GapsFailByDefaultAndSkipGivesNanRows) {
         }
 }
 
+TEST(Analysis, OptionNamesComeFromOneTable) {
+    EXPECT_EQ(parse_enum<JointWeights>("mass", "joint weights"), JointWeights::Mass);
+    EXPECT_EQ(parse_enum<GapPolicy>("skip", "gap policy"), GapPolicy::Skip);
+    EXPECT_THROW(parse_enum<JointWeights>("heavy", "joint weights"), Error);
+    EXPECT_THROW(parse_enum<GapPolicy>("ignore", "gap policy"), Error);
+    EXPECT_EQ(enum_choices_text<JointWeights>(), "uniform, mass");
+    EXPECT_EQ(enum_name(GapPolicy::Fail), "fail");
+}
+
 TEST(Analysis, OptionsAreChecked) {
     const motion::Motion m = test::stick_figure(100, 200.0);
     AnalysisOptions o;
-    o.weights = "heavy";
-    EXPECT_THROW(analyze_motion(m, o), Error);
-    o = {};
-    o.window = "left";
-    EXPECT_THROW(analyze_motion(m, o), Error);
-    o = {};
-    o.gaps = "ignore";
-    EXPECT_THROW(analyze_motion(m, o), Error);
-    o = {};
     o.rate_hz = -1;
     EXPECT_THROW(analyze_motion(m, o), Error);
     EXPECT_THROW(analyze_motion(test::stick_figure(1, 200.0)), Error);
@@ -135,8 +135,8 @@ TEST(Analysis, OptionsAreChecked) {
 TEST(Analysis, MassWeightsCentredWindowsAndLowpassRun) {
     const motion::Motion m = test::stick_figure(400, 200.0);
     AnalysisOptions o;
-    o.weights = "mass";
-    o.window = "centred";
+    o.weights = JointWeights::Mass;
+    o.window = WindowAlign::Centred;
     o.lowpass = true;
     o.lowpass_hz = 8.0;
     const DescriptorTable t = analyze_motion(m, o);

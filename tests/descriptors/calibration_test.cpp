@@ -23,10 +23,10 @@ DescriptorTable ramp_table(int n, double offset) {
 
 TEST(Calibration, MinMaxAndRobustOverTheSet) {
     const DescriptorTable a = ramp_table(101, 0.0), b = ramp_table(101, 100.0);  // 0..200
-    const Calibration mm = calibrate({&a, &b}, "minmax");
+    const Calibration mm = calibrate({&a, &b}, CalibrationMode::MinMax);
     EXPECT_DOUBLE_EQ(mm.ranges.at("flow_effort").lo, 0.0);
     EXPECT_DOUBLE_EQ(mm.ranges.at("flow_effort").hi, 200.0);
-    const Calibration r = calibrate({&a, &b}, "robust");
+    const Calibration r = calibrate({&a, &b}, CalibrationMode::Robust);
     const Range& f = r.ranges.at("flow_effort");
     EXPECT_DOUBLE_EQ(f.min, 0.0);
     EXPECT_DOUBLE_EQ(f.max, 200.0);
@@ -36,26 +36,26 @@ TEST(Calibration, MinMaxAndRobustOverTheSet) {
     EXPECT_DOUBLE_EQ(f.hi, f.p99);
     EXPECT_DOUBLE_EQ(r.normalise("flow_effort", -5.0), 0.0);
     EXPECT_DOUBLE_EQ(r.normalise("flow_effort", 500.0), 1.0);
-    EXPECT_THROW(calibrate({&a}, "median"), Error);
-    EXPECT_THROW(calibrate({}, "robust"), Error);
+    EXPECT_FALSE(enum_from_name<CalibrationMode>("median"));
+    EXPECT_THROW(calibrate({}, CalibrationMode::Robust), Error);
 }
 
 TEST(Calibration, NanFramesAreIgnored) {
     DescriptorTable a = ramp_table(11, 0.0);
     a.columns["space_effort"][3] = std::nan("");
-    const Calibration c = calibrate({&a}, "minmax");
+    const Calibration c = calibrate({&a}, CalibrationMode::MinMax);
     EXPECT_DOUBLE_EQ(c.ranges.at("space_effort").hi, 10.0);
 }
 
 TEST(Calibration, JsonRoundTrip) {
     const DescriptorTable a = ramp_table(50, 0.5);
-    Calibration c = calibrate({&a}, "robust");
+    Calibration c = calibrate({&a}, CalibrationMode::Robust);
     c.motions = {"a.bvh", "b.bvh"};
     const std::string path = (test::temp_dir() / "cal.json").string();
     save_calibration(c, path);
     const Calibration back = load_calibration(path);
     EXPECT_EQ(back.version, 1);
-    EXPECT_EQ(back.mode, "robust");
+    EXPECT_EQ(back.mode, CalibrationMode::Robust);
     EXPECT_DOUBLE_EQ(back.rate_hz, 200.0);
     EXPECT_EQ(back.motions, c.motions);
     ASSERT_EQ(back.ranges.size(), descriptor_names().size());
@@ -75,7 +75,7 @@ TEST(Calibration, JsonRoundTrip) {
 
 TEST(Calibration, IncompatibleRateOrSetIsRefusedNamingTheFile) {
     const DescriptorTable a = ramp_table(20, 0.0);
-    Calibration c = calibrate({&a}, "minmax");
+    Calibration c = calibrate({&a}, CalibrationMode::MinMax);
     DescriptorTable t100 = a;
     t100.rate_hz = 100.0;
     try {

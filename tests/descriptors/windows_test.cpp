@@ -69,9 +69,13 @@ TEST(Windows, LongWindowsUsePrefixSumsWithTheSameResult) {
 }
 
 TEST(Windows, AlignmentLabels) {
-    EXPECT_EQ(window_align_from_name("trailing"), WindowAlign::Trailing);
-    EXPECT_EQ(window_align_from_name("centred"), WindowAlign::Centred);
-    EXPECT_THROW(window_align_from_name("middle"), Error);
+    EXPECT_EQ(enum_from_name<WindowAlign>("trailing"), WindowAlign::Trailing);
+    EXPECT_EQ(enum_from_name<WindowAlign>("centred"), WindowAlign::Centred);
+    EXPECT_EQ(enum_from_name<WindowAlign>("centered"), WindowAlign::Centred);  // alias
+    EXPECT_EQ(enum_name(WindowAlign::Centred), "centred");                     // canonical
+    EXPECT_EQ(enum_choices<WindowAlign>(true),
+              (std::vector<std::string>{"trailing", "centred", "centered"}));
+    EXPECT_FALSE(enum_from_name<WindowAlign>("middle"));
 }
 
 }  // namespace

@@ -8,5 +8,7 @@ function(iat_add_fuzzer name)
   set_target_properties(fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endfunction()
 # The libraries the fuzzers link must be instrumented too (coverage + sanitizers).
-include(bvh.cmake OPTIONAL)
-include(c3d.cmake OPTIONAL)
+# libFuzzer target over the BVH parser + FK + roles (parse_bvh from a memory buffer).
+iat_add_fuzzer(bvh)
+# C3D reader fuzzer: parse_c3d + conversion to a Motion (marker sets, gap filling).
+iat_add_fuzzer(c3d)

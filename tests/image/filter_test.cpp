@@ -10,9 +10,9 @@ namespace {
 TEST(Filter, ShapesArePeakedAndVanishAtTheRadius) {
     for (FilterKind k : {FilterKind::Triangle, FilterKind::Gaussian, FilterKind::BlackmanHarris}) {
         const Filter f{k, 1.5f};
-        EXPECT_GT(f.evaluate(0, 0), f.evaluate(0.7f, 0.0f)) << filter_name(k);
-        EXPECT_GT(f.evaluate(0.7f, 0.0f), f.evaluate(1.4f, 0.0f)) << filter_name(k);
-        EXPECT_NEAR(f.evaluate_1d(1.5f), 0.0f, 1e-3f) << filter_name(k);
+        EXPECT_GT(f.evaluate(0, 0), f.evaluate(0.7f, 0.0f)) << enum_name(k);
+        EXPECT_GT(f.evaluate(0.7f, 0.0f), f.evaluate(1.4f, 0.0f)) << enum_name(k);
+        EXPECT_NEAR(f.evaluate_1d(1.5f), 0.0f, 1e-3f) << enum_name(k);
         EXPECT_EQ(f.evaluate_1d(1.6f), 0.0f);
         EXPECT_NEAR(f.evaluate(0.3f, -0.2f), f.evaluate(-0.3f, 0.2f), 1e-6f);
     }
@@ -23,8 +23,8 @@ TEST(Filter, ShapesArePeakedAndVanishAtTheRadius) {
 
 TEST(Filter, NamesRoundTripAndUnknownIsAnError) {
     for (const char* n : {"box", "triangle", "gaussian", "blackman-harris"})
-        EXPECT_STREQ(filter_name(filter_from_name(n)), n);
-    EXPECT_THROW(filter_from_name("mitchell"), Error);
+        EXPECT_EQ(enum_name(*enum_from_name<FilterKind>(n)), n);
+    EXPECT_THROW(parse_enum<FilterKind>("mitchell", "filter"), Error);
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ TEST(ViewTransform, ExposureAndFilmicRollOff) {
     EXPECT_LT(filmic.apply(Vec3f(2.0f)).r, 0.99f);
     EXPECT_NEAR(filmic.apply(Vec3f(0.18f)).r, 0.46f, 0.08f);
     EXPECT_EQ(filmic.apply(Vec3f(NAN)).r, 0.0f);
-    EXPECT_EQ(view_from_name("srgb"), ViewKind::Srgb);
-    EXPECT_THROW(view_from_name("agx"), Error);
+    EXPECT_EQ(enum_from_name<ViewKind>("srgb"), ViewKind::Srgb);
+    EXPECT_THROW(parse_enum<ViewKind>("agx", "view transform"), Error);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "descriptors/analysis.h"
 
 namespace iamatree::mapping {
 namespace {
@@ -13,6 +14,7 @@ namespace {
 descriptors::DescriptorTable ramp_table(int n) {
     descriptors::DescriptorTable t;
     t.rate_hz = 200.0;
+    t.window_frames = descriptors::column_windows({});
     for (int k = 0; k < n; ++k) t.time_s.push_back(k / 200.0);
     for (const auto& name : descriptors::descriptor_names()) {
         auto& c = t.columns[name];

@@ -73,8 +73,8 @@ TEST(BvhFk, HumanoidIsZUpMetresAndUpright) {
 
 TEST(BvhFk, UnitsAndUpAxisOptions) {
     LoadOptions o;
-    o.units = "mm";
-    o.up_axis = "z";
+    o.units = LengthUnit::Mm;
+    o.up_axis = UpAxis::Z;
     const Motion m = bvh_to_motion(parse_bvh(testing::humanoid_bvh(1), "h.bvh"), o);
     EXPECT_EQ(m.units_in, "mm");
     EXPECT_EQ(m.up_axis_in, "z");

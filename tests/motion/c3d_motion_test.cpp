@@ -42,17 +42,18 @@ TEST(C3dMotion, UnitsToMetresAndUpAxis) {
     EXPECT_NEAR(m.at(4, 2).x, v[0] * 0.01, 1e-3);
     EXPECT_NEAR(m.at(4, 2).z, v[2] * 0.01, 1e-3);
 
-    o.up_axis = "y";
+    o.up_axis = UpAxis::Y;
     m = c3d_to_motion(f, o);
     EXPECT_EQ(m.up_axis_in, "y");
     EXPECT_NEAR(m.at(4, 2).x, v[0] * 0.01, 1e-3);  // (x, y, z) -> (x, -z, y)
     EXPECT_NEAR(m.at(4, 2).y, -v[2] * 0.01, 1e-3);
     EXPECT_NEAR(m.at(4, 2).z, v[1] * 0.01, 1e-3);
 
-    o.up_axis = "w";
+    EXPECT_FALSE(enum_from_name<UpAxis>("w"));
+    o.units = LengthUnit::Cmu;  // a BVH-only unit
     EXPECT_THROW(c3d_to_motion(f, o), Error);
-    o.up_axis = "";
-    o.units = "m";
+    o.up_axis.reset();
+    o.units = LengthUnit::M;
     m = c3d_to_motion(f, o);
     EXPECT_NEAR(m.at(4, 2).x, v[0], 0.06);
 }

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "descriptors/analysis.h"
 #include "motion/load_motion.h"
-#include "pipeline/scene_trees.h"
+#include "scene/scene.h"
 #include "sim/cache.h"
 #include "support/test_support.h"
 
@@ -23,7 +23,7 @@ std::vector<scene::TreeSpec> two_trees(const std::filesystem::path& happy,
     std::ofstream(dir / "s.toml") << "[[tree]]\nname = \"happy\"\nmotion = \"" << happy.string()
                                   << "\"\n[[tree]]\nname = \"sad\"\nmotion = \"" << sad.string()
                                   << "\"\nposition = [2, 0, 0]\n";
-    return load_scene_trees((dir / "s.toml").string());
+    return scene::load_scene((dir / "s.toml").string()).trees;
 }
 
 struct TreeStats {
@@ -126,7 +126,7 @@ TEST(SceneAnimation, AnExplodingMappingIsReportedNotCached) {
     std::ofstream(dir / "s.toml") << "[[tree]]\nname = \"wild\"\nmotion = \"" << happy.string()
                                   << "\"\nmapping = \"stiff.toml\"\n";
     try {
-        SceneAnimation::simulate(load_scene_trees((dir / "s.toml").string()), {});
+        SceneAnimation::simulate(scene::load_scene((dir / "s.toml").string()).trees, {});
         FAIL() << "expected the stability guard";
     } catch (const Error& e) {
         const std::string m = e.what();
@@ -143,7 +143,7 @@ TEST(SceneAnimation, UnknownTopLevelKeysAreErrors) {
         << "title = \"t\"\nbogus = 1\n[camera]\nfov = 3\n[render]\nspp = 4\n[[tree]]\nmotion = \""
         << happy.string() << "\"\n";
     try {
-        load_scene_trees((dir / "s.toml").string());
+        scene::load_scene((dir / "s.toml").string());
         FAIL();
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("s.toml:2"), std::string::npos) << e.what();

@@ -23,8 +23,8 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalExr) {
     scene::Scene s = test::base_scene(48, 32, 4);
     s.ground.enabled = true;
     s.sun.enabled = true;
-    s.sky.type = "gradient";
-    s.render.filter = "blackman-harris";
+    s.sky.type = scene::SkyType::Gradient;
+    s.render.filter = image::FilterKind::BlackmanHarris;
     s.render.filter_radius_px = 1.5;
     std::string files[3];
     const int threads[3] = {1, 2, 2};
@@ -48,7 +48,7 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalExr) {
 TEST(Determinism, NewNoisePatternPerFrameUnlessLocked) {
     const scene::FrameGeometry g = test::small_tree(50);
     scene::Scene s = test::base_scene(16, 12, 2);
-    s.sky.type = "gradient";
+    s.sky.type = scene::SkyType::Gradient;
     s.ground.enabled = true;
     image::Film a, b, c, d;
     PathRenderer(s).render(g, 1, a);

@@ -39,7 +39,7 @@ void expect_histogram_follows_filter(image::FilterKind kind, float radius) {
     for (int b = 0; b < kBins; ++b)
         EXPECT_NEAR(hist[static_cast<std::size_t>(b)] / kSamples,
                     expect[static_cast<std::size_t>(b)] / total, 2e-4)
-            << image::filter_name(kind) << " bin " << b;
+            << enum_name(kind) << " bin " << b;
 }
 
 TEST(FilterSampler, OffsetsAreDistributedLikeTheFilter) {

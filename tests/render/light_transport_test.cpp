@@ -71,7 +71,7 @@ scene::Scene lit_tree_scene() {
     s.sun.enabled = true;
     s.sun.direction = glm::normalize(Vec3(0.4, -0.5, 0.75));
     s.sun.irradiance = {4.0, 3.8, 3.5};
-    s.sky.type = "gradient";
+    s.sky.type = scene::SkyType::Gradient;
     s.materials.push_back(test::material("ground", {0.3, 0.3, 0.25}));
     scene::Material bark = test::material("bark", {0.2, 0.12, 0.08});
     bark.specular_weight = 0.6;

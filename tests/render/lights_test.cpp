@@ -28,7 +28,7 @@ Vec3 integrate(const Sky& sky, int n) {
 
 TEST(Sky, ConstantAndGradientIntegrateAnalytically) {
     scene::Sky c;
-    c.type = "constant";
+    c.type = scene::SkyType::Constant;
     c.constant = {0.5, 1.0, 2.0};
     const Vec3 ic = integrate(Sky(c), 20000);
     EXPECT_NEAR(ic.x, 0.5 * 4.0 * kPi, 0.01 * 0.5 * 4 * kPi);
@@ -36,7 +36,7 @@ TEST(Sky, ConstantAndGradientIntegrateAnalytically) {
     // Gradient: ∫ over the upper hemisphere of h + (z - h)·sinε = 2π h + π (z - h); lower half = 2π
     // g.
     scene::Sky g;
-    g.type = "gradient";
+    g.type = scene::SkyType::Gradient;
     g.zenith = {1.0, 1.0, 1.0};
     g.horizon = {0.2, 0.2, 0.2};
     g.ground = {0.1, 0.1, 0.1};
@@ -61,7 +61,7 @@ TEST(Sky, EnvironmentMapIsReadAndImportanceSampled) {
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
     out->close();
     scene::Sky e;
-    e.type = "environment";
+    e.type = scene::SkyType::Environment;
     e.environment = path.string();
     e.intensity = 2.0;
     const Sky sky(e);

@@ -17,14 +17,14 @@ inline scene::Scene base_scene(int w = 40, int h = 30, int spp = 16) {
     s.camera.up = {0.0, 0.0, 1.0};
     s.camera.fov_deg = 40.0;
     s.sun.enabled = false;
-    s.sky.type = "constant";
+    s.sky.type = scene::SkyType::Constant;
     s.sky.constant = {0.0, 0.0, 0.0};
     s.ground.enabled = false;
     s.render.width = w;
     s.render.height = h;
     s.render.spp = spp;
     s.render.max_depth = 8;
-    s.render.filter = "box";
+    s.render.filter = image::FilterKind::Box;
     s.render.filter_radius_px = 0.5;
     s.render.seed = 7;
     s.render.threads = 0;

@@ -65,7 +65,7 @@ TEST(SceneFile, LoadsTheRenderingHalf) {
     EXPECT_NEAR(s.sun.direction.y, std::cos(kPi / 6), 1e-12);
     EXPECT_NEAR(s.sun.direction.z, 0.5, 1e-12);
     EXPECT_EQ(s.sun.irradiance, Vec3(2, 2, 1.5));
-    EXPECT_EQ(s.sky.type, "constant");
+    EXPECT_EQ(s.sky.type, SkyType::Constant);
     EXPECT_EQ(s.output, (fs::current_path() / "output/a.exr").lexically_normal().string());
     EXPECT_EQ(s.dir, dir.lexically_normal().string());
     // The ground's material comes from the embedded library.
@@ -83,7 +83,7 @@ TEST(SceneFile, DefinesOverrideAnyValue) {
                                 "output=//out/x.####.exr"});
     EXPECT_EQ(s.render.spp, 16);
     EXPECT_EQ(s.camera.fov_deg, 30.0);
-    EXPECT_EQ(s.render.view, "srgb");
+    EXPECT_EQ(s.render.view, image::ViewKind::Srgb);
     EXPECT_FALSE(s.ground.enabled);
     EXPECT_EQ(s.camera.position, Vec3(1, -5, 2));
     EXPECT_EQ(s.output, (dir / "out/x.####.exr").lexically_normal().string());

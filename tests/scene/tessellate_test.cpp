@@ -33,7 +33,7 @@ double volume(const Mesh& m) {
 
 TEST(Tessellate, TrunkIsWatertightAndOutward) {
     Mesh m;
-    TrunkGeometry trunk{{0, 0, 0}, {0, 0, 1}, 0.1f, 0.05f, 0};
+    TrunkGeometry trunk{{0, 0, 0}, {0, 0, 1}, 0.1f, 0.05f};
     TessellationOptions o;
     o.sides = 64;
     tessellate_trunk(trunk, o, m);
@@ -45,7 +45,7 @@ TEST(Tessellate, TrunkIsWatertightAndOutward) {
 
 TEST(Tessellate, CurvedBranchIsWatertightAndFollowsTheCurve) {
     Mesh m;
-    BranchGeometry b{{0, 0, 1}, {0, 0, 1}, {0.5f, 0.2f, 1.3f}, {0, 0, -1}, 0.03f, 0.01f, 0};
+    BranchGeometry b{{0, 0, 1}, {0, 0, 1}, {0.5f, 0.2f, 1.3f}, {0, 0, -1}, 0.03f, 0.01f};
     tessellate_branch(b, {}, m);
     expect_watertight(m);
     EXPECT_GT(volume(m), 0.0);

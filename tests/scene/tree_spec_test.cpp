@@ -36,7 +36,7 @@ TEST(TreeSpec, MinimalTreeGetsTheDefaults) {
     const TreeSpec s = f.parse("[[tree]]\nmotion = \"m.bvh\"\n");
     EXPECT_EQ(s.name, "m");
     EXPECT_EQ(s.motion, (f.dir / "m.bvh").lexically_normal().string());
-    EXPECT_EQ(s.calibration, "scene");
+    EXPECT_TRUE(s.calibration.is_scene());
     EXPECT_EQ(s.mapping, "");
     EXPECT_EQ(s.palette, "");
     ASSERT_EQ(s.branches.size(), 3u);

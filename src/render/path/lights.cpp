@@ -111,15 +111,17 @@ Sky::Sky(const scene::Sky& desc, bool ground_below) {
         throw_input_error(SourceLoc{}, "sky.intensity must be finite and >= 0");
     const float k = static_cast<float>(desc.intensity);
     m_rotation = static_cast<float>(glm::radians(desc.rotation_deg));
-    if (desc.type == "constant") {
+    if (desc.type == scene::SkyType::Constant || desc.type == scene::SkyType::None) {
         m_kind = Kind::Constant;
-        m_constant = finite_nonneg(desc.constant, "sky.constant") * k;
-    } else if (desc.type == "gradient") {
+        m_constant = desc.type == scene::SkyType::None
+                         ? Vec3f(0.0f)
+                         : finite_nonneg(desc.constant, "sky.constant") * k;
+    } else if (desc.type == scene::SkyType::Gradient) {
         m_kind = Kind::Gradient;
         m_zenith = finite_nonneg(desc.zenith, "sky.zenith") * k;
         m_horizon = finite_nonneg(desc.horizon, "sky.horizon") * k;
         m_ground = finite_nonneg(desc.ground, "sky.ground") * k;
-    } else if (desc.type == "environment") {
+    } else {
         m_kind = Kind::Environment;
         const image::FloatImage img = image::read_float_image(desc.environment);
         m_width = img.width;
@@ -134,9 +136,6 @@ Sky::Sky(const scene::Sky& desc, bool ground_below) {
                 }
                 m_pixels[static_cast<std::size_t>(y) * m_width + x] = c;
             }
-    } else {
-        throw_input_error(SourceLoc{}, "unknown sky.type '" + desc.type +
-                                           "' (expected constant, gradient or environment)");
     }
     // Sampling grid: weight = luminance × sinθ of each cell (equal-area correction).
     const int nu = m_kind == Kind::Environment ? m_width : 64;

@@ -39,7 +39,7 @@ struct PathRenderer::Impl {
                               "render resolution out of range (expected 1..16384)");
         if (r.spp <= 0) throw_input_error(SourceLoc{s.file}, "render.spp must be >= 1");
         if (r.max_depth <= 0) throw_input_error(SourceLoc{s.file}, "render.max_depth must be >= 1");
-        filter.kind = image::filter_from_name(r.filter);
+        filter.kind = r.filter;
         filter.radius = static_cast<float>(r.filter_radius_px);
         if (!(filter.radius >= 0.5f && filter.radius <= 4.0f))
             throw_input_error(SourceLoc{s.file},
@@ -108,7 +108,7 @@ image::ExrMetadata PathRenderer::metadata(int frame, const RenderStats& stats) c
     md.seed = r.seed;
     md.frame = frame;
     md.embree_config = m_impl->device.config();
-    md.extra.emplace_back("filter", r.filter);
+    md.extra.emplace_back("filter", std::string(enum_name(r.filter)));
     if (!m_impl->scene.hash.empty()) md.extra.emplace_back("sceneHash", m_impl->scene.hash);
     return md;
 }

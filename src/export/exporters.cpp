@@ -1,4 +1,4 @@
-#include "app/exporters.h"
+#include "export/exporters.h"
 
 #include <cmath>
 #include <cstdio>
@@ -13,7 +13,7 @@
 
 namespace fs = std::filesystem;
 
-namespace iamatree::app {
+namespace iamatree::exporter {
 namespace {
 
 // Leaf albedo quantised to 1/32 steps so leaves share a few dozen materials instead of one each.
@@ -111,7 +111,7 @@ nlohmann::json camera_lights_json(const scene::Scene& s) {
           {"angular_diameter_deg", s.sun.angular_diameter_deg},
           {"irradiance_w_m2", {s.sun.irradiance.x, s.sun.irradiance.y, s.sun.irradiance.z}}}},
         {"sky",
-         {{"type", s.sky.type},
+         {{"type", std::string(enum_name(s.sky.type))},
           {"zenith", {s.sky.zenith.x, s.sky.zenith.y, s.sky.zenith.z}},
           {"horizon", {s.sky.horizon.x, s.sky.horizon.y, s.sky.horizon.z}},
           {"ground", {s.sky.ground.x, s.sky.ground.y, s.sky.ground.z}},
@@ -121,7 +121,7 @@ nlohmann::json camera_lights_json(const scene::Scene& s) {
         {"render",
          {{"spp", s.render.spp},
           {"max_depth", s.render.max_depth},
-          {"filter", s.render.filter},
+          {"filter", std::string(enum_name(s.render.filter))},
           {"filter_radius_px", s.render.filter_radius_px}}},
         {"materials", materials_json(s)},
         {"leaf_material", s.trees.empty() ? std::string("leaf")
@@ -300,7 +300,8 @@ ExportResult export_embree_xml(const scene::Scene& s, const scene::FrameGeometry
     // have more than one vertex (light sample + BSDF-sampled escape, no MIS): measured, a white
     // plane under --ambientlight 0.3 renders 0.30 at --max-path-length 1 and 0.60 at 2..8. So
     // the .ecs passes half the radiance, which renders the sky's true contribution.
-    Vec3 sky = s.sky.type == "gradient" ? 0.5 * (s.sky.zenith + s.sky.horizon) : s.sky.constant;
+    Vec3 sky = s.sky.type == scene::SkyType::Gradient ? 0.5 * (s.sky.zenith + s.sky.horizon)
+                                                      : s.sky.constant;
     ecs << "--ambientlight " << f3(0.5 * sky * s.sky.intensity) << "\n"
         << "--size " << s.render.width << " " << s.render.height << "\n"
         << "--spp " << s.render.spp << " --max-path-length " << s.render.max_depth << "\n";
@@ -308,4 +309,4 @@ ExportResult export_embree_xml(const scene::Scene& s, const scene::FrameGeometry
     return result;
 }
 
-}  // namespace iamatree::app
+}  // namespace iamatree::exporter

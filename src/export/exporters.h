@@ -6,13 +6,22 @@
 //  - Embree XML (+ .ecs): the format Embree's tutorials read (`pathtracer -c frame.ecs`):
 //    trunks and branches as TriangleMesh, leaves as one opaque QuadMesh per colour, ground quad;
 //    camera and sun/sky as command-line options in the .ecs file.
+#include <span>
 #include <string>
 
+#include "core/enum_names.h"
 #include "scene/frame_geometry.h"
 #include "scene/scene.h"
 #include "scene/tessellate.h"
 
-namespace iamatree::app {
+namespace iamatree::exporter {
+
+enum class ExportFormat { Obj, EmbreeXml };
+inline constexpr EnumName<ExportFormat> kExportFormatNames[] = {
+    {ExportFormat::Obj, "obj"}, {ExportFormat::EmbreeXml, "embree-xml"}};
+constexpr std::span<const EnumName<ExportFormat>> enum_names(ExportFormat) {
+    return kExportFormatNames;
+}
 
 struct ExportResult {
     std::string main_file;  // the .obj or .xml
@@ -26,4 +35,4 @@ ExportResult export_embree_xml(const scene::Scene& scene, const scene::FrameGeom
                                const scene::TessellationOptions& options, const std::string& dir,
                                const std::string& stem);
 
-}  // namespace iamatree::app
+}  // namespace iamatree::exporter

@@ -1,9 +1,0 @@
-# Path tracer benchmarks (docs/PERFORMANCE.md, "Path tracer").
-iat_add_bench(bench_render SOURCES render_bench.cpp
-  DEPS iamatree::render_path iamatree::image iamatree::scene embree)
-# The anchor against Embree's pathtracer tutorial: reuses the `iamatree export` Embree XML code.
-add_executable(render_anchor render_anchor.cpp ${PROJECT_SOURCE_DIR}/src/app/exporters.cpp)
-target_include_directories(render_anchor PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(render_anchor PRIVATE iamatree::render_path iamatree::image iamatree::scene
-  nlohmann_json::nlohmann_json iat_warnings)
-set_target_properties(render_anchor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -1,0 +1,73 @@
+#include "app/render_frame.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "image/exr_writer.h"
+#include "image/image_header.h"
+#include "image/png_writer.h"
+
+namespace iamatree::app {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
+    const scene::Scene& scene = c.plan.scene;
+    FrameResult r;
+    r.frame = f;
+    r.outputs = c.plan.outputs(f);
+    scene::FrameGeometry geometry;
+    if (c.plan.animation) geometry = c.plan.animation->frame_geometry(f);
+    geometry.frame = f;
+    r.leaves = geometry.leaves.size();
+
+    FrameProgress progress(c.progress, f, scene.render.spp, c.progress_interval_s);
+    const auto t_frame = std::chrono::steady_clock::now();
+    r.render = c.renderer.render(geometry, f, film,
+                                 [&progress](double fraction) { progress.update(fraction); });
+    progress.update(1.0);
+    progress.finish();
+
+    const auto t_write = std::chrono::steady_clock::now();
+    const FrameOutputs& out = r.outputs;
+    if (!out.exr.empty()) {
+        image::ExrMetadata meta = c.renderer.metadata(f, r.render);
+        meta.software = c.software;
+        meta.command_line = c.command_line;
+        meta.extra.emplace_back("sceneHash", scene.hash);
+        meta.extra.emplace_back("sceneFile", scene.file);
+        meta.extra.emplace_back("viewTransform", c.view.describe());
+        image::write_exr(film, out.exr, meta);
+        std::printf("Saved: '%s'\n", out.exr.c_str());
+    }
+    image::write_png(film, out.png, c.view, c.software);
+    std::printf("Saved: '%s'\n", out.png.c_str());
+    r.write_s = seconds_since(t_write);
+    r.frame_s = seconds_since(t_frame);
+    const render::RenderStats& rs = r.render;
+    const std::string rejected =
+        rs.nonfinite_samples
+            ? " | " + std::to_string(rs.nonfinite_samples) + " non-finite samples rejected"
+            : "";
+    std::printf("Fra:%d | Time:%s (%.2f s) | %.2f Mrays/s | BVH build %.1f ms%s | %zu leaves%s\n",
+                f, format_hms(r.frame_s).c_str(), r.frame_s, rs.mrays_per_s, rs.bvh_build_ms,
+                rs.static_rebuilt ? " (static rebuilt)" : "", r.leaves, rejected.c_str());
+    std::fflush(stdout);
+    return r;
+}
+
+bool frame_is_current(const RenderPlan& plan, const FrameOutputs& outputs) {
+    if (outputs.exr.empty()) return false;
+    const auto h = image::read_image_header(outputs.exr);
+    if (!h) return false;
+    const scene::RenderSettings& r = plan.scene.render;
+    return h->attribute("sceneHash") == plan.scene.hash &&
+           h->attribute("samplesPerPixel") == std::to_string(r.spp) && h->width == r.width &&
+           h->height == r.height;
+}
+
+}  // namespace iamatree::app

@@ -1,0 +1,98 @@
+#include "app/render_plan.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/render_common.h"
+#include "core/error.h"
+#include "core/log.h"
+#include "scene/frame_range.h"
+#include "scene/output_pattern.h"
+
+namespace fs = std::filesystem;
+
+namespace iamatree::app {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+FrameOutputs RenderPlan::outputs(int frame) const {
+    const std::string main = scene::expand_output_pattern(pattern, frame);
+    if (png_only) return {"", main};
+    return {main, scene::replace_extension(main, ".png")};
+}
+
+std::vector<std::string> option_defines(const RenderOptions& o) {
+    std::vector<std::string> d = o.defines;
+    if (!o.frames.empty()) d.push_back("render.frames=" + toml_quote(o.frames));
+    if (o.spp) d.push_back("render.spp=" + std::to_string(*o.spp));
+    if (o.threads) d.push_back("render.threads=" + std::to_string(*o.threads));
+    if (o.seed) d.push_back("render.seed=" + std::to_string(*o.seed));
+    if (o.lock_seed) d.push_back("render.lock_seed=true");
+    if (!o.output.empty()) d.push_back("output=" + toml_quote(o.output));
+    if (!o.res.empty()) {
+        unsigned w = 0, h = 0;
+        char tail = 0;
+        if (std::sscanf(o.res.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 ||
+            w > 16384 || h > 16384)
+            throw_input_error(
+                "", 0,
+                "--res '" + o.res + "': expected WIDTHxHEIGHT, e.g. 1280x720 (1 to 16384 each)");
+        d.push_back("render.width=" + std::to_string(w));
+        d.push_back("render.height=" + std::to_string(h));
+    }
+    // On a Slurm allocation, default to the CPUs granted rather than every core of the node.
+    if (!o.threads) {
+        if (const char* s = std::getenv("SLURM_CPUS_PER_TASK"); s && std::atoi(s) > 0)
+            d.push_back(std::string("render.threads=") + std::to_string(std::atoi(s)));
+    }
+    return d;
+}
+
+RenderPlan plan_render(const RenderOptions& o, bool simulate) {
+    const auto t_start = std::chrono::steady_clock::now();
+    RenderPlan plan;
+    const std::string scene_path = o.scene.empty() ? default_scene_path() : o.scene;
+    plan.scene = scene::load_scene(scene_path, option_defines(o));
+    const scene::Scene& scene = plan.scene;
+    plan.load_s = seconds_since(t_start);
+
+    // Frames: the scene's (or --frames) range; none given -> the middle of the performance.
+    if (!scene.render.frames.empty())
+        plan.frames = scene::parse_frame_range(scene.render.frames, "frames");
+    plan.pattern = scene.output;
+    plan.png_only = fs::path(plan.pattern).extension() == ".png";
+    if (!simulate && !plan.frames.empty()) return plan;
+
+    // Simulate once (or read a cache) — every frame of a chunk comes from the same animation,
+    // so frames do not depend on where a farm splits the range.
+    const auto t_sim = std::chrono::steady_clock::now();
+    if (!o.cache.empty()) {
+        plan.animation = pipeline::SceneAnimation::read_cache(o.cache);
+    } else if (!scene.trees.empty()) {
+        inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
+        plan.animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
+    }
+    plan.simulate_s = seconds_since(t_sim);
+    const int frame_count = plan.animation ? plan.animation->frame_count() : 0;
+    if (plan.frames.empty()) plan.frames = {frame_count > 0 ? frame_count / 2 : 0};
+    if (plan.animation) {
+        for (int f : plan.frames)
+            if (f < 0 || f >= frame_count)
+                throw_input_error(scene.file, 0,
+                                  "frame " + std::to_string(f) +
+                                      " is outside the animation (frames 0-" +
+                                      std::to_string(frame_count - 1) + " at " +
+                                      std::to_string(scene.render.fps) + " fps)");
+    }
+    if (plan.frames.size() > 1 && !scene::has_frame_token(plan.pattern))
+        plan.pattern = scene::with_frame_token(plan.pattern);
+    return plan;
+}
+
+}  // namespace iamatree::app

@@ -1,0 +1,52 @@
+#pragma once
+// `iamatree render`, step 1 of 3: turning the command line into a plan — the scene with the
+// options applied as overrides, the frames, the output names and the animation (simulated
+// once, or read from a cache). Steps 2 and 3: render_frame.h (one frame), render_stats.h (the
+// run's statistics).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/progress.h"
+#include "pipeline/scene_animation.h"
+#include "scene/scene.h"
+
+namespace iamatree::app {
+
+struct RenderOptions {
+    std::string scene;
+    std::string frames, res, output, stats_json, cache;
+    ProgressMode progress = ProgressMode::Auto;
+    std::optional<int> spp, threads;
+    std::optional<std::uint64_t> seed;
+    bool lock_seed = false, skip_existing = false, list_frames = false;
+    double progress_interval_s = 10.0;
+    std::vector<std::string> defines;
+};
+
+// The files one frame writes: the EXR ("" for a PNG-only pattern) and the PNG.
+struct FrameOutputs {
+    std::string exr, png;
+};
+
+struct RenderPlan {
+    scene::Scene scene;
+    std::vector<int> frames;
+    std::string pattern;    // output pattern (a frame token added when there are several frames)
+    bool png_only = false;  // the pattern ends in .png: no EXR
+    std::optional<pipeline::SceneAnimation> animation;  // none: a scene without trees
+    double load_s = 0.0, simulate_s = 0.0;
+
+    FrameOutputs outputs(int frame) const;
+};
+
+// The overrides the options stand for, after the user's own -D (so options win).
+std::vector<std::string> option_defines(const RenderOptions& o);
+
+// Loads the scene and works out the frames. With `simulate` false (--list-frames) the
+// animation is only built when the frame list depends on its length.
+RenderPlan plan_render(const RenderOptions& o, bool simulate = true);
+
+}  // namespace iamatree::app

@@ -1,0 +1,13 @@
+#include "core/hash.h"
+
+#include <cstdio>
+
+namespace iamatree {
+
+std::string hex16(std::uint64_t h) {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    return hex;
+}
+
+}  // namespace iamatree

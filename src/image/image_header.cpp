@@ -1,0 +1,33 @@
+#include "image/image_header.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <memory>
+
+namespace iamatree::image {
+
+std::optional<ImageHeader> read_image_header(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+    if (!in) {
+        OIIO::geterror();  // clear OIIO's per-thread error so it does not leak into later calls
+        return std::nullopt;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    ImageHeader h;
+    h.width = spec.width;
+    h.height = spec.height;
+    h.channels = spec.nchannels;
+    for (const OIIO::ParamValue& p : spec.extra_attribs) {
+        if (p.type() == OIIO::TypeString)
+            h.attributes[p.name().string()] = p.get_string();
+        else if (p.type() == OIIO::TypeInt)
+            h.attributes[p.name().string()] = std::to_string(p.get_int());
+    }
+    in->close();
+    return h;
+}
+
+}  // namespace iamatree::image

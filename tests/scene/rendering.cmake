@@ -1,9 +1,0 @@
-# Suite scene_rendering: scene files (rendering half), -D overrides, materials, frame ranges,
-# output patterns, tessellation.
-iat_add_tests(scene_rendering
-  SOURCES
-    ${CMAKE_CURRENT_LIST_DIR}/scene_file_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/frame_range_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/output_pattern_test.cpp
-    ${CMAKE_CURRENT_LIST_DIR}/tessellate_test.cpp
-  DEPS iamatree::scene)
