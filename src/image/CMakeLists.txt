@@ -2,5 +2,6 @@
 # module sees an OIIO type.
 iat_add_module(image
   SOURCES film.cpp filter.cpp exr_writer.cpp png_writer.cpp view_transform.cpp image_reader.cpp image_output.cpp
+          convolve.cpp metrics.cpp flip.cpp rgb_image_io.cpp mosaic.cpp
   DEPS iamatree::core
   PRIVATE_DEPS OpenImageIO::OpenImageIO)

@@ -1,0 +1,57 @@
+#include "image/convolve.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace iamatree::image::detail {
+namespace {
+
+// Index of the pixel a tap at `i` reads, for a row or column of n pixels.
+int border_index(int i, int n, Border border) {
+    if (i >= 0 && i < n) return i;
+    if (border == Border::Clamp) return i < 0 ? 0 : n - 1;
+    // Reflect with period 2n (a kernel wider than the image keeps reflecting).
+    int m = i % (2 * n);
+    if (m < 0) m += 2 * n;
+    return m < n ? m : 2 * n - 1 - m;
+}
+
+// One 1D pass along x (horizontal = true) or y.
+Plane filter_1d(const Plane& in, const std::vector<double>& k, Border border, bool horizontal) {
+    IAT_CHECK(k.size() % 2 == 1);
+    const int r = static_cast<int>(k.size() / 2);
+    Plane out{in.width, in.height, std::vector<double>(in.v.size(), 0.0)};
+    for (int y = 0; y < in.height; ++y) {
+        for (int x = 0; x < in.width; ++x) {
+            double sum = 0.0;
+            for (int i = -r; i <= r; ++i) {
+                const double w = k[static_cast<std::size_t>(i + r)];
+                sum += horizontal ? w * in.at(border_index(x + i, in.width, border), y)
+                                  : w * in.at(x, border_index(y + i, in.height, border));
+            }
+            out.v[static_cast<std::size_t>(y) * in.width + x] = sum;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+Plane filter_separable(const Plane& in, const std::vector<double>& kx,
+                       const std::vector<double>& ky, Border border) {
+    return filter_1d(filter_1d(in, kx, border, true), ky, border, false);
+}
+
+std::vector<double> gaussian_kernel(int radius, double sigma) {
+    std::vector<double> k(static_cast<std::size_t>(2 * radius + 1));
+    double sum = 0.0;
+    for (int i = -radius; i <= radius; ++i) {
+        k[static_cast<std::size_t>(i + radius)] = std::exp(-(i * i) / (2.0 * sigma * sigma));
+        sum += k[static_cast<std::size_t>(i + radius)];
+    }
+    for (double& w : k) w /= sum;
+    return k;
+}
+
+}  // namespace iamatree::image::detail
