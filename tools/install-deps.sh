@@ -10,6 +10,7 @@ packages=(
   clang libclang-rt-14-dev   # libFuzzer targets
   clang-format               # tools/check-format.sh (run by run-tests.sh)
   gnuplot-nox                # analyze --plot
+  fonts-dejavu-core          # compare: labels drawn in the mosaics (OIIO render_text)
 )
 missing=()
 for p in "${packages[@]}"; do

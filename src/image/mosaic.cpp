@@ -17,6 +17,16 @@ constexpr int kGap = 4;  // pixels of background between tiles
 // Label band height: readable at 640x360 and at 4K alike.
 int band_height(int tile_height) { return std::max(18, tile_height / 14); }
 
+int label_size(const std::string& label, int band, int tile_width, const std::string& font) {
+    int size = std::max(8, band * 7 / 10);
+    while (size > 6) {
+        const OIIO::ROI r = OIIO::ImageBufAlgo::text_size(label, size, font);
+        if (!r.defined() || r.width() + size / 3 <= tile_width) break;
+        --size;
+    }
+    return size;
+}
+
 }  // namespace
 
 std::string label_font_path() {
@@ -55,9 +65,14 @@ Rgb8Image compose_mosaic(const std::vector<MosaicTile>& tiles) {
         const OIIO::ImageSpec spec(t.display.width, t.display.height, 3, OIIO::TypeDesc::FLOAT);
         const OIIO::ImageBuf tile(spec, const_cast<float*>(t.display.pixels.data()));
         OIIO::ImageBufAlgo::paste(buf, x0, band, 0, 0, tile);
-        const int size = std::max(10, band * 7 / 10);
-        if (!OIIO::ImageBufAlgo::render_text(buf, x0 + size / 2, band - band / 4, t.label, size,
-                                             font, text_colour))
+        // The largest size (up to 70% of the band) at which the label fits its tile; the text
+        // is clipped to the tile's band so a long label never runs into the next tile.
+        const int size = label_size(t.label, band, t.display.width, font);
+        const OIIO::ROI band_roi(x0, x0 + t.display.width, 0, band, 0, 1, 0, 3);
+        if (!OIIO::ImageBufAlgo::render_text(buf, x0 + size / 3, band - band / 4, t.label, size,
+                                             font, text_colour,
+                                             OIIO::ImageBufAlgo::TextAlignX::Left,
+                                             OIIO::ImageBufAlgo::TextAlignY::Baseline, 0, band_roi))
             throw_input_error(SourceLoc{font}, "cannot draw a label: " + buf.geterror());
         x0 += t.display.width + kGap;
     }

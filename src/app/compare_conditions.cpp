@@ -1,0 +1,96 @@
+#include "app/compare_conditions.h"
+
+#include <cstdlib>
+
+#include "app/subprocess.h"
+#include "core/error.h"
+
+namespace iamatree::app {
+namespace {
+
+[[noreturn]] void bad_condition(const std::string& token, const std::string& why) {
+    throw_input_error("", 0, "--conditions '" + token + "': " + why);
+}
+
+unsigned long long parse_unsigned(const std::string& token, const std::string& value,
+                                  unsigned long long max) {
+    char* end = nullptr;
+    const unsigned long long v = std::strtoull(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || value[0] == '-' || v > max)
+        bad_condition(token, "'" + value + "' is not a number from 0 to " + std::to_string(max));
+    return v;
+}
+
+// NAME[@key=value...]: a renderer with test-device variants (another seed or sample count).
+Condition parse_one(const std::string& token, bool renderer_option) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t at = token.find('@', start);
+        parts.push_back(token.substr(start, at - start));
+        if (at == std::string::npos) break;
+        start = at + 1;
+    }
+    Condition c;
+    c.label = token;
+    c.renderer = parts[0];
+    if (c.renderer == "character")
+        bad_condition(token,
+                      "the performer (stick figure) condition is not available yet (expected "
+                      "raster or path)");
+    if (c.renderer != "path" && c.renderer != "raster")
+        bad_condition(token,
+                      "unknown condition (expected path or raster, optionally with a variant "
+                      "such as path@seed=2 or path@spp=4)");
+    if (c.renderer == "raster" && !renderer_option)
+        bad_condition(token,
+                      "this build's `iamatree render` has no --renderer option, so only the "
+                      "path tracer can be rendered (expected path)");
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+        const std::size_t eq = parts[i].find('=');
+        const std::string key = parts[i].substr(0, eq);
+        const std::string value = eq == std::string::npos ? "" : parts[i].substr(eq + 1);
+        if (key == "seed")
+            c.seed = parse_unsigned(token, value, ~0ULL);
+        else if (key == "spp") {
+            c.spp = static_cast<int>(parse_unsigned(token, value, 1 << 20));
+            if (*c.spp == 0) bad_condition(token, "spp=0: expected at least 1 sample per pixel");
+        } else
+            bad_condition(token, "unknown variant '" + parts[i] + "' (expected seed=N or spp=N)");
+    }
+    return c;
+}
+
+}  // namespace
+
+std::vector<Condition> parse_conditions(const std::string& list, bool renderer_option) {
+    std::vector<Condition> out;
+    std::size_t start = 0;
+    while (start <= list.size()) {
+        const std::size_t comma = std::min(list.find(',', start), list.size());
+        const std::string token = list.substr(start, comma - start);
+        start = comma + 1;
+        if (token.empty()) continue;
+        for (const Condition& c : out)
+            if (c.label == token) bad_condition(token, "listed twice");
+        out.push_back(parse_one(token, renderer_option));
+    }
+    if (out.size() < 2)
+        throw_input_error("", 0,
+                          "--conditions '" + list +
+                              "': expected at least two conditions to compare (e.g. raster,path)");
+    return out;
+}
+
+std::size_t reference_condition(const std::vector<Condition>& conditions) {
+    for (std::size_t i = 0; i < conditions.size(); ++i)
+        if (conditions[i].label == "path") return i;
+    return 0;
+}
+
+bool render_has_renderer_option() {
+    const ChildResult r = run_self({"render", "--help"}, true);
+    return r.exit_code == 0 && r.out.find("--renderer") != std::string::npos;
+}
+
+}  // namespace iamatree::app
