@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "app/split_list.h"
 #include "app/subprocess.h"
 #include "core/error.h"
 
@@ -23,14 +24,7 @@ unsigned long long parse_unsigned(const std::string& token, const std::string& v
 
 // NAME[@key=value...]: a renderer with test-device variants (another seed or sample count).
 Condition parse_one(const std::string& token, bool renderer_option) {
-    std::vector<std::string> parts;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t at = token.find('@', start);
-        parts.push_back(token.substr(start, at - start));
-        if (at == std::string::npos) break;
-        start = at + 1;
-    }
+    const std::vector<std::string> parts = split_list(token, '@');
     Condition c;
     c.label = token;
     c.renderer = parts[0];
@@ -65,11 +59,7 @@ Condition parse_one(const std::string& token, bool renderer_option) {
 
 std::vector<Condition> parse_conditions(const std::string& list, bool renderer_option) {
     std::vector<Condition> out;
-    std::size_t start = 0;
-    while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        const std::string token = list.substr(start, comma - start);
-        start = comma + 1;
+    for (const std::string& token : split_list(list, ',')) {
         if (token.empty()) continue;
         for (const Condition& c : out)
             if (c.label == token) bad_condition(token, "listed twice");

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/split_list.h"
 #include "core/error.h"
 #include "image/flip.h"
 #include "image/metrics.h"
@@ -40,11 +41,7 @@ image::FloatImage plain_srgb(const image::FloatImage& linear) {
 
 std::vector<Metric> parse_metric_list(const std::string& list, const std::string& what) {
     std::vector<Metric> out;
-    std::size_t start = 0;
-    while (start <= list.size()) {
-        const std::size_t comma = std::min(list.find(',', start), list.size());
-        const std::string name = list.substr(start, comma - start);
-        start = comma + 1;
+    for (const std::string& name : split_list(list, ',')) {
         if (name.empty()) continue;
         const MetricEntry* found = nullptr;
         for (const MetricEntry& e : kMetrics)
