@@ -17,20 +17,31 @@ int border_index(int i, int n, Border border) {
     return m < n ? m : 2 * n - 1 - m;
 }
 
-// One 1D pass along x (horizontal = true) or y.
+// One 1D pass along x (horizontal = true) or y. Taps inside the image are read directly; only
+// the pixels within r of an edge pay for border_index.
 Plane filter_1d(const Plane& in, const std::vector<double>& k, Border border, bool horizontal) {
     IAT_CHECK(k.size() % 2 == 1);
     const int r = static_cast<int>(k.size() / 2);
+    const int n = horizontal ? in.width : in.height;  // pixels along the pass
+    const std::ptrdiff_t step = horizontal ? 1 : in.width;
     Plane out{in.width, in.height, std::vector<double>(in.v.size(), 0.0)};
     for (int y = 0; y < in.height; ++y) {
         for (int x = 0; x < in.width; ++x) {
+            const int i0 = horizontal ? x : y;  // position along the pass
+            const std::size_t centre = static_cast<std::size_t>(y) * in.width + x;
             double sum = 0.0;
-            for (int i = -r; i <= r; ++i) {
-                const double w = k[static_cast<std::size_t>(i + r)];
-                sum += horizontal ? w * in.at(border_index(x + i, in.width, border), y)
-                                  : w * in.at(x, border_index(y + i, in.height, border));
+            if (i0 - r >= 0 && i0 + r < n) {
+                const double* p = in.v.data() + centre - r * step;
+                for (int i = 0; i <= 2 * r; ++i)
+                    sum += k[static_cast<std::size_t>(i)] * p[i * step];
+            } else {
+                for (int i = -r; i <= r; ++i) {
+                    const int j = border_index(i0 + i, n, border);
+                    sum += k[static_cast<std::size_t>(i + r)] *
+                           (horizontal ? in.at(j, y) : in.at(x, j));
+                }
             }
-            out.v[static_cast<std::size_t>(y) * in.width + x] = sum;
+            out.v[centre] = sum;
         }
     }
     return out;
