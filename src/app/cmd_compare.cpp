@@ -2,7 +2,9 @@
 //   compare REFERENCE TEST [--metric …] [--diff out.exr]   -> JSON on stdout
 //   compare SCENE --frames RANGE -o DIR [--conditions …]    -> mosaics, metrics.csv, summary.json
 // Metrics, formats and exit codes: docs/COMPARE.md.
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,6 +20,7 @@
 
 namespace iamatree::app {
 namespace {
+namespace fs = std::filesystem;
 
 struct CompareOptions {
     std::vector<std::string> inputs;
@@ -68,13 +71,37 @@ int run_image_compare(const CompareOptions& o, double ppd) {
     return 0;
 }
 
+bool looks_like_image(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".exr" || ext == ".png" || ext == ".tif" || ext == ".tiff" || ext == ".jpg" ||
+           ext == ".jpeg";
+}
+
+// Options of one mode given to the other are mistakes, not something to ignore silently.
+void check_mode_options(const CompareOptions& o, bool scene_mode) {
+    const SceneCompareOptions defaults;
+    if (scene_mode && !o.diff.empty())
+        throw_input_error("", 0, "--diff applies to image mode only (compare REFERENCE TEST)");
+    if (!scene_mode &&
+        (!o.scene.frames.empty() || !o.scene.output_dir.empty() ||
+         o.scene.conditions != defaults.conditions || o.scene.spp || !o.scene.res.empty()))
+        throw_input_error("", 0,
+                          "--frames, -o, --conditions, --spp and --res apply to scene mode only "
+                          "(compare SCENE ...)");
+}
+
 int run_compare(CompareOptions& o) {
     const double ppd = o.ppd ? *o.ppd : image::default_flip_ppd();
-    if (o.inputs.size() == 2) return run_image_compare(o, ppd);
-    if (o.inputs.size() != 1)
+    if (o.inputs.size() == 2) {
+        check_mode_options(o, false);
+        return run_image_compare(o, ppd);
+    }
+    if (o.inputs.size() != 1 || looks_like_image(o.inputs[0]))
         throw_input_error("", 0,
                           "compare takes two images (REFERENCE TEST) or one scene file (SCENE "
                           "--frames RANGE -o DIR)");
+    check_mode_options(o, true);
     o.scene.scene = o.inputs[0];
     o.scene.metrics = o.metrics;
     o.scene.flip_ppd = ppd;

@@ -16,6 +16,7 @@
 #include "core/log.h"
 #include "image/image_output.h"
 #include "image/mosaic.h"
+#include "image/rgb_image_io.h"
 #include "scene/frame_range.h"
 #include "scene/output_pattern.h"
 
@@ -33,8 +34,10 @@ std::string frame_pattern(const fs::path& dir, const Condition& c, const std::st
 // size are skipped by render itself (--skip-existing).
 void render_condition(const SceneCompareOptions& o, const Condition& c, const std::string& pattern,
                       bool renderer_option) {
-    std::vector<std::string> args = {"render", o.scene,           "--frames",   o.frames, "-o",
-                                     pattern,  "--skip-existing", "--progress", "none"};
+    std::vector<std::string> args;
+    if (log_level() == LogLevel::Quiet) args.push_back("--quiet");  // global options first
+    args.insert(args.end(), {"render", o.scene, "--frames", o.frames, "-o", pattern,
+                             "--skip-existing", "--progress", "none"});
     if (renderer_option) args.insert(args.end(), {"--renderer", c.renderer});
     const std::optional<int> spp = c.spp ? c.spp : o.spp;
     if (spp) args.insert(args.end(), {"--spp", std::to_string(*spp)});
@@ -50,6 +53,16 @@ void render_condition(const SceneCompareOptions& o, const Condition& c, const st
                                 why + "; its message is above)";
     if (r.exit_code == 2) throw_input_error(SourceLoc{o.scene}, message);
     throw_internal_error(message);
+}
+
+// A frame in DIR/LABEL/ must come from the condition's renderer (EXR attribute `renderer`,
+// written by renderers that have one), so a stray file is never compared as the wrong condition.
+void check_renderer(const std::string& exr, const Condition& c) {
+    const std::string renderer = image::image_string_attribute(exr, "renderer");
+    if (!renderer.empty() && renderer != c.renderer)
+        throw_input_error(SourceLoc{exr}, "rendered by '" + renderer + "' but condition '" +
+                                              c.label + "' expects '" + c.renderer +
+                                              "' (remove the file to re-render it)");
 }
 
 // Running mean/min/max of one metric column.
@@ -110,6 +123,7 @@ int run_scene_compare(const SceneCompareOptions& o) {
         std::vector<image::MosaicTile> tiles;
         for (std::size_t i = 0; i < conditions.size(); ++i) {
             inputs.push_back(load_compare_input(scene::expand_output_pattern(patterns[i], f)));
+            check_renderer(inputs.back().path, conditions[i]);
             if (i > 0) check_same_size(inputs.front(), inputs.back());
             tiles.push_back(
                 {inputs.back().display, conditions[i].label + "  frame " + std::to_string(f)});

@@ -69,6 +69,11 @@ bool is_float_image_file(const std::filesystem::path& path) {
     return std::string(in->format_name()) == "openexr";
 }
 
+std::string image_string_attribute(const std::filesystem::path& path, const std::string& name) {
+    auto in = open_image(path);
+    return in->spec().get_string_attribute(name);
+}
+
 FloatImage to_display(const FloatImage& linear, const ViewTransform& view) {
     FloatImage out = linear;
     for (std::size_t i = 0; i + 2 < out.pixels.size(); i += 3) {

@@ -23,6 +23,10 @@ FloatImage read_display_rgb(const std::filesystem::path& path);
 // True if the file's format stores scene-linear floats (OpenEXR), judged from its contents.
 bool is_float_image_file(const std::filesystem::path& path);
 
+// A string attribute of an image file's header (e.g. an EXR's `renderer`), "" when absent.
+// Throws an input error naming the file if it is unreadable.
+std::string image_string_attribute(const std::filesystem::path& path, const std::string& name);
+
 // Scene-linear -> display through `view` (what `render` writes to the PNG, before 8-bit
 // quantisation).
 FloatImage to_display(const FloatImage& linear, const ViewTransform& view);

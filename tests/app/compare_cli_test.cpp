@@ -1,5 +1,6 @@
 // `iamatree compare`: image mode JSON (fields, perfect scores, --metric, --diff), its errors
 // (size mismatch, missing or unreadable file: exit 2), and scene mode on a tiny scene.
+#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -176,6 +177,12 @@ TEST(CompareCli, BadInputsExitWith2AndNameTheFile) {
     EXPECT_NE(r.err.find("unknown metric"), std::string::npos) << r.err;
     r = test::run_cli({"compare", a.string(), a.string(), a.string()});
     EXPECT_EQ(r.exit_code, 2);
+    r = test::run_cli({"compare", a.string()});  // one image is not a scene
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("compare takes two images"), std::string::npos) << r.err;
+    r = test::run_cli({"compare", a.string(), a.string(), "--frames", "1"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("apply to scene mode only"), std::string::npos) << r.err;
 }
 
 std::vector<std::string> lines_of(const std::string& text) {
@@ -236,6 +243,22 @@ TEST(CompareCli, SceneModeWritesMosaicsCsvAndSummary) {
         << r.err;
     for (const auto& e : fs::recursive_directory_iterator(out))
         EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+
+    // A frame that says another renderer made it is not compared as this condition.
+    const fs::path frame = out / "path" / "tiny.0000.exr";
+    {
+        OIIO::ImageBuf buf(frame.string());
+        ASSERT_TRUE(buf.read(0, 0, true));
+        buf.specmod().attribute("renderer", "raster");
+        ASSERT_TRUE(buf.write((out / "relabelled.exr").string()));
+    }
+    fs::rename(out / "relabelled.exr", frame);
+    r = test::run_cli(args);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("iamatree: error: " + frame.string() +
+                         ": rendered by 'raster' but condition 'path' expects 'path'"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(CompareCli, SceneModeRejectsUnavailableAndUnknownConditions) {
