@@ -7,19 +7,12 @@
 namespace iamatree::image::detail {
 namespace {
 
-// Index of the pixel a tap at `i` reads, for a row or column of n pixels.
-int border_index(int i, int n, Border border) {
-    if (i >= 0 && i < n) return i;
-    if (border == Border::Clamp) return i < 0 ? 0 : n - 1;
-    // Reflect with period 2n (a kernel wider than the image keeps reflecting).
-    int m = i % (2 * n);
-    if (m < 0) m += 2 * n;
-    return m < n ? m : 2 * n - 1 - m;
-}
+// Index of the pixel a tap at `i` reads, for a row or column of n pixels: the nearest one.
+int border_index(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
 
 // One 1D pass along x (horizontal = true) or y. Taps inside the image are read directly; only
 // the pixels within r of an edge pay for border_index.
-Plane filter_1d(const Plane& in, const std::vector<double>& k, Border border, bool horizontal) {
+Plane filter_1d(const Plane& in, const std::vector<double>& k, bool horizontal) {
     IAT_CHECK(k.size() % 2 == 1);
     const int r = static_cast<int>(k.size() / 2);
     const int n = horizontal ? in.width : in.height;  // pixels along the pass
@@ -36,7 +29,7 @@ Plane filter_1d(const Plane& in, const std::vector<double>& k, Border border, bo
                     sum += k[static_cast<std::size_t>(i)] * p[i * step];
             } else {
                 for (int i = -r; i <= r; ++i) {
-                    const int j = border_index(i0 + i, n, border);
+                    const int j = border_index(i0 + i, n);
                     sum += k[static_cast<std::size_t>(i + r)] *
                            (horizontal ? in.at(j, y) : in.at(x, j));
                 }
@@ -50,8 +43,8 @@ Plane filter_1d(const Plane& in, const std::vector<double>& k, Border border, bo
 }  // namespace
 
 Plane filter_separable(const Plane& in, const std::vector<double>& kx,
-                       const std::vector<double>& ky, Border border) {
-    return filter_1d(filter_1d(in, kx, border, true), ky, border, false);
+                       const std::vector<double>& ky) {
+    return filter_1d(filter_1d(in, kx, true), ky, false);
 }
 
 std::vector<double> gaussian_kernel(int radius, double sigma) {

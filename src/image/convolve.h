@@ -7,12 +7,6 @@
 
 namespace iamatree::image::detail {
 
-// What a tap outside the image reads.
-enum class Border {
-    Clamp,    // the nearest edge pixel (numpy 'edge' padding)
-    Reflect,  // mirrored with the edge repeated: d c b a | a b c d (scipy 'symm')
-};
-
 // One channel, row 0 at the top: value(x, y) = v[y * width + x].
 struct Plane {
     int width = 0, height = 0;
@@ -22,9 +16,10 @@ struct Plane {
 
 // out(x, y) = sum_{i,j} kx[i] ky[j] in(x + i - rx, y + j - ry), rx = kx.size()/2 (odd sizes):
 // a correlation; it equals the convolution for the symmetric kernels, and for the antisymmetric
-// edge kernel only flips the sign, which the metrics take the magnitude of.
+// edge kernel only flips the sign, which the metrics take the magnitude of. A tap outside the
+// image reads the nearest edge pixel ('replicate' padding).
 Plane filter_separable(const Plane& in, const std::vector<double>& kx,
-                       const std::vector<double>& ky, Border border);
+                       const std::vector<double>& ky);
 
 // Samples of exp(-x² / (2 sigma²)) for x = -radius..radius, normalised to sum to 1.
 std::vector<double> gaussian_kernel(int radius, double sigma);

@@ -11,7 +11,6 @@
 namespace iamatree::image {
 namespace {
 
-using detail::Border;
 using detail::Plane;
 using Mat3 = std::array<std::array<double, 3>, 3>;
 using Rgb = std::array<double, 3>;
@@ -153,7 +152,7 @@ Plane csf_filter(const Plane& in, const Csf& csf, double ppd, int radius) {
     }
     Plane out{in.width, in.height, std::vector<double>(in.v.size(), 0.0)};
     for (const Term& t : terms) {
-        const Plane f = detail::filter_separable(in, t.taps, t.taps, Border::Clamp);
+        const Plane f = detail::filter_separable(in, t.taps, t.taps);
         for (std::size_t i = 0; i < out.v.size(); ++i) out.v[i] += t.weight / total * f.v[i];
     }
     return out;
@@ -223,8 +222,8 @@ FeatureKernels feature_kernels(double ppd) {
 // Magnitude of the (x, y) response of a detector at each pixel.
 std::vector<double> feature_magnitude(const Plane& y01, const std::vector<double>& d,
                                       const std::vector<double>& g) {
-    const Plane fx = detail::filter_separable(y01, d, g, Border::Reflect);
-    const Plane fy = detail::filter_separable(y01, g, d, Border::Reflect);
+    const Plane fx = detail::filter_separable(y01, d, g);
+    const Plane fy = detail::filter_separable(y01, g, d);
     std::vector<double> m(fx.v.size());
     for (std::size_t i = 0; i < m.size(); ++i) m[i] = std::hypot(fx.v[i], fy.v[i]);
     return m;

@@ -32,8 +32,9 @@ struct FlipResult {
     std::vector<float> error_map;  // per pixel, row 0 at the top
 };
 
-// `reference` and `test`: 3-channel images of the same size. Not symmetric: the colour term is,
-// the feature term is, but the paper names a reference and so does this function.
+// `reference` and `test`: 3-channel images of the same size. The result is symmetric in the two
+// (HyAB and the difference of feature magnitudes both are), but the paper names a reference and
+// so does this function.
 FlipResult flip(const FloatImage& reference, const FloatImage& test, double ppd);
 
 }  // namespace iamatree::image

@@ -75,8 +75,8 @@ double ssim(const FloatImage& a, const FloatImage& b, const SsimOptions& options
     // Local statistics under the Gaussian window w: mu = w*x, sigma² = w*(x²) - mu², ...
     const std::vector<double> w = detail::gaussian_kernel(kSsimWindowRadius, kSsimSigma);
     auto blur = [&](const detail::Plane& p) {
-        // Border pixels are never used below (only 'valid' windows), so the border mode is moot.
-        return detail::filter_separable(p, w, w, detail::Border::Clamp);
+        // Border pixels are never used below (only 'valid' windows), so the padding is moot.
+        return detail::filter_separable(p, w, w);
     };
     const detail::Plane mu_x = blur(x), mu_y = blur(y);
     const detail::Plane xx = blur(product(x, x)), yy = blur(product(y, y)),
