@@ -35,3 +35,5 @@ add_executable(image_rmse image_rmse.cpp)
 target_include_directories(image_rmse PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(image_rmse PRIVATE iamatree::image iat_warnings)
 set_target_properties(anchor_spp image_rmse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+# Image metrics of `iamatree compare` (docs/PERFORMANCE.md ## compare).
+iat_add_bench(bench_compare SOURCES compare_bench.cpp DEPS iamatree::image)

@@ -28,7 +28,13 @@ add_executable(iamatree
   render_frame.cpp
   render_stats.cpp
   progress.cpp
-  render_common.cpp)
+  render_common.cpp
+  # compare: metrics per domain, conditions, scene mode, the render subprocess
+  cmd_compare.cpp
+  compare_metrics.cpp
+  compare_conditions.cpp
+  compare_scene.cpp
+  subprocess.cpp)
 target_include_directories(iamatree PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(iamatree PRIVATE
   iamatree::pipeline iamatree::render_path iamatree::export iamatree::image iamatree::scene
