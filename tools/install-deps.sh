@@ -9,19 +9,37 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev   # libFuzzer targets
   clang-format               # tools/check-format.sh (run by run-tests.sh)
-  gnuplot-nox                # analyze --plot
+  gnuplot-nox                # analyze --plot, study analyze
+  libcpp-httplib-dev         # study serve (header-only HTTP server)
+  ffmpeg                     # study make (clips), the study browser test's clips
 )
+# Installed without recommends (they pull in systemd, udev, avahi, cups helpers; infra.md §6).
+no_recommends=(
+  chromium                   # the study browser test (headless, driven by playwright-core)
+)
+# node + npm for the study browser test (npm playwright-core, no browser download): Debian's,
+# unless a node with npm is already there (NodeSource's nodejs provides and conflicts with npm).
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
+missing_nr=()
+for p in "${no_recommends[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing_nr+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ] && [ ${#missing_nr[@]} -eq 0 ]; then
+  echo "install-deps: all $(( ${#packages[@]} + ${#no_recommends[@]} )) packages present"
   exit 0
 fi
-echo "install-deps: installing ${missing[*]}"
+echo "install-deps: installing ${missing[*]} ${missing_nr[*]}"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q -o DPkg::Lock::Timeout=600
-$SUDO apt-get install -y -q -o DPkg::Lock::Timeout=600 "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  $SUDO apt-get install -y -q -o DPkg::Lock::Timeout=600 "${missing[@]}"
+fi
+if [ ${#missing_nr[@]} -gt 0 ]; then
+  $SUDO apt-get install -y -q --no-install-recommends -o DPkg::Lock::Timeout=600 "${missing_nr[@]}"
+fi

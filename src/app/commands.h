@@ -14,5 +14,6 @@ void add_render_command(CLI::App& app, int& exit_code);
 void add_export_command(CLI::App& app, int& exit_code);
 void add_color_command(CLI::App& app, int& exit_code);
 void add_palette_command(CLI::App& app, int& exit_code);
+void add_study_command(CLI::App& app, int& exit_code);
 
 }  // namespace iamatree::app

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     app::add_export_command(app, exit_code);
     app::add_color_command(app, exit_code);
     app::add_palette_command(app, exit_code);
+    app::add_study_command(app, exit_code);
 
     try {
         app.parse(argc, argv);

@@ -9,9 +9,10 @@ namespace iamatree {
 
 // What a random stream is for; part of every key so streams of different purposes never collide.
 enum class RngPurpose : std::uint64_t {
-    Synth = 1,      // demo performer (synth)
-    LeafBirth = 2,  // leaf emitter: position/velocity at birth, keyed by (emitter, leaf index)
-    Render = 3,     // path tracer: (frame, pixel, sample)
+    Synth = 1,       // demo performer (synth)
+    LeafBirth = 2,   // leaf emitter: position/velocity at birth, keyed by (emitter, leaf index)
+    Render = 3,      // path tracer: (frame, pixel, sample)
+    StudyOrder = 4,  // perception study: stimulus orders, keyed by (participant or square)
     Test = 99,
 };
 

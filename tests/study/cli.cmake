@@ -1,0 +1,8 @@
+# CLI tests of `iamatree study make|serve|analyze` (the real binary; the server as a process
+# that is killed with SIGKILL mid-study and stopped with SIGTERM).
+iat_add_tests(study_cli
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/study_cli_test.cpp
+  DEPS iamatree::study iamatree::core)
+target_link_libraries(iat_study_cli_tests PRIVATE PkgConfig::CPPHTTPLIB)
+add_dependencies(iat_study_cli_tests iamatree)
+target_compile_definitions(iat_study_cli_tests PRIVATE IAT_STUDY_TEST_BINARY="$<TARGET_FILE:iamatree>")
