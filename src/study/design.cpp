@@ -186,32 +186,12 @@ Design make_design(const Study& study, const std::string& version) {
 
 namespace {
 
-json likert_json(const LikertItem& item) {
-    return {{"id", item.id},   {"question", item.question}, {"min", item.min},
-            {"max", item.max}, {"low", item.low_anchor},    {"high", item.high_anchor}};
-}
-
-json ratings_json(const Design& d) {
-    json likert = json::array();
-    for (const LikertItem& item : d.likert) likert.push_back(likert_json(item));
-    return {{"likert", likert}, {"adjectives", d.adjectives}};
-}
+json ratings_json(const Design& d) { return {{"likert", d.likert}, {"adjectives", d.adjectives}}; }
 
 }  // namespace
 
 json manifest_json(const Design& d) {
-    json stimuli = json::array();
-    for (const Stimulus& s : d.stimuli)
-        stimuli.push_back({{"id", s.id},
-                           {"file", s.file},
-                           {"emotion", s.emotion},
-                           {"chunk", s.chunk},
-                           {"condition", s.condition},
-                           {"start_s", s.start_s},
-                           {"end_s", s.end_s},
-                           {"first_frame", s.first_frame},
-                           {"last_frame", s.last_frame},
-                           {"hash", s.hash}});
+    const json stimuli = d.stimuli;
     return {{"format", "iamatree-study-manifest"},
             {"version", 1},
             {"title", d.title},
@@ -278,16 +258,7 @@ Design load_design(const fs::path& dir) {
         d.seed = m.at("seed");
         d.fps = m.at("fps");
         d.consent_text = m.at("consent");
-        for (const json& item : m.at("ratings").at("likert")) {
-            LikertItem li;
-            li.id = item.at("id");
-            li.question = item.at("question");
-            li.min = item.at("min");
-            li.max = item.at("max");
-            li.low_anchor = item.at("low");
-            li.high_anchor = item.at("high");
-            d.likert.push_back(li);
-        }
+        d.likert = m.at("ratings").at("likert").get<std::vector<LikertItem>>();
         d.adjectives = m.at("ratings").at("adjectives").get<std::vector<std::string>>();
         d.emotions = m.at("emotions").get<std::vector<std::string>>();
         d.chunks = m.at("chunks").get<std::vector<std::string>>();
@@ -295,20 +266,7 @@ Design load_design(const fs::path& dir) {
         if (!m.at("practice").is_null()) d.practice = m.at("practice").get<std::string>();
         d.participants = m.at("participants").get<std::vector<std::string>>();
         d.clips_rendered = m.at("clips_rendered");
-        for (const json& s : m.at("stimuli")) {
-            Stimulus st;
-            st.id = s.at("id");
-            st.file = s.at("file");
-            st.emotion = s.at("emotion");
-            st.chunk = s.at("chunk");
-            st.condition = s.at("condition");
-            st.start_s = s.at("start_s");
-            st.end_s = s.at("end_s");
-            st.first_frame = s.at("first_frame");
-            st.last_frame = s.at("last_frame");
-            st.hash = s.at("hash");
-            d.stimuli.push_back(st);
-        }
+        d.stimuli = m.at("stimuli").get<std::vector<Stimulus>>();
         if (o.at("format") != "iamatree-study-orders")
             throw_input_error(opath.string(), 0, "not an iamatree study orders file");
         d.order_design = o.at("design");

@@ -24,6 +24,10 @@ struct Stimulus {
     std::string hash;  // content hash of everything that makes the clip (16 hex digits)
 };
 
+// One field list for writing and reading (manifest.json keys = the field names).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Stimulus, id, file, emotion, chunk, condition, start_s, end_s,
+                                   first_frame, last_frame, hash)
+
 struct Design {
     std::string title;
     std::uint64_t seed = 1;

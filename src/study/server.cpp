@@ -72,7 +72,16 @@ struct StudyServer::Impl {
           log(root / "answers.jsonl") {
         for (const char* name : {"index.html", "study.js", "study.css", "study.json"})
             files[std::string("/") + name] = root / name;
-        for (const Stimulus& s : design.stimuli) files["/" + s.file] = root / s.file;
+        int missing = 0;
+        for (const Stimulus& s : design.stimuli) {
+            files["/" + s.file] = root / s.file;
+            missing += fs::is_regular_file(root / s.file) ? 0 : 1;
+        }
+        if (missing)
+            warn("study serve: " + std::to_string(missing) + " of " +
+                 std::to_string(design.stimuli.size()) + " clips are missing from " +
+                 (root / "clips").string() +
+                 (design.clips_rendered ? "" : " (the study was made with --no-render)"));
         routes();
     }
 

@@ -4,6 +4,7 @@
 // and the render settings. Format: docs/STUDY.md. Paths in it are relative to the file.
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ struct LikertItem {
     int min = 1, max = 7;
     std::string low_anchor, high_anchor;  // meaning of min and of max
 };
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LikertItem, id, question, min, max, low_anchor, high_anchor)
 
 struct PracticeSpec {
     std::string emotion, chunk, condition;

@@ -35,9 +35,9 @@
     anchors.id = item.id + '-anchors';
     anchors.innerHTML = '';
     const low = document.createElement('span');
-    low.textContent = item.min + ' = ' + item.low;
+    low.textContent = item.min + ' = ' + item.low_anchor;
     const high = document.createElement('span');
-    high.textContent = item.max + ' = ' + item.high;
+    high.textContent = item.max + ' = ' + item.high_anchor;
     anchors.append(low, high);
     fs.setAttribute('aria-describedby', anchors.id);
     const options = document.createElement('div');
@@ -50,8 +50,8 @@
       input.value = String(v);
       input.id = item.id + '-' + v;
       let text = String(v);
-      if (v === item.min) text += ' (' + item.low + ')';
-      if (v === item.max) text += ' (' + item.high + ')';
+      if (v === item.min) text += ' (' + item.low_anchor + ')';
+      if (v === item.max) text += ' (' + item.high_anchor + ')';
       input.setAttribute('aria-label', item.id + ' ' + text);
       label.append(input, document.createTextNode(String(v)));
       options.appendChild(label);
