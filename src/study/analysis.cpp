@@ -70,6 +70,14 @@ StudyAnalysis analyze_answers(const Design& d, const AnswerFile& file) {
                     if (d.adjectives[k] == a.adjective) ++row.counts[k];
                 ++row.total;
             }
+            row.group_counts.assign(d.adjective_groups.size(), 0);
+            for (std::size_t g = 0; g < d.adjective_groups.size(); ++g)
+                for (const std::string& adj : d.adjective_groups[g].adjectives)
+                    for (std::size_t k = 0; k < d.adjectives.size(); ++k)
+                        if (d.adjectives[k] == adj) {
+                            row.group_counts[g] += row.counts[k];
+                            row.grouped_total += row.counts[k];
+                        }
             out.confusion.push_back(row);
         }
 
@@ -120,10 +128,15 @@ json analysis_json(const Design& d, const StudyAnalysis& a) {
     for (const ConfusionRow& r : a.confusion) {
         json counts = json::object();
         for (std::size_t k = 0; k < d.adjectives.size(); ++k) counts[d.adjectives[k]] = r.counts[k];
+        json groups = json::object();
+        for (std::size_t g = 0; g < d.adjective_groups.size(); ++g)
+            groups[d.adjective_groups[g].name] = r.group_counts[g];
         confusion.push_back({{"condition", r.condition},
                              {"emotion", r.emotion},
                              {"total", r.total},
-                             {"counts", counts}});
+                             {"counts", counts},
+                             {"grouped_total", r.grouped_total},
+                             {"group_counts", groups}});
     }
     json ratings = json::array();
     for (const RatingCell& c : a.ratings)
@@ -173,6 +186,18 @@ std::string confusion_csv(const Design& d, const StudyAnalysis& a) {
             s += csv(r.condition) + "," + csv(r.emotion) + "," + csv(d.adjectives[k]) + "," +
                  std::to_string(r.counts[k]) + "," +
                  (r.total ? num(100.0 * r.counts[k] / r.total) : std::string()) + "\n";
+    return s;
+}
+
+std::string grouped_csv(const Design& d, const StudyAnalysis& a) {
+    std::string s = "condition,emotion,group,count,percent\n";
+    for (const ConfusionRow& r : a.confusion)
+        for (std::size_t g = 0; g < d.adjective_groups.size(); ++g)
+            s += csv(r.condition) + "," + csv(r.emotion) + "," + csv(d.adjective_groups[g].name) +
+                 "," + std::to_string(r.group_counts[g]) + "," +
+                 (r.grouped_total ? num(100.0 * r.group_counts[g] / r.grouped_total)
+                                  : std::string()) +
+                 "\n";
     return s;
 }
 
@@ -227,6 +252,31 @@ std::string markdown(const Design& d, const StudyAnalysis& a, bool plots) {
         }
         md << "\n";
     }
+    if (!d.adjective_groups.empty()) {
+        md << "## Grouped adjectives, as the paper's Table 2\n\nRows: the adjective group "
+              "chosen; columns: the emotion of the video; % of that video's answers that fall "
+              "in a group (adjectives in no group are left out, as the paper left out Calm and "
+              "Soft).\n\n";
+        for (const std::string& condition : with_all(d.conditions)) {
+            md << "### Condition: " << condition << "\n\n| adjective |";
+            for (const std::string& e : d.emotions) md << " " << e << " |";
+            md << "\n| --- |";
+            for (std::size_t k = 0; k < d.emotions.size(); ++k) md << " --- |";
+            md << "\n";
+            for (std::size_t g = 0; g < d.adjective_groups.size(); ++g) {
+                md << "| " << d.adjective_groups[g].name << " |";
+                for (const ConfusionRow& r : a.confusion)
+                    if (r.condition == condition)
+                        md << " "
+                           << (r.grouped_total
+                                   ? num(100.0 * r.group_counts[g] / r.grouped_total, "%.1f%%")
+                                   : "–")
+                           << " |";
+                md << "\n";
+            }
+            md << "\n";
+        }
+    }
     md << "## Mean ratings with 95 % confidence intervals (Table 3 of the paper)\n\n"
        << "Student t interval over all answers of the cell (every chunk pooled).\n\n| item | "
           "condition |";
@@ -278,6 +328,8 @@ std::string markdown(const Design& d, const StudyAnalysis& a, bool plots) {
 void write_report(const Design& d, const StudyAnalysis& a, const fs::path& out_dir, bool plots) {
     fs::create_directories(out_dir);
     write_file_atomically(out_dir / "confusion.csv", confusion_csv(d, a));
+    if (!d.adjective_groups.empty())
+        write_file_atomically(out_dir / "confusion_grouped.csv", grouped_csv(d, a));
     write_file_atomically(out_dir / "ratings.csv", ratings_csv(a));
     write_file_atomically(out_dir / "paired.csv", paired_csv(a));
     write_file_atomically(out_dir / "report.json", analysis_json(d, a).dump(2) + "\n");

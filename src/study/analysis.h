@@ -20,6 +20,8 @@ struct ConfusionRow {
     std::string condition, emotion;  // condition "all" = every condition pooled
     std::vector<int> counts;         // per design.adjectives
     int total = 0;
+    std::vector<int> group_counts;  // per design.adjective_groups
+    int grouped_total = 0;          // answers whose adjective is in a group
 };
 
 struct RatingCell {

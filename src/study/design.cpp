@@ -128,6 +128,7 @@ Design make_design(const Study& study, const std::string& version) {
     d.consent_text = study.consent_text;
     d.likert = study.likert;
     d.adjectives = study.adjectives;
+    d.adjective_groups = study.adjective_groups;
     for (const auto& m : study.motions) d.emotions.push_back(m.emotion);
     for (const auto& c : study.chunks) d.chunks.push_back(c.name);
     for (const auto& c : study.conditions) d.conditions.push_back(c.name);
@@ -188,6 +189,11 @@ namespace {
 
 json ratings_json(const Design& d) { return {{"likert", d.likert}, {"adjectives", d.adjectives}}; }
 
+json groups_json(const Design& d) {
+    const json groups = d.adjective_groups;
+    return groups.is_null() ? json::array() : groups;
+}
+
 }  // namespace
 
 json manifest_json(const Design& d) {
@@ -199,6 +205,7 @@ json manifest_json(const Design& d) {
             {"fps", d.fps},
             {"consent", d.consent_text},
             {"ratings", ratings_json(d)},
+            {"adjective_groups", groups_json(d)},
             {"emotions", d.emotions},
             {"chunks", d.chunks},
             {"conditions", d.conditions},
@@ -260,6 +267,7 @@ Design load_design(const fs::path& dir) {
         d.consent_text = m.at("consent");
         d.likert = m.at("ratings").at("likert").get<std::vector<LikertItem>>();
         d.adjectives = m.at("ratings").at("adjectives").get<std::vector<std::string>>();
+        d.adjective_groups = m.at("adjective_groups").get<std::vector<AdjectiveGroup>>();
         d.emotions = m.at("emotions").get<std::vector<std::string>>();
         d.chunks = m.at("chunks").get<std::vector<std::string>>();
         d.conditions = m.at("conditions").get<std::vector<std::string>>();

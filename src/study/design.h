@@ -35,6 +35,7 @@ struct Design {
     std::string consent_text;
     std::vector<LikertItem> likert;
     std::vector<std::string> adjectives;
+    std::vector<AdjectiveGroup> adjective_groups;
     std::vector<std::string> emotions, chunks, conditions;  // study-file order
     std::vector<Stimulus> stimuli;
     std::optional<std::string> practice;    // id of the stimulus shown as the practice trial

@@ -101,9 +101,10 @@ struct StudyServer::Impl {
     void serve_file(const httplib::Request& req, httplib::Response& res) {
         const fs::path file = resolve(req.path);
         if (file.empty()) return error_reply(res, 404, "not found: " + req.path);
-        const auto size = static_cast<std::size_t>(fs::file_size(file));
+        std::error_code ec;
+        const auto size = static_cast<std::size_t>(fs::file_size(file, ec));
         auto in = std::make_shared<std::ifstream>(file, std::ios::binary);
-        if (!*in) return error_reply(res, 404, "not found: " + req.path);
+        if (ec || !*in) return error_reply(res, 404, "not found: " + req.path);
         if (!clamp_ranges(const_cast<httplib::Request&>(req), size)) {
             res.set_header("Content-Range", "bytes */" + std::to_string(size));
             return error_reply(res, 416, "range not satisfiable");

@@ -1,5 +1,6 @@
 #include "study/study_file.h"
 
+#include <algorithm>
 #include <set>
 
 #include "core/atomic_file.h"
@@ -163,7 +164,25 @@ Study parse_study(const std::string& text, const fs::path& path) {
         s.adjectives = {"Cool",     "Happy", "Very Happy", "Sad",    "Very Sad",
                         "Stressed", "Calm",  "Soft",       "Neutral"};
     }
-    if (ratings) ratings->reject_unknown();
+    if (ratings) {
+        std::set<std::string> grouped, names;
+        for (const TomlTable& g : ratings->table_array("group")) {
+            AdjectiveGroup group;
+            group.name = g.required_string("name");
+            if (group.name.empty() || !names.insert(group.name).second)
+                g.fail("name", "group names must be non-empty and distinct");
+            group.adjectives = g.string_array("adjectives");
+            if (group.adjectives.empty()) g.fail("adjectives", "a group needs adjectives");
+            for (const std::string& a : group.adjectives) {
+                if (std::find(s.adjectives.begin(), s.adjectives.end(), a) == s.adjectives.end())
+                    g.fail("adjectives", "'" + a + "' is not one of [ratings] adjectives");
+                if (!grouped.insert(a).second) g.fail("adjectives", "'" + a + "' is in two groups");
+            }
+            g.reject_unknown();
+            s.adjective_groups.push_back(group);
+        }
+        ratings->reject_unknown();
+    }
 
     if (auto p = root.table("practice")) {
         PracticeSpec spec;

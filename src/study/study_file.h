@@ -44,6 +44,14 @@ struct LikertItem {
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LikertItem, id, question, min, max, low_anchor, high_anchor)
 
+// Adjectives counted together in the grouped confusion table, as the paper's Table 2 grouped
+// Happy with Very Happy and Sad with Very Sad and left Calm and Soft out.
+struct AdjectiveGroup {
+    std::string name;
+    std::vector<std::string> adjectives;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(AdjectiveGroup, name, adjectives)
+
 struct PracticeSpec {
     std::string emotion, chunk, condition;
 };
@@ -71,8 +79,9 @@ struct Study {
     std::vector<MotionSpec> motions;
     std::vector<ChunkSpec> chunks;
     std::vector<ConditionSpec> conditions;
-    std::vector<LikertItem> likert;       // valence then arousal
-    std::vector<std::string> adjectives;  // the forced-choice item
+    std::vector<LikertItem> likert;                // valence then arousal
+    std::vector<std::string> adjectives;           // the forced-choice item
+    std::vector<AdjectiveGroup> adjective_groups;  // optional
     std::string consent_text;
     std::optional<PracticeSpec> practice;
     RenderSettings render;

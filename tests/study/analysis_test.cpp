@@ -65,7 +65,11 @@ const RatingCell& cell(const StudyAnalysis& a, const std::string& item,
 class AnalysisTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = test::make_study_dir(test::study_toml(4, test::kRasterAndPath));
+        const std::string groups =
+            "[[ratings.group]]\nname = \"Cool\"\nadjectives = [\"Cool\"]\n"
+            "[[ratings.group]]\nname = \"Happy\"\nadjectives = [\"Happy\", \"Very Happy\"]\n"
+            "[[ratings.group]]\nname = \"Sad\"\nadjectives = [\"Sad\", \"Very Sad\"]\n";
+        dir = test::make_study_dir(test::study_toml(4, test::kRasterAndPath, groups));
         design = load_design(dir);
         analysis = analyze_answers(design, panel(design));
     }
@@ -127,6 +131,11 @@ TEST_F(AnalysisTest, ConfusionMatrixIsTheKnownOne) {
         EXPECT_EQ(count(s, "Calm"), 3);
         EXPECT_EQ(count(s, "Neutral"), 0);
     }
+    // Grouped as the paper's Table 2 (Calm in no group, left out): happy -> Cool 3, Happy 6.
+    const ConfusionRow h = row("path", "happy");
+    EXPECT_EQ(h.grouped_total, 9);
+    EXPECT_EQ(h.group_counts, (std::vector<int>{3, 6, 0}));
+    EXPECT_EQ(row("raster", "sad").group_counts, (std::vector<int>{0, 0, 9}));
     EXPECT_EQ(row("all", "sad").total, 24);
     EXPECT_EQ(count(row("all", "sad"), "Sad"), 12);
 }
@@ -172,7 +181,10 @@ TEST_F(AnalysisTest, ReportFilesAndCompleteCharts) {
     EXPECT_EQ(report["answers"], 48);
     const std::string csv = read_file(out / "confusion.csv");
     EXPECT_NE(csv.find("path,happy,Very Happy,3,25\n"), std::string::npos) << csv;
+    const std::string grouped = read_file(out / "confusion_grouped.csv");
+    EXPECT_NE(grouped.find("path,happy,Happy,6,66.66666667\n"), std::string::npos) << grouped;
     const std::string md = read_file(out / "report.md");
+    EXPECT_NE(md.find("| Happy | 66.7% | 0.0% |"), std::string::npos) << md;
     EXPECT_NE(md.find("| valence | path | 6.000 ["), std::string::npos) << md;
 }
 

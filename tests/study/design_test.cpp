@@ -80,6 +80,11 @@ TEST(StudyFile, StrictErrorsWithFileAndLine) {
                        "[ratings]\nvalence = { min = 1, max = 7, colour = 2 }\n")
                   .find("colour"),
               std::string::npos);
+    EXPECT_NE(error_of(test::study_toml(1, kPathOnly,
+                                        "[[ratings.group]]\nname = \"Joy\"\n"
+                                        "adjectives = [\"Happy\", \"Joyful\"]\n"))
+                  .find("'Joyful' is not one of [ratings] adjectives"),
+              std::string::npos);
     EXPECT_NE(error_of(test::study_toml(1, kPathOnly) +
                        "[practice]\nemotion = \"cool\"\nchunk = \"a\"\ncondition = \"path\"\n")
                   .find("not an emotion"),

@@ -209,6 +209,7 @@
     $('ratings').addEventListener('change', refreshNext);
     $('ratings').addEventListener('submit', submit);
     show('consent');
+    document.body.dataset.ready = 'true';  // for scripted checks: the consent screen is live
   }
 
   init();

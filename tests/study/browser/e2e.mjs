@@ -26,6 +26,7 @@ async function openPage(participant) {
   page.on('request', (r) => { if (!r.url().startsWith(base)) outside.push(r.url()); });
   page.on('pageerror', (e) => { throw e; });
   await page.goto(`${base}/index.html?participant=${participant}`);
+  await page.waitForSelector('body[data-ready]');
   assert.equal(await page.inputValue('#participant'), participant);
   assert.ok(await page.isDisabled('#start'), 'start before consent');
   await page.check('#agree');
@@ -33,16 +34,20 @@ async function openPage(participant) {
   return page;
 }
 
-// Waits for the clip to end, checking that nothing can be answered before.
-async function watch(page) {
-  await page.waitForSelector('#trial:not([hidden])');
+// Waits for the trial titled `heading` (startTrial sets it, resets and locks the form in one
+// task), then for its clip to end, checking that nothing can be answered before.
+async function watch(page, heading) {
+  await page.waitForFunction((h) => {
+    const el = document.getElementById('trial-heading');
+    return !document.getElementById('trial').hidden && el.textContent.startsWith(h);
+  }, heading);
   assert.ok(await page.isDisabled('#next'), 'next before the clip ended');
   assert.ok(await page.isDisabled('#valence-4'), 'ratings before the clip ended');
   await page.waitForSelector('#valence-group:not([disabled])', { timeout: 20000 });
 }
 
 async function answerTrial(page, participant, k, useKeyboard) {
-  await watch(page);
+  await watch(page, `Clip ${k + 1} of 6`);
   const heading = await page.textContent('#trial-heading');
   const src = await page.evaluate(() => document.getElementById('video').currentSrc);
   const stimulus = src.match(/clips\/(s\d+)\.mp4$/)[1];
@@ -77,8 +82,7 @@ async function answerTrial(page, participant, k, useKeyboard) {
 }
 
 async function practice(page) {
-  await watch(page);
-  assert.match(await page.textContent('#trial-heading'), /Practice/);
+  await watch(page, 'Practice');
   await page.check('#valence-4');
   await page.check('#arousal-4');
   await page.check('input[name="adjective"][value="Neutral"]');
