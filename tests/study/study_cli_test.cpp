@@ -100,6 +100,37 @@ TEST(StudyCli, MakeWithoutTheClipCommandStopsClearly) {
     EXPECT_FALSE(fs::exists(dir / "s/manifest.json"));
 }
 
+// The real rendering path, once `render --renderer` (issue #12) and `clip` (issue #13) are in the
+// build: a one-clip study of the demo motion is rendered and encoded, then kept by its hash.
+TEST(StudyCli, MakeRendersThenReusesClipsByHash) {
+    if (run_cli({"clip", "--help"}).out.find("iamatree clip") == std::string::npos)
+        GTEST_SKIP() << "this build has no `clip` command (issue #13)";
+    const fs::path src = iamatree::test::source_dir();
+    if (run_cli(
+            {"render", (src / "scenes/demo.toml").string(), "--renderer", "path", "--list-frames"})
+            .exit_code != 0)
+        GTEST_SKIP() << "this build's `render` has no --renderer option (issue #12)";
+    const fs::path dir = iamatree::test::temp_dir();
+    const fs::path file = dir / "one.toml";
+    std::ofstream(file) << "participants = 1\n[render]\nscene = \""
+                        << (src / "scenes/demo.toml").string()
+                        << "\"\nwidth = 64\nheight = 36\nspp = 1\nfps = 10\n"
+                           "[[motion]]\nemotion = \"happy\"\nmotion = \""
+                        << (src / "motions/happy.bvh").string()
+                        << "\"\n[[chunk]]\nname = \"a\"\nstart_s = 0\nend_s = 0.4\n"
+                           "[[condition]]\nname = \"path\"\n";
+    const std::string out = (dir / "s").string();
+    auto r = run_cli({"study", "make", file.string(), "-o", out, "--threads", "1"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json::parse(r.out)["rendered"], 1);
+    EXPECT_GT(fs::file_size(dir / "s/clips/s01.mp4"), 0u);
+    EXPECT_TRUE(load_design(dir / "s").clips_rendered);
+    r = run_cli({"study", "make", file.string(), "-o", out});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json::parse(r.out)["reused"], 1);
+    EXPECT_EQ(json::parse(r.out)["rendered"], 0);
+}
+
 TEST(StudyCli, BadStudyFileIsAnInputError) {
     const fs::path dir = iamatree::test::temp_dir();
     const fs::path file =
