@@ -107,6 +107,31 @@ void check_capabilities(const std::string& self, const Study& study, const Desig
     }
 }
 
+// Once participants have answered, the stimuli's meaning and the orders are fixed: a changed
+// study file would silently re-label the answers already stored.
+void check_answers_still_fit(const fs::path& dir, const Design& next) {
+    std::error_code ec;
+    const fs::path answers = dir / "answers.jsonl";
+    if (!fs::is_regular_file(answers, ec) || fs::file_size(answers, ec) == 0) return;
+    const Design previous = load_design(dir);
+    bool same = previous.orders == next.orders && previous.stimuli.size() == next.stimuli.size();
+    for (std::size_t i = 0; same && i < next.stimuli.size(); ++i) {
+        const Stimulus &a = previous.stimuli[i], &b = next.stimuli[i];
+        same = a.id == b.id && a.emotion == b.emotion && a.chunk == b.chunk &&
+               a.condition == b.condition;
+    }
+    same = same && previous.likert.size() == next.likert.size() &&
+           previous.adjectives == next.adjectives;
+    for (std::size_t i = 0; same && i < next.likert.size(); ++i)
+        same = previous.likert[i].id == next.likert[i].id &&
+               previous.likert[i].min == next.likert[i].min &&
+               previous.likert[i].max == next.likert[i].max;
+    if (!same)
+        throw_input_error(answers.string(), 0,
+                          "this folder already holds answers, and the study file now gives other "
+                          "stimuli, orders or rating items; make the new design in a new folder");
+}
+
 bool clip_current(const fs::path& clip, const fs::path& hash_file, const std::string& hash) {
     std::error_code ec;
     if (!fs::is_regular_file(clip, ec) || fs::file_size(clip, ec) == 0) return false;
@@ -124,7 +149,8 @@ MakeSummary make_study(const MakeOptions& options) {
     summary.stimuli = static_cast<int>(design.stimuli.size());
     summary.order_design = design.order_design;
     const std::string self = self_executable();
-    if (!options.no_render) check_capabilities(self, study, design);  // before writing anything
+    check_answers_still_fit(dir, design);  // before writing anything
+    if (!options.no_render) check_capabilities(self, study, design);
     fs::create_directories(dir / "clips");
 
     if (!options.no_render) {

@@ -87,6 +87,25 @@ TEST(StudyCli, MakeNoRenderWritesTheDesign) {
               read_file(iamatree::test::source_dir() / "src/study/page/study.js"));
 }
 
+TEST(StudyCli, MakeRefusesToRelabelStoredAnswers) {
+    const fs::path dir = iamatree::test::temp_dir();
+    const fs::path file = test::write_study(dir, test::study_toml(2, test::kPathOnly));
+    const std::string out = (dir / "s").string();
+    ASSERT_EQ(run_cli({"study", "make", file.string(), "-o", out, "--no-render"}).exit_code, 0);
+    std::ofstream(dir / "s/answers.jsonl") << "{}\n";
+    // The same study again is fine (e.g. to render the clips later)...
+    EXPECT_EQ(run_cli({"study", "make", file.string(), "-o", out, "--no-render"}).exit_code, 0);
+    // ...another seed (other orders) is refused, and nothing is rewritten.
+    const std::string orders = read_file(dir / "s/orders.json");
+    std::string changed = test::study_toml(2, test::kPathOnly);
+    changed.replace(changed.find("seed = 7"), 8, "seed = 8");
+    std::ofstream(file) << changed;
+    const auto r = run_cli({"study", "make", file.string(), "-o", out, "--no-render"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("already holds answers"), std::string::npos) << r.err;
+    EXPECT_EQ(read_file(dir / "s/orders.json"), orders);
+}
+
 TEST(StudyCli, MakeWithoutTheClipCommandStopsClearly) {
     if (run_cli({"clip", "--help"}).out.find("iamatree clip") != std::string::npos)
         GTEST_SKIP() << "this build has `clip`; the rendering path is exercised by a real make";
