@@ -34,12 +34,14 @@ add_executable(iamatree
   compare_metrics.cpp
   compare_conditions.cpp
   compare_scene.cpp
-  subprocess.cpp)
+  subprocess.cpp
+  # study make|serve|analyze (the perception study kit, src/study/)
+  cmd_study.cpp)
 target_include_directories(iamatree PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(iamatree PRIVATE
   iamatree::pipeline iamatree::render_path iamatree::export iamatree::image iamatree::scene
   iamatree::sim iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion
-  iamatree::core CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb iat_warnings)
+  iamatree::core iamatree::study CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb iat_warnings)
 set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_dependencies(iamatree iat_version)
 # The default scene (scenes/figure1.toml) is found in the source tree the binary was built from.

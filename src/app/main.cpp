@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     app::add_color_command(app, exit_code);
     app::add_palette_command(app, exit_code);
     app::add_compare_command(app, exit_code);
+    app::add_study_command(app, exit_code);
 
     try {
         app.parse(argc, argv);
