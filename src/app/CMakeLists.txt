@@ -23,7 +23,7 @@ add_executable(iamatree
   info_c3d.cpp)
 target_include_directories(iamatree PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(iamatree PRIVATE
-  iamatree::pipeline iamatree::render_path iamatree::image iamatree::scene iamatree::sim
+  iamatree::pipeline iamatree::render_path iamatree::render_raster iamatree::image iamatree::scene iamatree::sim
   iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion iamatree::core
   CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb OpenImageIO::OpenImageIO iat_warnings)
 set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/frame_renderer.h"
 #include "app/progress.h"
 #include "app/render_common.h"
 #include "app/version.h"
@@ -23,7 +24,6 @@
 #include "image/png_writer.h"
 #include "image/view_transform.h"
 #include "pipeline/scene_animation.h"
-#include "render/path/renderer.h"
 #include "scene/frame_range.h"
 #include "scene/output_pattern.h"
 #include "scene/scene.h"
@@ -39,6 +39,7 @@ struct RenderOptions {
     std::string frames, res, output, stats_json, progress = "auto", cache;
     std::optional<int> spp, threads;
     std::optional<std::uint64_t> seed;
+    std::string renderer, gl_device, gl_backend;  // empty = the scene's render.* value
     bool lock_seed = false, skip_existing = false, list_frames = false;
     double progress_interval_s = 10.0;
     std::vector<std::string> defines;
@@ -62,6 +63,9 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
     if (o.threads) d.push_back("render.threads=" + std::to_string(*o.threads));
     if (o.seed) d.push_back("render.seed=" + std::to_string(*o.seed));
     if (o.lock_seed) d.push_back("render.lock_seed=true");
+    if (!o.renderer.empty()) d.push_back("render.renderer=" + toml_quote(o.renderer));
+    if (!o.gl_device.empty()) d.push_back("render.gl_device=" + toml_quote(o.gl_device));
+    if (!o.gl_backend.empty()) d.push_back("render.gl_backend=" + toml_quote(o.gl_backend));
     if (!o.output.empty()) d.push_back("output=" + toml_quote(o.output));
     if (!o.res.empty()) {
         unsigned w = 0, h = 0;
@@ -149,7 +153,7 @@ int run_render(const RenderOptions& o) {
     if (frames.size() > 1 && !scene::has_frame_token(pattern))
         pattern = scene::with_frame_token(pattern);
 
-    render::PathRenderer renderer(scene);
+    FrameRenderer renderer(scene);  // render.renderer: path tracer or raster
     const image::ViewTransform view{image::view_from_name(scene.render.view),
                                     scene.render.exposure_ev};
     const ProgressMode mode = progress_mode_from_name(o.progress);
@@ -166,11 +170,11 @@ int run_render(const RenderOptions& o) {
         {"threads", scene.render.threads},
         {"spp", scene.render.spp},
         {"resolution", {scene.render.width, scene.render.height}},
-        {"embree_config", renderer.embree_config()},
         {"frames_requested", scene::format_frame_range(frames)},
         {"time_s", {{"load", load_s}, {"simulate", simulate_s}}},
         {"frames", nlohmann::json::array()},
     };
+    stats.update(renderer.describe());  // renderer name, Embree config or GL strings
     auto save_stats = [&] {
         if (o.stats_json.empty()) return;
         stats["peak_rss_mb"] = peak_rss_mb();
@@ -195,14 +199,14 @@ int run_render(const RenderOptions& o) {
 
         FrameProgress progress(mode, f, scene.render.spp, o.progress_interval_s);
         const auto t_frame = std::chrono::steady_clock::now();
-        const render::RenderStats rs = renderer.render(
+        const FrameRenderer::Frame rs = renderer.render(
             geometry, f, film, [&progress](double fraction) { progress.update(fraction); });
         progress.update(1.0);
         progress.finish();
 
         const auto t_write = std::chrono::steady_clock::now();
         if (!exr.empty()) {
-            image::ExrMetadata meta = renderer.metadata(f, rs);
+            image::ExrMetadata meta = renderer.metadata(f);
             meta.software = software;
             meta.command_line = command_line;
             meta.extra.emplace_back("sceneHash", scene.hash);
@@ -215,27 +219,14 @@ int run_render(const RenderOptions& o) {
         std::printf("Saved: '%s'\n", png.c_str());
         const double write_s = seconds_since(t_write);
         const double frame_s = seconds_since(t_frame);
-        std::printf(
-            "Fra:%d | Time:%s (%.2f s) | %.2f Mrays/s | BVH build %.1f ms%s | %zu leaves%s\n", f,
-            format_hms(frame_s).c_str(), frame_s, rs.mrays_per_s, rs.bvh_build_ms,
-            rs.static_rebuilt ? " (static rebuilt)" : "", geometry.leaves.size(),
-            rs.nonfinite_samples
-                ? (" | " + std::to_string(rs.nonfinite_samples) + " non-finite samples rejected")
-                      .c_str()
-                : "");
+        std::printf("Fra:%d | Time:%s (%.2f s) | %s | %zu leaves\n", f, format_hms(frame_s).c_str(),
+                    frame_s, rs.summary.c_str(), geometry.leaves.size());
         std::fflush(stdout);
-        stats["frames"].push_back({{"frame", f},
-                                   {"exr", exr},
-                                   {"png", png},
-                                   {"leaves", geometry.leaves.size()},
-                                   {"render_s", rs.render_s},
-                                   {"bvh_build_ms", rs.bvh_build_ms},
-                                   {"static_rebuilt", rs.static_rebuilt},
-                                   {"rays", rs.rays},
-                                   {"mrays_per_s", rs.mrays_per_s},
-                                   {"nonfinite_samples", rs.nonfinite_samples},
-                                   {"write_s", write_s},
-                                   {"frame_s", frame_s}});
+        nlohmann::json frame_stats = {{"frame", f},         {"exr", exr},
+                                      {"png", png},         {"leaves", geometry.leaves.size()},
+                                      {"write_s", write_s}, {"frame_s", frame_s}};
+        frame_stats.update(rs.stats);
+        stats["frames"].push_back(frame_stats);
         ++rendered;
         save_stats();
     }
@@ -282,6 +273,15 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option("--progress-interval", o->progress_interval_s,
                     "Seconds between progress lines (default 10)")
         ->check(CLI::Range(0.0, 3600.0));
+    sub->add_option("--renderer", o->renderer,
+                    "path (default: Embree path tracer) or raster (OpenGL, the paper's look)")
+        ->check(CLI::IsMember({"path", "raster"}));
+    sub->add_option("--gl-device", o->gl_device,
+                    "Raster: llvmpipe (default, pinned, reproducible) or any GL device")
+        ->check(CLI::IsMember({"llvmpipe", "any"}));
+    sub->add_option("--gl-backend", o->gl_backend,
+                    "Raster: egl (default, EGL surfaceless) or osmesa")
+        ->check(CLI::IsMember({"egl", "osmesa"}));
     sub->add_flag("--list-frames", o->list_frames,
                   "Print the frames that would be rendered and exit");
     sub->callback([o, &exit_code] { exit_code = run_render(*o); });

@@ -1,7 +1,8 @@
 # Helpers of `iamatree render` / `export` (progress reporting, default scene, exporters).
 target_sources(iamatree PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/progress.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/render_common.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/render_common.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/frame_renderer.cpp)
 # The default scene (scenes/figure1.toml) is found in the source tree the binary was built from.
 set_property(SOURCE ${CMAKE_CURRENT_LIST_DIR}/render_common.cpp
   APPEND PROPERTY COMPILE_DEFINITIONS IAT_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")

@@ -22,4 +22,6 @@ target_sources(iat_scene PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/frame_range.cpp
   ${CMAKE_CURRENT_LIST_DIR}/output_pattern.cpp
   ${CMAKE_CURRENT_LIST_DIR}/tessellate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/camera_projection.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/part_materials.cpp
   ${_iat_embedded_cpp})

@@ -88,6 +88,14 @@ struct RenderSettings {
     std::string view = "filmic";  // PNG view transform: "filmic" | "srgb"
     std::string frames;           // RANGE (scene/frame_range.h); "" = the scene's default frame
     double fps = 25.0;            // output frame rate
+    // Which renderer draws the frames (docs/RENDERING.md): "path" | "raster"; the raster
+    // renderer's GL backend ("egl" | "osmesa"), device pin ("llvmpipe" | "any"), MSAA samples
+    // and sun shadow-map size (0 = no shadows).
+    std::string renderer = "path";
+    std::string gl_backend = "egl";
+    std::string gl_device = "llvmpipe";
+    int msaa = 4;
+    int shadow_map = 2048;
 };
 
 struct Scene {

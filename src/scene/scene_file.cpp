@@ -222,6 +222,11 @@ RenderSettings parse_render_settings(const TomlTable& t) {
         }
     }
     r.fps = t.number("fps", r.fps, 1.0, 1000.0);
+    r.renderer = t.choice("renderer", r.renderer, {"path", "raster"});
+    r.gl_backend = t.choice("gl_backend", r.gl_backend, {"egl", "osmesa"});
+    r.gl_device = t.choice("gl_device", r.gl_device, {"llvmpipe", "any"});
+    r.msaa = static_cast<int>(t.integer("msaa", r.msaa, 1, 8));
+    r.shadow_map = static_cast<int>(t.integer("shadow_map", r.shadow_map, 0, 8192));
     t.reject_unknown();
     return r;
 }

@@ -3,41 +3,25 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/error.h"
 #include "render/path/fast_trig.h"
+#include "scene/camera_projection.h"
 
 namespace iamatree::render {
 
 Camera::Camera(const scene::Camera& desc, int width, int height)
     : m_width(width), m_height(height) {
-    const Vec3 pos = desc.position;
-    Vec3 fwd = desc.look_at - pos;
-    const double dist = glm::length(fwd);
-    if (!(dist > 1e-9))
-        throw_input_error(SourceLoc{}, "camera position equals look_at (expected distinct points)");
-    fwd /= dist;
-    Vec3 right = glm::cross(fwd, desc.up);
-    if (!(glm::length(right) > 1e-9))
-        throw_input_error(SourceLoc{},
-                          "camera up is parallel to the view direction (expected a different up)");
-    right = glm::normalize(right);
-    const Vec3 up = glm::cross(right, fwd);
-    if (!(desc.fov_deg > 0.0 && desc.fov_deg < 180.0))
-        throw_input_error(SourceLoc{}, "camera fov_deg out of range (expected 0 < fov < 180)");
-    m_position = Vec3f(pos);
-    m_forward = Vec3f(fwd);
-    m_right = Vec3f(right);
-    m_up = Vec3f(up);
+    const scene::CameraFrame frame = scene::camera_frame(desc);  // validates the camera
+    m_position = Vec3f(frame.position);
+    m_forward = Vec3f(frame.forward);
+    m_right = Vec3f(frame.right);
+    m_up = Vec3f(frame.up);
     m_tan_half_fov = static_cast<float>(std::tan(glm::radians(desc.fov_deg) * 0.5));
     m_aspect = static_cast<float>(width) / static_cast<float>(height);
     m_lens_radius = static_cast<float>(desc.aperture_radius);
-    m_focus_distance = static_cast<float>(desc.focus_distance > 0.0 ? desc.focus_distance : dist);
-
-    const glm::dmat4 view = glm::lookAt(pos, desc.look_at, up);
-    const glm::dmat4 proj =
-        glm::perspective(glm::radians(desc.fov_deg), static_cast<double>(m_aspect), 0.01, 1000.0);
-    m_world_to_camera = Mat4f(view);
-    m_world_to_ndc = Mat4f(proj * view);
+    m_focus_distance =
+        static_cast<float>(desc.focus_distance > 0.0 ? desc.focus_distance : frame.distance);
+    m_world_to_camera = scene::world_to_camera(desc);
+    m_world_to_ndc = scene::world_to_ndc(desc, width, height);
 }
 
 CameraRay Camera::generate(Vec2f film_xy, Vec2f lens_uv) const {

@@ -3,27 +3,9 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "scene/part_materials.h"
 
 namespace iamatree::render {
-namespace {
-scene::Material builtin(const std::string& name) {
-    scene::Material m;
-    m.name = name;
-    m.file = "<built-in>";
-    if (name == "bark") {
-        m.base_color = {0.16, 0.11, 0.07};
-        m.specular_weight = 0.5;
-        m.specular_roughness = 0.6;
-    } else if (name == "leaf") {
-        m.base_color = {0.2, 0.4, 0.08};
-        m.transmission_weight = 0.35;
-        m.geometry_thin_walled = true;
-    } else {  // ground
-        m.base_color = {0.25, 0.23, 0.2};
-    }
-    return m;
-}
-}  // namespace
 
 MaterialParams material_params(const scene::Material& m) {
     MaterialParams p;
@@ -54,19 +36,8 @@ MaterialTable build_material_table(const scene::Scene& scene) {
     auto resolve = [&](const std::string& name, bool want_mask) -> int {
         for (std::size_t i = 0; i < names.size(); ++i)
             if (names[i] == name) return static_cast<int>(i);
-        const scene::Material* found = nullptr;
-        for (const auto& m : scene.materials)
-            if (m.name == name) found = &m;
-        scene::Material fallback;
-        if (!found) {
-            if (name != "bark" && name != "leaf" && name != "ground")
-                throw_input_error(
-                    SourceLoc{scene.file},
-                    "material '" + name +
-                        "' is used but not defined (expected a materials/*.toml entry)");
-            fallback = builtin(name);
-            found = &fallback;
-        }
+        const scene::Material material = scene::resolve_material(scene, name);
+        const scene::Material* found = &material;
         MaterialParams p = material_params(*found);
         if (want_mask && !found->opacity_mask.empty()) {
             table.masks.push_back(image::read_float_image(found->opacity_mask));

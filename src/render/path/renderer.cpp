@@ -108,6 +108,7 @@ image::ExrMetadata PathRenderer::metadata(int frame, const RenderStats& stats) c
     md.seed = r.seed;
     md.frame = frame;
     md.embree_config = m_impl->device.config();
+    md.extra.emplace_back("renderer", "path");
     md.extra.emplace_back("filter", r.filter);
     if (!m_impl->scene.hash.empty()) md.extra.emplace_back("sceneHash", m_impl->scene.hash);
     return md;

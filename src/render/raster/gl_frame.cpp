@@ -1,0 +1,428 @@
+#include "render/raster/gl_frame.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "render/raster/shaders.h"
+#include "scene/camera_projection.h"
+
+namespace iamatree::render::raster {
+namespace {
+
+// Colour targets: beauty, normal, albedo, view depth (+ a depth buffer).
+constexpr GLenum kColorFormats[] = {GL_RGBA16F, GL_RGBA16F, GL_RGBA16F, GL_R32F};
+constexpr int kTargets = 4;
+constexpr GLenum kDrawBuffers[kTargets] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
+                                           GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
+
+GLuint compile(const gl::Api& gl, GLenum kind, const std::string& source, const char* name) {
+    const GLuint s = gl.CreateShader(kind);
+    const char* text = source.c_str();
+    gl.ShaderSource(s, 1, &text, nullptr);
+    gl.CompileShader(s);
+    GLint ok = 0;
+    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
+        gl.DeleteShader(s);
+        throw_internal_error(std::string("raster shader '") + name + "' does not compile: " + log);
+    }
+    return s;
+}
+
+GLuint program(const gl::Api& gl, const std::string& vs, const std::string& fs, const char* name) {
+    const GLuint v = compile(gl, GL_VERTEX_SHADER, vs, name);
+    const GLuint f = compile(gl, GL_FRAGMENT_SHADER, fs, name);
+    const GLuint p = gl.CreateProgram();
+    gl.AttachShader(p, v);
+    gl.AttachShader(p, f);
+    gl.LinkProgram(p);
+    gl.DeleteShader(v);
+    gl.DeleteShader(f);
+    GLint ok = 0;
+    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096] = {};
+        gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
+        gl.DeleteProgram(p);
+        throw_internal_error(std::string("raster program '") + name + "' does not link: " + log);
+    }
+    return p;
+}
+
+void uniform(const gl::Api& gl, GLuint p, const char* name, const Mat4f& m) {
+    gl.UniformMatrix4fv(gl.GetUniformLocation(p, name), 1, GL_FALSE, glm::value_ptr(m));
+}
+void uniform(const gl::Api& gl, GLuint p, const char* name, const Vec3f& v) {
+    gl.Uniform3fv(gl.GetUniformLocation(p, name), 1, glm::value_ptr(v));
+}
+void uniform(const gl::Api& gl, GLuint p, const char* name, int i) {
+    gl.Uniform1i(gl.GetUniformLocation(p, name), i);
+}
+
+void check_fbo(const gl::Api& gl, const char* what) {
+    const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw_internal_error(std::string("raster framebuffer '") + what +
+                             "' is incomplete (status " + std::to_string(status) +
+                             "; try --gl-device llvmpipe or render.msaa = 1)");
+}
+
+// Render targets of `samples` samples (0 = single-sampled storage) attached to `fbo`.
+void make_targets(const gl::Api& gl, GLuint fbo, int width, int height, int samples,
+                  std::vector<unsigned>& rb) {
+    rb.assign(kTargets + 1, 0);
+    gl.GenRenderbuffers(kTargets + 1, rb.data());
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    for (int i = 0; i <= kTargets; ++i) {
+        const GLenum format = i < kTargets ? kColorFormats[i] : GL_DEPTH_COMPONENT32F;
+        gl.BindRenderbuffer(GL_RENDERBUFFER, rb[static_cast<std::size_t>(i)]);
+        gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER,
+                                   i < kTargets ? kDrawBuffers[i] : GL_DEPTH_ATTACHMENT,
+                                   GL_RENDERBUFFER, rb[static_cast<std::size_t>(i)]);
+    }
+    gl.DrawBuffers(kTargets, kDrawBuffers);
+    check_fbo(gl, samples > 0 ? "msaa" : "resolve");
+}
+
+}  // namespace
+
+GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterMaterials& materials)
+    : m_gl(gl), m_settings(settings), m_materials(materials) {
+    GLint max_samples = 0;
+    gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (settings.msaa > 1 && settings.msaa > max_samples)
+        throw_input_error(SourceLoc{}, "render.msaa = " + std::to_string(settings.msaa) +
+                                           " is more than this GL device allows (" +
+                                           std::to_string(max_samples) + ")");
+    m_sky = program(gl, sky_vertex_shader(), sky_fragment_shader(), "sky");
+    m_mesh = program(gl, mesh_vertex_shader(), mesh_fragment_shader(), "mesh");
+    m_leaf = program(gl, leaf_vertex_shader(), leaf_fragment_shader(), "leaf");
+    m_mesh_shadow = program(gl, mesh_vertex_shader(), shadow_fragment_shader(false), "shadow");
+    m_leaf_shadow = program(gl, leaf_vertex_shader(), shadow_fragment_shader(true), "leaf shadow");
+
+    gl.GenFramebuffers(1, &m_resolve_fbo);
+    make_targets(gl, m_resolve_fbo, settings.width, settings.height, 0, m_resolve_rb);
+    if (settings.msaa > 1) {
+        gl.GenFramebuffers(1, &m_msaa_fbo);
+        make_targets(gl, m_msaa_fbo, settings.width, settings.height, settings.msaa, m_msaa_rb);
+    }
+    if (settings.shadow_map > 0) {
+        gl.GenTextures(1, &m_shadow_tex);
+        gl.BindTexture(GL_TEXTURE_2D, m_shadow_tex);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, settings.shadow_map,
+                      settings.shadow_map, 0, GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        gl.GenFramebuffers(1, &m_shadow_fbo);
+        gl.BindFramebuffer(GL_FRAMEBUFFER, m_shadow_fbo);
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_shadow_tex,
+                                0);
+        gl.DrawBuffer(GL_NONE);
+        gl.ReadBuffer(GL_NONE);
+        check_fbo(gl, "shadow map");
+    }
+    for (const MaskTexture& m : materials.masks) {
+        GLuint t = 0;
+        gl.GenTextures(1, &t);
+        gl.BindTexture(GL_TEXTURE_2D, t);
+        gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R8, m.width, m.height, 0, GL_RED, GL_UNSIGNED_BYTE,
+                      m.texels.data());
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        m_mask_tex.push_back(t);
+    }
+
+    gl.GenVertexArrays(1, &m_empty_vao);
+    gl.GenVertexArrays(1, &m_mesh_vao);
+    gl.GenVertexArrays(1, &m_leaf_vao);
+    gl.GenBuffers(1, &m_mesh_vbo);
+    gl.GenBuffers(1, &m_mesh_ibo);
+    gl.GenBuffers(1, &m_leaf_vbo);
+    gl.BindVertexArray(m_mesh_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m_mesh_vbo);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_mesh_ibo);
+    constexpr auto kMeshStride = static_cast<GLsizei>(sizeof(MeshVertex));
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kMeshStride,
+                           reinterpret_cast<const void*>(offsetof(MeshVertex, position)));
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kMeshStride,
+                           reinterpret_cast<const void*>(offsetof(MeshVertex, normal)));
+    gl.VertexAttribIPointer(2, 1, GL_INT, kMeshStride,
+                            reinterpret_cast<const void*>(offsetof(MeshVertex, material)));
+    for (GLuint i = 0; i < 3; ++i) gl.EnableVertexAttribArray(i);
+    gl.BindVertexArray(m_leaf_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m_leaf_vbo);
+    constexpr auto kLeafStride = static_cast<GLsizei>(sizeof(LeafInstance));
+    const std::size_t offsets[] = {offsetof(LeafInstance, corner0), offsetof(LeafInstance, edge_u),
+                                   offsetof(LeafInstance, edge_v), offsetof(LeafInstance, albedo)};
+    for (GLuint i = 0; i < 4; ++i)
+        gl.VertexAttribPointer(i, 3, GL_FLOAT, GL_FALSE, kLeafStride,
+                               reinterpret_cast<const void*>(offsets[i]));
+    gl.VertexAttribIPointer(4, 1, GL_INT, kLeafStride,
+                            reinterpret_cast<const void*>(offsetof(LeafInstance, material)));
+    for (GLuint i = 0; i < 5; ++i) {
+        gl.EnableVertexAttribArray(i);
+        gl.VertexAttribDivisor(i, 1);
+    }
+    gl.BindVertexArray(0);
+    gl::check_error(gl, "raster setup");
+}
+
+GlFrame::~GlFrame() {
+    const gl::Api& gl = m_gl;
+    const unsigned programs[] = {m_sky, m_mesh, m_leaf, m_mesh_shadow, m_leaf_shadow};
+    for (unsigned p : programs)
+        if (p) gl.DeleteProgram(p);
+    const unsigned fbos[] = {m_msaa_fbo, m_resolve_fbo, m_shadow_fbo};
+    for (unsigned f : fbos)
+        if (f) gl.DeleteFramebuffers(1, &f);
+    if (!m_msaa_rb.empty())
+        gl.DeleteRenderbuffers(static_cast<GLsizei>(m_msaa_rb.size()), m_msaa_rb.data());
+    if (!m_resolve_rb.empty())
+        gl.DeleteRenderbuffers(static_cast<GLsizei>(m_resolve_rb.size()), m_resolve_rb.data());
+    if (m_shadow_tex) gl.DeleteTextures(1, &m_shadow_tex);
+    if (!m_mask_tex.empty())
+        gl.DeleteTextures(static_cast<GLsizei>(m_mask_tex.size()), m_mask_tex.data());
+    const unsigned vaos[] = {m_empty_vao, m_mesh_vao, m_leaf_vao};
+    gl.DeleteVertexArrays(3, vaos);
+    const unsigned buffers[] = {m_mesh_vbo, m_mesh_ibo, m_leaf_vbo};
+    gl.DeleteBuffers(3, buffers);
+}
+
+void GlFrame::set_lighting(unsigned p, const scene::Scene& scene, const Lights& lights,
+                           const Mat4f* to_light) {
+    const gl::Api& gl = m_gl;
+    const auto n = static_cast<GLsizei>(m_materials.table.size());
+    std::vector<Vec3f> albedo, specular, transmission_color;
+    std::vector<float> f0, shininess, transmission;
+    for (const ShadingMaterial& m : m_materials.table) {
+        albedo.push_back(m.albedo);
+        specular.push_back(m.specular);
+        transmission_color.push_back(m.transmission_color);
+        f0.push_back(m.f0);
+        shininess.push_back(m.shininess);
+        transmission.push_back(m.transmission);
+    }
+    gl.Uniform3fv(gl.GetUniformLocation(p, "u_albedo"), n, glm::value_ptr(albedo[0]));
+    gl.Uniform3fv(gl.GetUniformLocation(p, "u_specular"), n, glm::value_ptr(specular[0]));
+    gl.Uniform3fv(gl.GetUniformLocation(p, "u_transmission_color"), n,
+                  glm::value_ptr(transmission_color[0]));
+    gl.Uniform1fv(gl.GetUniformLocation(p, "u_f0"), n, f0.data());
+    gl.Uniform1fv(gl.GetUniformLocation(p, "u_shininess"), n, shininess.data());
+    gl.Uniform1fv(gl.GetUniformLocation(p, "u_transmission"), n, transmission.data());
+    uniform(gl, p, "u_camera_position", Vec3f(scene.camera.position));
+    uniform(gl, p, "u_sun_direction", lights.sun_direction);
+    uniform(gl, p, "u_sun_irradiance", lights.sun_irradiance);
+    uniform(gl, p, "u_sky_up", lights.sky_up);
+    uniform(gl, p, "u_sky_down", lights.sky_down);
+    uniform(gl, p, "u_shadows", to_light ? 1 : 0);
+    uniform(gl, p, "u_shadow_map", 1);
+    uniform(gl, p, "u_mask", 0);
+    uniform(gl, p, "u_world_to_light", to_light ? *to_light : Mat4f(1.0f));
+}
+
+void GlFrame::draw_leaves(unsigned p, const RasterLeaves& leaves) {
+    const gl::Api& gl = m_gl;
+    gl.BindVertexArray(m_leaf_vao);
+    gl.ActiveTexture(GL_TEXTURE0);
+    for (const LeafBatch& b : leaves.batches) {
+        uniform(gl, p, "u_has_mask", b.mask >= 0 ? 1 : 0);
+        if (b.mask >= 0)
+            gl.BindTexture(GL_TEXTURE_2D, m_mask_tex[static_cast<std::size_t>(b.mask)]);
+        gl.DrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(b.count),
+                                           static_cast<GLuint>(b.first));
+    }
+}
+
+bool GlFrame::draw_shadow_map(const RasterMesh& mesh, const RasterLeaves& leaves,
+                              const Lights& lights, Mat4f& to_light) {
+    const Bounds b = shadow_caster_bounds(mesh, leaves);
+    if (m_settings.shadow_map <= 0 || b.empty() || glm::length(lights.sun_irradiance) <= 0.0f)
+        return false;
+    const gl::Api& gl = m_gl;
+    // Orthographic view along the sun direction, fitted to the casters' bounding sphere.
+    const Vec3f centre = 0.5f * (b.lo + b.hi);
+    const float radius = std::max(0.5f * glm::length(b.hi - b.lo), 1e-3f);
+    const Vec3f d = lights.sun_direction;
+    const Vec3f up = std::fabs(d.z) > 0.99f ? Vec3f(0.0f, 1.0f, 0.0f) : Vec3f(0.0f, 0.0f, 1.0f);
+    const Mat4f view = glm::lookAt(centre + d * (2.0f * radius), centre, up);
+    const Mat4f proj = glm::ortho(-radius, radius, -radius, radius, radius, 3.0f * radius);
+    const Mat4f clip = proj * view;
+    const Mat4f bias =
+        glm::translate(Mat4f(1.0f), Vec3f(0.5f)) * glm::scale(Mat4f(1.0f), Vec3f(0.5f));
+    to_light = bias * clip;
+
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m_shadow_fbo);
+    gl.Viewport(0, 0, m_settings.shadow_map, m_settings.shadow_map);
+    const float one = 1.0f;
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.Enable(GL_POLYGON_OFFSET_FILL);
+    gl.PolygonOffset(2.0f, 4.0f);  // slope-scaled bias against self-shadowing acne
+    gl.UseProgram(m_mesh_shadow);
+    uniform(gl, m_mesh_shadow, "u_world_to_clip", clip);
+    uniform(gl, m_mesh_shadow, "u_world_to_camera", Mat4f(1.0f));
+    gl.BindVertexArray(m_mesh_vao);
+    gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
+                    nullptr);
+    gl.UseProgram(m_leaf_shadow);
+    uniform(gl, m_leaf_shadow, "u_world_to_clip", clip);
+    uniform(gl, m_leaf_shadow, "u_world_to_camera", Mat4f(1.0f));
+    uniform(gl, m_leaf_shadow, "u_mask", 0);
+    draw_leaves(m_leaf_shadow, leaves);
+    gl.Disable(GL_POLYGON_OFFSET_FILL);
+    return true;
+}
+
+FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const RasterMesh& mesh,
+                         const RasterLeaves& leaves, image::Film& film) {
+    const gl::Api& gl = m_gl;
+    const int w = m_settings.width, h = m_settings.height;
+    gl.BindBuffer(GL_ARRAY_BUFFER, m_mesh_vbo);
+    gl.BufferData(GL_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(MeshVertex)),
+                  mesh.vertices.data(), GL_STREAM_DRAW);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_mesh_ibo);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                  mesh.indices.data(), GL_STREAM_DRAW);
+    gl.BindBuffer(GL_ARRAY_BUFFER, m_leaf_vbo);
+    gl.BufferData(GL_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(leaves.instances.size() * sizeof(LeafInstance)),
+                  leaves.instances.data(), GL_STREAM_DRAW);
+
+    gl.ActiveTexture(GL_TEXTURE1);  // never sample the shadow map while drawing into it
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    Mat4f to_light(1.0f);
+    const bool shadows = draw_shadow_map(mesh, leaves, lights, to_light);
+
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m_msaa_fbo ? m_msaa_fbo : m_resolve_fbo);
+    gl.Viewport(0, 0, w, h);
+    gl.DepthMask(GL_TRUE);
+    const float one = 1.0f;
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, shadows ? m_shadow_tex : 0);
+
+    // Sky: the background radiance per pixel direction, coverage 0.
+    const scene::CameraFrame cam = scene::camera_frame(scene.camera);
+    const float tan_half = static_cast<float>(std::tan(glm::radians(scene.camera.fov_deg) * 0.5));
+    const float aspect = static_cast<float>(w) / static_cast<float>(h);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_FALSE);
+    gl.UseProgram(m_sky);
+    uniform(gl, m_sky, "u_forward", Vec3f(cam.forward));
+    uniform(gl, m_sky, "u_right", Vec3f(cam.right) * (tan_half * aspect));
+    uniform(gl, m_sky, "u_up", Vec3f(cam.up) * tan_half);
+    uniform(gl, m_sky, "u_sky_kind", lights.gradient ? 1 : 0);
+    uniform(gl, m_sky, "u_zenith", lights.zenith);
+    uniform(gl, m_sky, "u_horizon", lights.horizon);
+    uniform(gl, m_sky, "u_ground", lights.ground);
+    uniform(gl, m_sky, "u_constant", lights.constant);
+    gl.BindVertexArray(m_empty_vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+
+    const Mat4f to_ndc = scene::world_to_ndc(scene.camera, w, h);
+    const Mat4f to_camera = scene::world_to_camera(scene.camera);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    const Mat4f* light = shadows ? &to_light : nullptr;
+    gl.UseProgram(m_mesh);
+    set_lighting(m_mesh, scene, lights, light);
+    uniform(gl, m_mesh, "u_world_to_clip", to_ndc);
+    uniform(gl, m_mesh, "u_world_to_camera", to_camera);
+    gl.BindVertexArray(m_mesh_vao);
+    gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
+                    nullptr);
+    gl.UseProgram(m_leaf);
+    set_lighting(m_leaf, scene, lights, light);
+    uniform(gl, m_leaf, "u_world_to_clip", to_ndc);
+    uniform(gl, m_leaf, "u_world_to_camera", to_camera);
+    draw_leaves(m_leaf, leaves);
+    gl.BindVertexArray(0);
+    gl::check_error(gl, "raster draw");
+
+    const auto t0 = std::chrono::steady_clock::now();
+    read_back(film);
+    FrameTimes times;
+    times.readback_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return times;
+}
+
+void GlFrame::read_back(image::Film& film) {
+    const gl::Api& gl = m_gl;
+    const int w = m_settings.width, h = m_settings.height;
+    if (m_msaa_fbo) {  // resolve each target: the average of its samples
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_msaa_fbo);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolve_fbo);
+        for (int i = 0; i < kTargets; ++i) {
+            GLenum only[kTargets] = {GL_NONE, GL_NONE, GL_NONE, GL_NONE};
+            only[i] = kDrawBuffers[i];
+            gl.ReadBuffer(kDrawBuffers[i]);
+            gl.DrawBuffers(kTargets, only);
+            gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolve_fbo);
+        gl.DrawBuffers(kTargets, kDrawBuffers);
+    }
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_resolve_fbo);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    m_rgba.resize(n * 4 * 3);
+    m_depth.resize(n);
+    for (int i = 0; i < 3; ++i) {
+        gl.ReadBuffer(kDrawBuffers[i]);
+        gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT,
+                      m_rgba.data() + n * 4 * static_cast<std::size_t>(i));
+    }
+    gl.ReadBuffer(kDrawBuffers[3]);
+    gl.ReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, m_depth.data());
+    gl::check_error(gl, "raster readback");
+
+    film.reset(w, h);
+    const float inf = std::numeric_limits<float>::infinity();
+    const float samples = static_cast<float>(std::max(1, m_settings.msaa));
+    for (int y = 0; y < h; ++y) {
+        const std::size_t src_row =
+            static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w);
+        for (int x = 0; x < w; ++x) {
+            const std::size_t s = src_row + static_cast<std::size_t>(x);
+            const std::size_t d = film.index(x, y);
+            const float* beauty = &m_rgba[s * 4];
+            const float* normal = &m_rgba[(n + s) * 4];
+            const float* albedo = &m_rgba[(2 * n + s) * 4];
+            const float coverage = beauty[3];
+            film.beauty[d] = Vec4f(beauty[0], beauty[1], beauty[2], coverage);
+            film.sample_count[d] = samples;
+            if (coverage <= 0.0f) {
+                film.depth[d] = inf;
+                continue;
+            }
+            // Targets hold sums over covered samples / all samples: per covered sample here.
+            film.depth[d] = m_depth[s] / coverage;
+            film.albedo[d] = Vec3f(albedo[0], albedo[1], albedo[2]) / coverage;
+            const Vec3f nn(normal[0], normal[1], normal[2]);
+            const float len = glm::length(nn);
+            film.normal[d] = len > 0.0f ? nn / len : Vec3f(0.0f);
+        }
+    }
+}
+
+}  // namespace iamatree::render::raster

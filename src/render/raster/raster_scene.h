@@ -1,0 +1,103 @@
+#pragma once
+// The CPU half of a raster frame, pure data (no GL): the scene's materials as Blinn-Phong
+// parameters, the bark and ground triangle mesh, and one instance record per leaf billboard
+// with its corners from scene::leaf_quad, the path tracer's rule, so both renderers put each
+// leaf in exactly the same place.
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "image/image_reader.h"
+#include "scene/frame_geometry.h"
+#include "scene/scene.h"
+
+namespace iamatree::render::raster {
+
+// A material as the shaders see it. Mapping from OpenPBR: albedo = base_weight · base_color;
+// specular = specular_weight · specular_color, Schlick Fresnel with F0 = ((ior-1)/(ior+1))²,
+// Blinn-Phong exponent 2/α² - 2 with α = specular_roughness²; thin-walled materials (leaves)
+// are two-sided and pass transmission_weight of the diffuse light through, tinted.
+struct ShadingMaterial {
+    Vec3f albedo{0.8f};
+    float base_weight = 1.0f;
+    Vec3f specular{0.0f};
+    float f0 = 0.04f;
+    float shininess = 1.0f;
+    float transmission = 0.0f;
+    Vec3f transmission_color{1.0f};
+    int mask = -1;  // leaves: index into RasterMaterials::masks; -1 = the analytic outline
+};
+ShadingMaterial shading_material(const scene::Material& m);
+
+// A leaf mask as a texture: one byte per texel, 255 where opacity >= 0.5 (the alpha channel if
+// there is one, else the first): the path tracer's threshold. Row 0 = the leaf tip.
+struct MaskTexture {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> texels;
+};
+MaskTexture mask_texture(const image::FloatImage& image);
+
+struct RasterMaterials {
+    std::vector<ShadingMaterial> table;  // [0] ground
+    std::vector<int> bark, leaf;         // per tree, one more for trees the scene does not list
+    std::vector<MaskTexture> masks;
+};
+inline constexpr int kMaxMaterials = 16;  // uniform array size in the shaders
+// Throws an input error for an unknown material name or more than kMaxMaterials materials.
+RasterMaterials raster_materials(const scene::Scene& scene);
+
+struct MeshVertex {
+    Vec3f position, normal;
+    std::int32_t material;
+};
+// Trunks and branches (scene::tessellate_trunk / tessellate_branch) and, when enabled, the
+// ground square as two triangles.
+struct RasterMesh {
+    std::vector<MeshVertex> vertices;
+    std::vector<std::uint32_t> indices;
+    std::size_t bark_vertex_count = 0;  // the ground's vertices (if any) come after these
+};
+RasterMesh raster_mesh(const scene::Scene& scene, const scene::FrameGeometry& geometry,
+                       const RasterMaterials& materials);
+
+// One billboard: corner0 + u·edge_u + v·edge_v for (u, v) in [0,1]², (0,0) = corner 0 of
+// scene::leaf_quad, uv as the path tracer's (v = 1 at the leaf tip).
+struct LeafInstance {
+    Vec3f corner0, edge_u, edge_v;
+    Vec3f albedo;
+    std::int32_t material;
+};
+// Leaves grouped by mask (stable within a group): draw `count` instances from `first`.
+struct LeafBatch {
+    int mask = -1;
+    std::size_t first = 0, count = 0;
+};
+struct RasterLeaves {
+    std::vector<LeafInstance> instances;
+    std::vector<LeafBatch> batches;
+};
+RasterLeaves raster_leaves(const scene::Scene& scene, const scene::FrameGeometry& geometry,
+                           const RasterMaterials& materials);
+
+// The lights as the shaders see them. Sky: the background per view direction (constant or the
+// path tracer's gradient; an environment map is drawn as its mean radiance) and the
+// hemispheric ambient term: `up` is the cosine-weighted sky radiance an upward normal receives
+// (gradient: horizon + (zenith - horizon)·2/3), `down` what a downward one receives.
+struct Lights {
+    Vec3f sun_direction{0.0f, 0.0f, 1.0f};  // unit, towards the sun
+    Vec3f sun_irradiance{0.0f};             // 0 when the sun is disabled
+    bool gradient = false;
+    Vec3f zenith{0.0f}, horizon{0.0f}, ground{0.0f}, constant{0.0f};
+    Vec3f sky_up{0.0f}, sky_down{0.0f};
+};
+// Throws an input error for a zero sun direction or a negative / non-finite sky value.
+Lights raster_lights(const scene::Scene& scene);
+
+// Bounding box of everything that casts a shadow (trunks, branches, leaves); empty if none.
+struct Bounds {
+    Vec3f lo{1e30f}, hi{-1e30f};
+    bool empty() const { return lo.x > hi.x; }
+};
+Bounds shadow_caster_bounds(const RasterMesh& mesh, const RasterLeaves& leaves);
+
+}  // namespace iamatree::render::raster

@@ -1,0 +1,221 @@
+#include "render/raster/shaders.h"
+
+namespace iamatree::render::raster {
+namespace {
+
+constexpr const char* kVersion = "#version 430 core\n";
+
+// Sun + hemispheric sky, Blinn-Phong with Schlick Fresnel, sun visibility from the shadow map.
+constexpr const char* kLighting = R"glsl(
+const float kPi = 3.14159265358979;
+const int kMaxMaterials = 16;
+uniform vec3 u_albedo[kMaxMaterials];
+uniform vec3 u_specular[kMaxMaterials];
+uniform float u_f0[kMaxMaterials];
+uniform float u_shininess[kMaxMaterials];
+uniform float u_transmission[kMaxMaterials];
+uniform vec3 u_transmission_color[kMaxMaterials];
+uniform vec3 u_camera_position;
+uniform vec3 u_sun_direction;   // towards the sun, unit
+uniform vec3 u_sun_irradiance;  // on a plane facing the sun; 0 when the sun is off
+uniform vec3 u_sky_up;          // cosine-weighted sky radiance seen by an upward normal
+uniform vec3 u_sky_down;        // ... by a downward normal
+uniform int u_shadows;
+uniform sampler2DShadow u_shadow_map;
+uniform mat4 u_world_to_light;  // to [0,1]³ shadow-map coordinates
+
+float sun_visibility(vec3 p) {
+    if (u_shadows == 0) return 1.0;
+    vec4 s = u_world_to_light * vec4(p, 1.0);
+    if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return 1.0;
+    // 2×2 hardware PCF (linear compare) at four offsets: a 3×3-texel soft edge.
+    vec2 texel = 1.0 / vec2(textureSize(u_shadow_map, 0));
+    float v = 0.0;
+    v += texture(u_shadow_map, vec3(s.xy + vec2(-0.5, -0.5) * texel, s.z));
+    v += texture(u_shadow_map, vec3(s.xy + vec2(0.5, -0.5) * texel, s.z));
+    v += texture(u_shadow_map, vec3(s.xy + vec2(-0.5, 0.5) * texel, s.z));
+    v += texture(u_shadow_map, vec3(s.xy + vec2(0.5, 0.5) * texel, s.z));
+    return 0.25 * v;
+}
+
+// n: unit normal facing the camera. Thin-walled materials light from both sides.
+vec3 shade(vec3 p, vec3 n, vec3 albedo, int m) {
+    vec3 v = normalize(u_camera_position - p);
+    vec3 l = u_sun_direction;
+    float nl = dot(n, l);
+    vec3 ambient = albedo * mix(u_sky_down, u_sky_up, 0.5 + 0.5 * n.z);
+    float t = u_transmission[m];
+    vec3 direct = vec3(0.0);
+    if (nl > 0.0) {
+        direct = (1.0 - t) * albedo / kPi * nl;
+        vec3 h = normalize(l + v);
+        float s = u_shininess[m];
+        float fresnel = u_f0[m] + (1.0 - u_f0[m]) * pow(1.0 - max(dot(v, h), 0.0), 5.0);
+        direct += u_specular[m] * fresnel * (s + 8.0) / (8.0 * kPi) *
+                  pow(max(dot(n, h), 0.0), s) * nl;
+    } else if (t > 0.0) {
+        direct = t * albedo * u_transmission_color[m] / kPi * (-nl);
+    }
+    return ambient + u_sun_irradiance * sun_visibility(p) * direct;
+}
+
+layout(location = 0) out vec4 o_beauty;
+layout(location = 1) out vec4 o_normal;
+layout(location = 2) out vec4 o_albedo;
+layout(location = 3) out float o_depth;
+)glsl";
+
+// Outline test in the path tracer's quad coordinates (render/path/frame_scene.{h,cpp}): mask
+// texel (floor(u·w), floor((1-v)·h)), or the analytic outline |x| <= 3.4 s(1-s)(1.2-0.4s).
+constexpr const char* kLeafOutline = R"glsl(
+uniform int u_has_mask;
+uniform sampler2D u_mask;
+bool leaf_inside(vec2 uv) {
+    if (u_has_mask != 0) {
+        ivec2 size = textureSize(u_mask, 0);
+        ivec2 texel = clamp(ivec2(int(uv.x * float(size.x)), int((1.0 - uv.y) * float(size.y))),
+                            ivec2(0), size - 1);
+        return texelFetch(u_mask, texel, 0).r >= 0.5;
+    }
+    float x = 2.0 * uv.x - 1.0, y = 2.0 * uv.y - 1.0;
+    float s = 0.5 * (y + 1.0);
+    return abs(x) <= 3.4 * s * (1.0 - s) * (1.2 - 0.4 * s);
+}
+)glsl";
+
+}  // namespace
+
+std::string sky_vertex_shader() {
+    return std::string(kVersion) + R"glsl(
+out vec2 v_ndc;
+void main() {  // one triangle covering the screen
+    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
+    v_ndc = p;
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+)glsl";
+}
+
+std::string sky_fragment_shader() {
+    return std::string(kVersion) + R"glsl(
+in vec2 v_ndc;
+uniform vec3 u_forward, u_right, u_up;  // right and up scaled by the half-extent at distance 1
+uniform int u_sky_kind;                 // 0 constant, 1 gradient
+uniform vec3 u_zenith, u_horizon, u_ground, u_constant;
+layout(location = 0) out vec4 o_beauty;
+layout(location = 1) out vec4 o_normal;
+layout(location = 2) out vec4 o_albedo;
+layout(location = 3) out float o_depth;
+void main() {
+    vec3 w = normalize(u_forward + v_ndc.x * u_right + v_ndc.y * u_up);
+    vec3 L = u_constant;
+    if (u_sky_kind == 1) L = w.z < 0.0 ? u_ground : u_horizon + (u_zenith - u_horizon) * w.z;
+    o_beauty = vec4(L, 0.0);
+    o_normal = vec4(0.0);
+    o_albedo = vec4(0.0);
+    o_depth = 0.0;
+}
+)glsl";
+}
+
+std::string mesh_vertex_shader() {
+    return std::string(kVersion) + R"glsl(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in int a_material;
+uniform mat4 u_world_to_clip;  // world_to_ndc, or the light's matrix in the shadow pass
+uniform mat4 u_world_to_camera;
+out vec3 v_position;
+out vec3 v_normal;
+out float v_depth;
+flat out int v_material;
+void main() {
+    v_position = a_position;
+    v_normal = a_normal;
+    v_material = a_material;
+    v_depth = -(u_world_to_camera * vec4(a_position, 1.0)).z;
+    gl_Position = u_world_to_clip * vec4(a_position, 1.0);
+}
+)glsl";
+}
+
+std::string mesh_fragment_shader() {
+    return std::string(kVersion) + kLighting + R"glsl(
+in vec3 v_position;
+in vec3 v_normal;
+in float v_depth;
+flat in int v_material;
+void main() {
+    vec3 n = normalize(v_normal);
+    if (dot(n, u_camera_position - v_position) < 0.0) n = -n;
+    vec3 albedo = u_albedo[v_material];
+    o_beauty = vec4(shade(v_position, n, albedo, v_material), 1.0);
+    o_normal = vec4(n, 0.0);
+    o_albedo = vec4(albedo, 0.0);
+    o_depth = v_depth;
+}
+)glsl";
+}
+
+std::string leaf_vertex_shader() {
+    return std::string(kVersion) + R"glsl(
+layout(location = 0) in vec3 i_corner0;
+layout(location = 1) in vec3 i_edge_u;
+layout(location = 2) in vec3 i_edge_v;
+layout(location = 3) in vec3 i_albedo;
+layout(location = 4) in int i_material;
+uniform mat4 u_world_to_clip;
+uniform mat4 u_world_to_camera;
+out vec3 v_position;
+sample out vec2 v_uv;  // per MSAA sample in the leaf pass (see leaf_fragment_shader)
+out float v_depth;
+flat out vec3 v_normal;
+flat out vec3 v_albedo;
+flat out int v_material;
+void main() {  // triangle strip (0,0) (1,0) (0,1) (1,1)
+    vec2 uv = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
+    vec3 p = i_corner0 + uv.x * i_edge_u + uv.y * i_edge_v;
+    v_position = p;
+    v_uv = uv;
+    v_normal = normalize(cross(i_edge_u, i_edge_v));  // towards the camera (ccw corners)
+    v_albedo = i_albedo;
+    v_material = i_material;
+    v_depth = -(u_world_to_camera * vec4(p, 1.0)).z;
+    gl_Position = u_world_to_clip * vec4(p, 1.0);
+}
+)glsl";
+}
+
+std::string leaf_fragment_shader() {
+    // `sample` runs the outline test per MSAA sample, so the leaf's outline is antialiased
+    // like its quad's edges (the path tracer's filter sees every ray's own uv).
+    return std::string(kVersion) + kLighting + kLeafOutline + R"glsl(
+in vec3 v_position;
+sample in vec2 v_uv;
+in float v_depth;
+flat in vec3 v_normal;
+flat in vec3 v_albedo;
+flat in int v_material;
+void main() {
+    if (!leaf_inside(v_uv)) discard;
+    vec3 n = v_normal;
+    if (dot(n, u_camera_position - v_position) < 0.0) n = -n;
+    o_beauty = vec4(shade(v_position, n, v_albedo, v_material), 1.0);
+    o_normal = vec4(n, 0.0);
+    o_albedo = vec4(v_albedo, 0.0);
+    o_depth = v_depth;
+}
+)glsl";
+}
+
+std::string shadow_fragment_shader(bool leaf) {
+    if (!leaf) return std::string(kVersion) + "void main() {}\n";
+    return std::string(kVersion) + kLeafOutline + R"glsl(
+sample in vec2 v_uv;  // the shadow map is single-sampled: the same as per pixel
+void main() {
+    if (!leaf_inside(v_uv)) discard;
+}
+)glsl";
+}
+
+}  // namespace iamatree::render::raster
