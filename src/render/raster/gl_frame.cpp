@@ -358,6 +358,7 @@ FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const 
     gl.BindVertexArray(0);
     gl::check_error(gl, "raster draw");
 
+    gl.Finish();  // the draw calls above are queued: wait for them, so readback_ms is the copy
     const auto t0 = std::chrono::steady_clock::now();
     read_back(film);
     FrameTimes times;

@@ -167,7 +167,7 @@ layout(location = 4) in int i_material;
 uniform mat4 u_world_to_clip;
 uniform mat4 u_world_to_camera;
 out vec3 v_position;
-sample out vec2 v_uv;  // per MSAA sample in the leaf pass (see leaf_fragment_shader)
+out vec2 v_uv;
 out float v_depth;
 flat out vec3 v_normal;
 flat out vec3 v_albedo;
@@ -187,11 +187,12 @@ void main() {  // triangle strip (0,0) (1,0) (0,1) (1,1)
 }
 
 std::string leaf_fragment_shader() {
-    // `sample` runs the outline test per MSAA sample, so the leaf's outline is antialiased
-    // like its quad's edges (the path tracer's filter sees every ray's own uv).
+    // The outline test runs once per pixel (at the pixel centre's uv), so the inside of a quad
+    // is cut out per pixel while the quad's own edges get MSAA. Per-sample testing (`sample in`)
+    // antialiased the outline too but cost ~50 % more CPU per frame (docs/PERFORMANCE.md).
     return std::string(kVersion) + kLighting + kLeafOutline + R"glsl(
 in vec3 v_position;
-sample in vec2 v_uv;
+in vec2 v_uv;
 in float v_depth;
 flat in vec3 v_normal;
 flat in vec3 v_albedo;
@@ -211,7 +212,7 @@ void main() {
 std::string shadow_fragment_shader(bool leaf) {
     if (!leaf) return std::string(kVersion) + "void main() {}\n";
     return std::string(kVersion) + kLeafOutline + R"glsl(
-sample in vec2 v_uv;  // the shadow map is single-sampled: the same as per pixel
+in vec2 v_uv;
 void main() {
     if (!leaf_inside(v_uv)) discard;
 }

@@ -1,0 +1,70 @@
+// Raster renderer benchmark (docs/PERFORMANCE.md, "Raster renderer"): frame 300 of
+// scenes/figure1.toml (five trees, ~3300 leaves) at 1280×720 on Mesa llvmpipe with
+// LP_NUM_THREADS=2, render + MSAA resolve + readback into a Film, per frame (the first frame,
+// which pays llvmpipe's shader compilation, is drawn before timing starts).
+//   BM_RasterFrame/4/2048  the configuration: 4× MSAA, 2048² sun shadow map
+//   BM_RasterFrame/1/0     the anchor of the same run: no MSAA, no shadows
+// Command: LP_NUM_THREADS=2 build/release/bench/bench_raster
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <optional>
+
+#include "image/film.h"
+#include "pipeline/scene_animation.h"
+#include "process_cpu.h"
+#include "render/raster/renderer.h"
+#include "scene/scene.h"
+#include "scene/tessellate.h"
+
+namespace iamatree {
+namespace {
+
+struct Figure1 {
+    scene::Scene scene;
+    scene::FrameGeometry geometry;
+};
+
+const Figure1& figure1() {
+    static const Figure1 f = [] {
+        Figure1 out;
+        out.scene = scene::load_scene(IAT_SOURCE_ROOT "/scenes/figure1.toml");
+        const auto animation =
+            pipeline::SceneAnimation::simulate(out.scene.trees, {out.scene.render.fps});
+        out.geometry = animation.frame_geometry(300);
+        out.geometry.frame = 300;
+        scene::assign_materials(out.scene, out.geometry);
+        return out;
+    }();
+    return f;
+}
+
+void BM_RasterFrame(benchmark::State& state) {
+    setenv("LP_NUM_THREADS", "2", 0);  // before the first context: llvmpipe reads it once
+    const Figure1& f = figure1();
+    render::RasterOptions options;
+    options.msaa = static_cast<int>(state.range(0));
+    options.shadow_map = static_cast<int>(state.range(1));
+    render::RasterRenderer renderer(f.scene, options);
+    image::Film film;
+    renderer.render(f.geometry, 300, film);  // warm-up: shader JIT, buffer allocation
+    double readback_ms = 0.0;
+    const double cpu0 = bench::process_cpu_seconds();
+    for (auto _ : state) readback_ms += renderer.render(f.geometry, 300, film).readback_ms;
+    const auto n = static_cast<double>(state.iterations());
+    state.counters["readback_ms"] = readback_ms / n;
+    // All threads (llvmpipe's included): the comparable figure on a busy machine.
+    state.counters["process_cpu_ms"] = 1e3 * (bench::process_cpu_seconds() - cpu0) / n;
+    state.counters["leaves"] = static_cast<double>(f.geometry.leaves.size());
+}
+BENCHMARK(BM_RasterFrame)
+    ->Args({4, 2048})
+    ->Args({1, 0})
+    ->Args({4, 0})
+    ->Args({4, 1024})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+}  // namespace
+}  // namespace iamatree
