@@ -10,6 +10,9 @@ packages=(
   clang libclang-rt-14-dev   # libFuzzer targets
   clang-format               # tools/check-format.sh (run by run-tests.sh)
   gnuplot-nox                # analyze --plot
+  # render --renderer raster: EGL/OSMesa/GL headers to build (the libraries are opened at run
+  # time), Mesa's EGL vendor and llvmpipe to run (libgbm1 comes with libegl-mesa0)
+  libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
 )
 missing=()
 for p in "${packages[@]}"; do
