@@ -2,8 +2,11 @@
 // scenes/figure1.toml (five trees, ~3300 leaves) at 1280×720 on Mesa llvmpipe with
 // LP_NUM_THREADS=2, render + MSAA resolve + readback into a Film, per frame (the first frame,
 // which pays llvmpipe's shader compilation, is drawn before timing starts).
-//   BM_RasterFrame/4/2048  the configuration: 4× MSAA, 2048² sun shadow map
+//   BM_RasterFrame/4/2048  the configuration: 4× MSAA, 2048² sun shadow map (defaults)
+//   BM_RasterFrame/4/0     4× MSAA, no shadows
 //   BM_RasterFrame/1/0     the anchor of the same run: no MSAA, no shadows
+// Counters: process_cpu_ms = CPU of all threads (llvmpipe's too) per frame, the figure that is
+// comparable on a busy machine; readback_ms = resolve + glReadPixels + Film fill (after glFinish).
 // Command: LP_NUM_THREADS=2 build/release/bench/bench_raster
 #include <benchmark/benchmark.h>
 
@@ -59,9 +62,8 @@ void BM_RasterFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_RasterFrame)
     ->Args({4, 2048})
-    ->Args({1, 0})
     ->Args({4, 0})
-    ->Args({4, 1024})
+    ->Args({1, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);

@@ -28,14 +28,9 @@ float sun_visibility(vec3 p) {
     if (u_shadows == 0) return 1.0;
     vec4 s = u_world_to_light * vec4(p, 1.0);
     if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return 1.0;
-    // 2×2 hardware PCF (linear compare) at four offsets: a 3×3-texel soft edge.
-    vec2 texel = 1.0 / vec2(textureSize(u_shadow_map, 0));
-    float v = 0.0;
-    v += texture(u_shadow_map, vec3(s.xy + vec2(-0.5, -0.5) * texel, s.z));
-    v += texture(u_shadow_map, vec3(s.xy + vec2(0.5, -0.5) * texel, s.z));
-    v += texture(u_shadow_map, vec3(s.xy + vec2(-0.5, 0.5) * texel, s.z));
-    v += texture(u_shadow_map, vec3(s.xy + vec2(0.5, 0.5) * texel, s.z));
-    return 0.25 * v;
+    // One hardware-PCF lookup (linear compare: a 2×2-texel soft edge); texture lookups are
+    // among the costliest operations on llvmpipe, and the ground fills half the frame.
+    return texture(u_shadow_map, s.xyz);
 }
 
 // n: unit normal facing the camera. Thin-walled materials light from both sides.
