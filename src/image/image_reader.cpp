@@ -25,4 +25,15 @@ FloatImage read_float_image(const std::string& path) {
     return img;
 }
 
+std::vector<std::uint8_t> opacity_bits(const FloatImage& img) {
+    const int c = img.channels == 4 ? 3 : (img.channels == 2 ? 1 : 0);
+    std::vector<std::uint8_t> bits(static_cast<std::size_t>(img.width) *
+                                   static_cast<std::size_t>(img.height));
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            bits[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) +
+                 static_cast<std::size_t>(x)] = img.at(x, y, c) >= 0.5f ? 1 : 0;
+    return bits;
+}
+
 }  // namespace iamatree::image

@@ -1,6 +1,7 @@
 #pragma once
 // Reading images for the renderer (environment maps, leaf opacity masks) through OIIO, so no
 // other module needs OIIO. Pixels as float, row 0 at the top, channels interleaved.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,10 @@ struct FloatImage {
 
 // Throws an input error naming the file if it is missing or unreadable.
 FloatImage read_float_image(const std::string& path);
+
+// An opacity mask as one byte per texel, row by row: 1 where opacity >= 0.5, else 0; opacity is
+// the alpha channel if there is one (2 or 4 channels), else the first. The leaf outline test of
+// both renderers.
+std::vector<std::uint8_t> opacity_bits(const FloatImage& image);
 
 }  // namespace iamatree::image

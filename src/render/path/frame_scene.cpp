@@ -109,12 +109,7 @@ FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage
         LeafMask m;
         m.width = img.width;
         m.height = img.height;
-        const int c = img.channels == 4 ? 3 : (img.channels == 2 ? 1 : 0);
-        m.inside.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
-        for (int y = 0; y < img.height; ++y)
-            for (int x = 0; x < img.width; ++x)
-                m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) +
-                         static_cast<std::size_t>(x)] = img.at(x, y, c) >= 0.5f ? 1 : 0;
+        m.inside = image::opacity_bits(img);
         m.bounds = mask_bounds(m);
         m_masks.push_back(std::move(m));
     }

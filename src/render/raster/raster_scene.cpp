@@ -25,16 +25,7 @@ ShadingMaterial shading_material(const scene::Material& m) {
 }
 
 MaskTexture mask_texture(const image::FloatImage& img) {
-    MaskTexture t;
-    t.width = img.width;
-    t.height = img.height;
-    const int c = img.channels == 4 ? 3 : (img.channels == 2 ? 1 : 0);
-    t.texels.resize(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x)
-            t.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) +
-                     static_cast<std::size_t>(x)] = img.at(x, y, c) >= 0.5f ? 255 : 0;
-    return t;
+    return {img.width, img.height, image::opacity_bits(img)};
 }
 
 RasterMaterials raster_materials(const scene::Scene& scene) {

@@ -29,8 +29,8 @@ struct ShadingMaterial {
 };
 ShadingMaterial shading_material(const scene::Material& m);
 
-// A leaf mask as a texture: one byte per texel, 255 where opacity >= 0.5 (the alpha channel if
-// there is one, else the first): the path tracer's threshold. Row 0 = the leaf tip.
+// A leaf mask as a texture: image::opacity_bits (1 inside, 0 outside), the path tracer's own
+// threshold. Row 0 = the leaf tip.
 struct MaskTexture {
     int width = 0, height = 0;
     std::vector<std::uint8_t> texels;

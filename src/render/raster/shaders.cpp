@@ -70,7 +70,7 @@ bool leaf_inside(vec2 uv) {
         ivec2 size = textureSize(u_mask, 0);
         ivec2 texel = clamp(ivec2(int(uv.x * float(size.x)), int((1.0 - uv.y) * float(size.y))),
                             ivec2(0), size - 1);
-        return texelFetch(u_mask, texel, 0).r >= 0.5;
+        return texelFetch(u_mask, texel, 0).r > 0.0;  // R8 texels are 0 or 1 (1/255 here)
     }
     float x = 2.0 * uv.x - 1.0, y = 2.0 * uv.y - 1.0;
     float s = 0.5 * (y + 1.0);

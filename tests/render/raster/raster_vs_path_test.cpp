@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "raster_test_support.h"
 #include "render/path/renderer.h"
 #include "render/raster/renderer.h"
 #include "render/render_fixtures.h"
 #include "scene/camera_projection.h"
+#include "support/test_support.h"
 
 namespace iamatree {
 namespace {
@@ -21,25 +23,42 @@ scene::Scene lit_scene() {
     return s;
 }
 
-TEST(RasterVsPath, SilhouettesAgree) {
-    const scene::Scene s = lit_scene();
-    IAT_REQUIRE_GL(s);
-    const scene::FrameGeometry g = test::small_tree(300);
+// Fraction of the covered pixels (coverage >= 1/2 in either) where the two disagree.
+double silhouette_disagreement(const scene::Scene& s, const scene::FrameGeometry& g) {
     image::Film path_film, raster_film;
     render::PathRenderer(s).render(g, 0, path_film);
     render::RasterRenderer raster(s, render::raster_options(s.render));
     raster.render(g, 0, raster_film);
-    ASSERT_EQ(raster_film.width, 160);
-    ASSERT_EQ(raster_film.height, 120);
+    EXPECT_EQ(raster_film.width, path_film.width);
+    EXPECT_EQ(raster_film.height, path_film.height);
     std::size_t covered = 0, disagree = 0;
     for (std::size_t i = 0; i < path_film.pixel_count(); ++i) {
         const bool p = path_film.beauty[i].a >= 0.5f, r = raster_film.beauty[i].a >= 0.5f;
         covered += p || r;
         disagree += p != r;
     }
-    ASSERT_GT(covered, 1000u);  // the tree fills a good part of the frame
-    EXPECT_LT(static_cast<double>(disagree) / static_cast<double>(covered), 0.04)
-        << disagree << " of " << covered << " covered pixels disagree";
+    EXPECT_GT(covered, 1000u);  // the tree fills a good part of the frame
+    return covered ? static_cast<double>(disagree) / static_cast<double>(covered) : 1.0;
+}
+
+TEST(RasterVsPath, SilhouettesAgree) {
+    const scene::Scene s = lit_scene();
+    IAT_REQUIRE_GL(s);
+    EXPECT_LT(silhouette_disagreement(s, test::small_tree(300)), 0.04);
+}
+
+TEST(RasterVsPath, MaskedLeafSilhouettesAgree) {
+    scene::Scene s = lit_scene();
+    const auto mask = test::source_dir() / "materials/leaf_mask.png";
+    if (!std::filesystem::exists(mask)) GTEST_SKIP() << "materials/leaf_mask.png not found";
+    IAT_REQUIRE_GL(s);
+    scene::Material leaf = test::material("leaf", {0.2, 0.4, 0.1});
+    leaf.geometry_thin_walled = true;
+    leaf.opacity_mask = mask.string();
+    s.materials.push_back(leaf);
+    scene::FrameGeometry g = test::small_tree(300);
+    for (auto& l : g.leaves) l.size = 0.15f;  // larger leaves: the mask's shape matters
+    EXPECT_LT(silhouette_disagreement(s, g), 0.04);
 }
 
 TEST(RasterVsPath, AovsAreConsistent) {
