@@ -93,8 +93,12 @@ bool valid_existing(const std::string& exr, const scene::Scene& scene) {
     auto in = OIIO::ImageInput::open(exr);
     if (!in) return false;
     const OIIO::ImageSpec& spec = in->spec();
+    const bool raster = scene.render.renderer == "raster";  // its samplesPerPixel = MSAA samples
+    const std::string renderer = spec.get_string_attribute("renderer", "path");
     const bool same = spec.get_string_attribute("sceneHash") == scene.hash &&
-                      spec.get_int_attribute("samplesPerPixel", -1) == scene.render.spp &&
+                      renderer == scene.render.renderer &&
+                      spec.get_int_attribute("samplesPerPixel", -1) ==
+                          (raster ? scene.render.msaa : scene.render.spp) &&
                       spec.width == scene.render.width && spec.height == scene.render.height;
     in->close();
     return same;

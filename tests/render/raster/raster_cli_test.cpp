@@ -105,6 +105,23 @@ TEST(RasterCli, FramesAreByteIdenticalAcrossThreadsAndBackends) {
     EXPECT_LT(covered, 160 * 90);
 }
 
+TEST(RasterCli, SkipExistingRecognisesRasterFramesOnly) {
+    if (!fs::exists(test::source_dir() / "motions/neutral.bvh"))
+        GTEST_SKIP() << "motions/neutral.bvh not in the repository";
+    const fs::path dir = test::temp_dir();
+    const fs::path scene = write_scene(dir);
+    const Frame first = render(scene, dir / "f.exr");
+    IAT_REQUIRE_RENDERED(first);
+    const Frame again = render(scene, dir / "f.exr", {"--skip-existing"});
+    ASSERT_EQ(again.run.exit_code, 0) << again.run.err;
+    EXPECT_NE(again.run.out.find("Skipped:"), std::string::npos) << again.run.out;
+    // The same scene path-traced is another frame: not skipped.
+    const Frame path =
+        render(scene, dir / "f.exr", {"--skip-existing", "--renderer", "path", "--spp", "1"});
+    ASSERT_EQ(path.run.exit_code, 0) << path.run.err;
+    EXPECT_EQ(path.run.out.find("Skipped:"), std::string::npos) << path.run.out;
+}
+
 TEST(RasterCli, BadOptionsExitTwo) {
     const fs::path dir = test::temp_dir();
     const fs::path scene = write_scene(dir);
