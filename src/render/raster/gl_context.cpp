@@ -79,7 +79,6 @@ struct Context::Native {
     EGLContext context = EGL_NO_CONTEXT;
     decltype(&eglMakeCurrent) egl_make_current = nullptr;
     decltype(&eglDestroyContext) egl_destroy_context = nullptr;
-    decltype(&eglTerminate) egl_terminate = nullptr;
     decltype(&eglGetProcAddress) egl_get_proc = nullptr;
     // OSMesa
     OSMesaContext osmesa = nullptr;
@@ -93,7 +92,9 @@ struct Context::Native {
             egl_make_current(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
             egl_destroy_context(display, context);
         }
-        if (display != EGL_NO_DISPLAY) egl_terminate(display);
+        // The display is not terminated: EGL hands every caller the same display for the
+        // platform, so eglTerminate would pull it from under another live Context; and Mesa
+        // would unload its driver, leaving its cached allocations to look leaked (LeakSanitizer).
         if (osmesa) os_destroy(osmesa);
         // The library stays loaded: Mesa keeps threads and atexit handlers that outlive us.
     }
@@ -110,7 +111,6 @@ struct Context::Native {
         egl_make_current = symbol<decltype(&eglMakeCurrent)>(lib, "eglMakeCurrent", kInstallHint);
         egl_destroy_context =
             symbol<decltype(&eglDestroyContext)>(lib, "eglDestroyContext", kInstallHint);
-        egl_terminate = symbol<decltype(&eglTerminate)>(lib, "eglTerminate", kInstallHint);
 
         const char* client = query(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         if (!client ||
