@@ -8,11 +8,11 @@ namespace iamatree::render::gl {
 
 Api load_api(ProcLoader get_proc) {
     Api api;
-#define IAT_GL_LOAD(ret, name, params)                                                          \
-    api.name = reinterpret_cast<ret(APIENTRY*) params>(get_proc("gl" #name));                   \
-    if (!api.name)                                                                              \
-        throw_internal_error("OpenGL entry point gl" #name                                      \
-                             " is missing from the driver (expected OpenGL 4.x core; use Mesa " \
+#define IAT_GL_LOAD(ret, name, params)                                                           \
+    api.name = reinterpret_cast<ret(APIENTRY*) params>(get_proc("gl" #name));                    \
+    if (!api.name)                                                                               \
+        throw_internal_error("OpenGL entry point gl" #name                                       \
+                             " is missing from the driver (expected OpenGL 4.3+ core; use Mesa " \
                              "llvmpipe: --gl-device llvmpipe)");
     IAT_GL_FUNCTIONS(IAT_GL_LOAD)
 #undef IAT_GL_LOAD

@@ -24,7 +24,7 @@ constexpr const char* kOsMesaHint =
 struct Version {
     int major, minor;
 };
-constexpr Version kVersions[] = {{4, 6}, {4, 5}, {4, 3}, {4, 1}, {4, 0}};
+constexpr Version kVersions[] = {{4, 6}, {4, 5}, {4, 3}};  // the shaders are GLSL 4.30
 
 // OSMesa's interface (GL/osmesa.h pulls in GL/gl.h, which clashes with glcorearb.h).
 using OSMesaContext = struct osmesa_context*;
@@ -151,7 +151,7 @@ struct Context::Native {
             if (context != EGL_NO_CONTEXT) break;
         }
         if (context == EGL_NO_CONTEXT)
-            throw_internal_error(std::string("EGL cannot create an OpenGL 4.0+ core context; ") +
+            throw_internal_error(std::string("EGL cannot create an OpenGL 4.3+ core context; ") +
                                  kInstallHint);
         make_current();
     }
@@ -183,7 +183,7 @@ struct Context::Native {
             if (osmesa) break;
         }
         if (!osmesa)
-            throw_internal_error(std::string("OSMesa cannot create an OpenGL 4.0+ core context; ") +
+            throw_internal_error(std::string("OSMesa cannot create an OpenGL 4.3+ core context; ") +
                                  kOsMesaHint);
         make_current();
     }

@@ -20,8 +20,8 @@ void pin_llvmpipe_environment();
 
 class Context {
 public:
-    // Creates the context and makes it current on this thread. Tries core 4.6, 4.5, 4.3, 4.1
-    // and 4.0 in turn (Mesa refuses versions it does not have). With `require_llvmpipe`, throws
+    // Creates the context and makes it current on this thread. Tries core 4.6, 4.5 and 4.3
+    // in turn (Mesa refuses versions it does not have). With `require_llvmpipe`, throws
     // unless GL_RENDERER contains "llvmpipe". Internal error (exit 1) for any failure.
     Context(Backend backend, bool require_llvmpipe);
     ~Context();
