@@ -27,6 +27,7 @@ add_executable(iamatree
   render_plan.cpp
   render_frame.cpp
   render_stats.cpp
+  frame_renderer.cpp  # path tracer or raster, one face for the frame loop
   progress.cpp
   render_common.cpp
   # compare: metrics per domain, conditions, scene mode, the render subprocess
@@ -39,7 +40,7 @@ add_executable(iamatree
   cmd_study.cpp)
 target_include_directories(iamatree PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(iamatree PRIVATE
-  iamatree::pipeline iamatree::render_path iamatree::export iamatree::image iamatree::scene
+  iamatree::pipeline iamatree::render_path iamatree::render_raster iamatree::export iamatree::image iamatree::scene
   iamatree::sim iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion
   iamatree::core iamatree::study CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb iat_warnings)
 set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

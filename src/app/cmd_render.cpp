@@ -8,13 +8,13 @@
 
 #include "app/cli_choice.h"
 #include "app/commands.h"
+#include "app/frame_renderer.h"
 #include "app/progress.h"
 #include "app/render_frame.h"
 #include "app/render_plan.h"
 #include "app/render_stats.h"
 #include "app/version.h"
 #include "core/log.h"
-#include "render/path/renderer.h"
 #include "scene/frame_range.h"
 
 namespace iamatree::app {
@@ -27,7 +27,7 @@ int run_render(const RenderOptions& o) {
         std::printf("%s\n", scene::format_frame_range(plan.frames).c_str());
         return 0;
     }
-    render::PathRenderer renderer(plan.scene);
+    FrameRenderer renderer(plan.scene);  // render.renderer: path tracer or raster
     const FrameContext context{plan,
                                renderer,
                                {plan.scene.render.view, plan.scene.render.exposure_ev},
@@ -35,8 +35,8 @@ int run_render(const RenderOptions& o) {
                                o.progress_interval_s,
                                std::string("iamatree ") + kVersion,
                                process_command_line()};
-    RunStats stats(o.stats_json, plan, renderer.embree_config(), context.software,
-                   context.command_line, t_start);
+    RunStats stats(o.stats_json, plan, renderer.describe(), context.software, context.command_line,
+                   t_start);
     image::Film film;
     for (int f : plan.frames) {
         const FrameOutputs out = plan.outputs(f);
@@ -92,6 +92,13 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option("--progress-interval", o->progress_interval_s,
                     "Seconds between progress lines (default 10)")
         ->check(CLI::Range(0.0, 3600.0));
+    add_choice_option(*sub, "--renderer", o->renderer,
+                      "path (Embree path tracer; the scene's render.renderer by default) or "
+                      "raster (OpenGL, the paper's look)");
+    add_choice_option(*sub, "--gl-device", o->gl_device,
+                      "Raster: llvmpipe (pinned, reproducible; default) or any GL device");
+    add_choice_option(*sub, "--gl-backend", o->gl_backend,
+                      "Raster: egl (EGL surfaceless; default) or osmesa");
     sub->add_flag("--list-frames", o->list_frames,
                   "Print the frames that would be rendered and exit");
     sub->callback([o, &exit_code] { exit_code = run_render(*o); });

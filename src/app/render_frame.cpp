@@ -35,7 +35,7 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
     const auto t_write = std::chrono::steady_clock::now();
     const FrameOutputs& out = r.outputs;
     if (!out.exr.empty()) {
-        image::ExrMetadata meta = c.renderer.metadata(f, r.render);
+        image::ExrMetadata meta = c.renderer.metadata(f);
         meta.software = c.software;
         meta.command_line = c.command_line;
         meta.extra.emplace_back("sceneHash", scene.hash);
@@ -48,14 +48,8 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
     std::printf("Saved: '%s'\n", out.png.c_str());
     r.write_s = seconds_since(t_write);
     r.frame_s = seconds_since(t_frame);
-    const render::RenderStats& rs = r.render;
-    const std::string rejected =
-        rs.nonfinite_samples
-            ? " | " + std::to_string(rs.nonfinite_samples) + " non-finite samples rejected"
-            : "";
-    std::printf("Fra:%d | Time:%s (%.2f s) | %.2f Mrays/s | BVH build %.1f ms%s | %zu leaves%s\n",
-                f, format_hms(r.frame_s).c_str(), r.frame_s, rs.mrays_per_s, rs.bvh_build_ms,
-                rs.static_rebuilt ? " (static rebuilt)" : "", r.leaves, rejected.c_str());
+    std::printf("Fra:%d | Time:%s (%.2f s) | %s | %zu leaves\n", f, format_hms(r.frame_s).c_str(),
+                r.frame_s, r.render.summary.c_str(), r.leaves);
     std::fflush(stdout);
     return r;
 }
@@ -65,9 +59,12 @@ bool frame_is_current(const RenderPlan& plan, const FrameOutputs& outputs) {
     const auto h = image::read_image_header(outputs.exr);
     if (!h) return false;
     const scene::RenderSettings& r = plan.scene.render;
+    const bool raster = r.renderer == scene::RendererKind::Raster;  // its spp = MSAA samples
+    const std::string renderer = h->attribute("renderer");
     return h->attribute("sceneHash") == plan.scene.hash &&
-           h->attribute("samplesPerPixel") == std::to_string(r.spp) && h->width == r.width &&
-           h->height == r.height;
+           (renderer.empty() ? "path" : renderer) == enum_name(r.renderer) &&
+           h->attribute("samplesPerPixel") == std::to_string(raster ? r.msaa : r.spp) &&
+           h->width == r.width && h->height == r.height;
 }
 
 }  // namespace iamatree::app

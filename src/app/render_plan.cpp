@@ -34,6 +34,10 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
     if (o.threads) d.push_back("render.threads=" + std::to_string(*o.threads));
     if (o.seed) d.push_back("render.seed=" + std::to_string(*o.seed));
     if (o.lock_seed) d.push_back("render.lock_seed=true");
+    auto quoted = [](auto e) { return toml_quote(std::string(enum_name(e))); };
+    if (o.renderer) d.push_back("render.renderer=" + quoted(*o.renderer));
+    if (o.gl_device) d.push_back("render.gl_device=" + quoted(*o.gl_device));
+    if (o.gl_backend) d.push_back("render.gl_backend=" + quoted(*o.gl_backend));
     if (!o.output.empty()) d.push_back("output=" + toml_quote(o.output));
     if (!o.res.empty()) {
         unsigned w = 0, h = 0;

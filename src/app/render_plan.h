@@ -21,6 +21,9 @@ struct RenderOptions {
     ProgressMode progress = ProgressMode::Auto;
     std::optional<int> spp, threads;
     std::optional<std::uint64_t> seed;
+    std::optional<scene::RendererKind> renderer;  // none = the scene's render.* value
+    std::optional<scene::GlDevice> gl_device;
+    std::optional<scene::GlBackend> gl_backend;
     bool lock_seed = false, skip_existing = false, list_frames = false;
     double progress_interval_s = 10.0;
     std::vector<std::string> defines;

@@ -15,7 +15,7 @@ double peak_rss_mb() {
 }
 }  // namespace
 
-RunStats::RunStats(std::string path, const RenderPlan& plan, const std::string& embree_config,
+RunStats::RunStats(std::string path, const RenderPlan& plan, const nlohmann::json& renderer,
                    const std::string& software, const std::string& command_line,
                    std::chrono::steady_clock::time_point start)
     : m_path(std::move(path)), m_start(start) {
@@ -30,11 +30,11 @@ RunStats::RunStats(std::string path, const RenderPlan& plan, const std::string& 
         {"threads", scene.render.threads},
         {"spp", scene.render.spp},
         {"resolution", {scene.render.width, scene.render.height}},
-        {"embree_config", embree_config},
         {"frames_requested", scene::format_frame_range(plan.frames)},
         {"time_s", {{"load", plan.load_s}, {"simulate", plan.simulate_s}}},
         {"frames", nlohmann::json::array()},
     };
+    m_json.update(renderer);  // renderer name, Embree config or GL strings
 }
 
 double RunStats::elapsed_s() const {
@@ -42,19 +42,10 @@ double RunStats::elapsed_s() const {
 }
 
 void RunStats::add_frame(const FrameResult& f) {
-    const render::RenderStats& rs = f.render;
-    m_json["frames"].push_back({{"frame", f.frame},
-                                {"exr", f.outputs.exr},
-                                {"png", f.outputs.png},
-                                {"leaves", f.leaves},
-                                {"render_s", rs.render_s},
-                                {"bvh_build_ms", rs.bvh_build_ms},
-                                {"static_rebuilt", rs.static_rebuilt},
-                                {"rays", rs.rays},
-                                {"mrays_per_s", rs.mrays_per_s},
-                                {"nonfinite_samples", rs.nonfinite_samples},
-                                {"write_s", f.write_s},
-                                {"frame_s", f.frame_s}});
+    nlohmann::json frame = {{"frame", f.frame},   {"exr", f.outputs.exr}, {"png", f.outputs.png},
+                            {"leaves", f.leaves}, {"write_s", f.write_s}, {"frame_s", f.frame_s}};
+    frame.update(f.render.stats);  // the renderer's own per-frame statistics
+    m_json["frames"].push_back(frame);
     ++m_rendered;
 }
 

@@ -12,7 +12,8 @@ namespace iamatree::app {
 
 class RunStats {
 public:
-    RunStats(std::string path, const RenderPlan& plan, const std::string& embree_config,
+    // `renderer` = FrameRenderer::describe(): the renderer's run-level facts, merged in.
+    RunStats(std::string path, const RenderPlan& plan, const nlohmann::json& renderer,
              const std::string& software, const std::string& command_line,
              std::chrono::steady_clock::time_point start);
     void add_frame(const FrameResult& frame);

@@ -87,6 +87,23 @@ struct Material {
     std::string opacity_mask;  // leaf-shape alpha mask image (absolute); "" = analytic leaf
 };
 
+// Which renderer draws a frame: the Embree path tracer or the OpenGL raster (the paper's look).
+enum class RendererKind { Path, Raster };
+inline constexpr EnumName<RendererKind> kRendererKindNames[] = {{RendererKind::Path, "path"},
+                                                                {RendererKind::Raster, "raster"}};
+constexpr std::span<const EnumName<RendererKind>> enum_names(RendererKind) {
+    return kRendererKindNames;
+}
+// The raster renderer's GL: EGL surfaceless (default) or OSMesa; llvmpipe pinned or any device.
+enum class GlBackend { Egl, OsMesa };
+inline constexpr EnumName<GlBackend> kGlBackendNames[] = {{GlBackend::Egl, "egl"},
+                                                          {GlBackend::OsMesa, "osmesa"}};
+constexpr std::span<const EnumName<GlBackend>> enum_names(GlBackend) { return kGlBackendNames; }
+enum class GlDevice { Llvmpipe, Any };
+inline constexpr EnumName<GlDevice> kGlDeviceNames[] = {{GlDevice::Llvmpipe, "llvmpipe"},
+                                                        {GlDevice::Any, "any"}};
+constexpr std::span<const EnumName<GlDevice>> enum_names(GlDevice) { return kGlDeviceNames; }
+
 struct RenderSettings {
     int width = 1280, height = 720;
     int spp = 64;       // samples per pixel
@@ -100,6 +117,13 @@ struct RenderSettings {
     image::ViewKind view = image::ViewKind::Filmic;  // PNG view transform
     std::string frames;  // RANGE (scene/frame_range.h); "" = the scene's default frame
     double fps = 25.0;   // output frame rate
+    // Which renderer draws the frames (docs/RENDERING.md); the raster renderer's GL backend,
+    // device pin, MSAA samples and sun shadow-map size (0 = no shadows).
+    RendererKind renderer = RendererKind::Path;
+    GlBackend gl_backend = GlBackend::Egl;
+    GlDevice gl_device = GlDevice::Llvmpipe;
+    int msaa = 4;
+    int shadow_map = 2048;
 };
 
 struct Scene {
