@@ -14,8 +14,10 @@
 
 #include "app/commands.h"
 #include "app/progress.h"
+#include "app/render_chunk.h"
 #include "app/render_common.h"
 #include "app/version.h"
+#include "app/worker_threads.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -37,7 +39,7 @@ namespace {
 struct RenderOptions {
     std::string scene;
     std::string frames, res, output, stats_json, progress = "auto", cache;
-    std::optional<int> spp, threads;
+    std::optional<int> spp, threads, chunk_size, chunk_index;
     std::optional<std::uint64_t> seed;
     bool lock_seed = false, skip_existing = false, list_frames = false;
     double progress_interval_s = 10.0;
@@ -74,10 +76,11 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
         d.push_back("render.width=" + std::to_string(w));
         d.push_back("render.height=" + std::to_string(h));
     }
-    // On a Slurm allocation, default to the CPUs granted rather than every core of the node.
+    // On a Slurm allocation or in a container, default to the CPUs granted rather than every
+    // core of the node (app/worker_threads.h).
     if (!o.threads) {
-        if (const char* s = std::getenv("SLURM_CPUS_PER_TASK"); s && std::atoi(s) > 0)
-            d.push_back(std::string("render.threads=") + std::to_string(std::atoi(s)));
+        if (const WorkerThreads w = default_worker_threads(); w.source != "cores")
+            d.push_back("render.threads=" + std::to_string(w.count));
     }
     return d;
 }
@@ -105,8 +108,14 @@ int run_render(const RenderOptions& o) {
 
     // Frames: the scene's (or --frames) range; none given -> the middle of the performance.
     std::vector<int> frames;
+    // A farm task renders its chunk of the list (app/render_chunk.h), known before simulating.
+    std::optional<int> chunk_index;
+    if (o.chunk_size) chunk_index = resolve_chunk_index(o.chunk_index);
+    auto chunk_of = [&](const std::vector<int>& all) {
+        return o.chunk_size ? select_chunk(all, *o.chunk_size, *chunk_index) : all;
+    };
     if (!scene.render.frames.empty())
-        frames = scene::parse_frame_range(scene.render.frames, "frames");
+        frames = chunk_of(scene::parse_frame_range(scene.render.frames, "frames"));
     std::string pattern = scene.output;
     const bool png_only = fs::path(pattern).extension() == ".png";
     auto outputs = [&](int f) {
@@ -132,7 +141,7 @@ int run_render(const RenderOptions& o) {
     }
     const double simulate_s = seconds_since(t_sim);
     const int frame_count = animation ? animation->frame_count() : 0;
-    if (frames.empty()) frames = {frame_count > 0 ? frame_count / 2 : 0};
+    if (frames.empty()) frames = chunk_of({frame_count > 0 ? frame_count / 2 : 0});
     if (o.list_frames) {
         std::printf("%s\n", scene::format_frame_range(frames).c_str());
         return 0;
@@ -168,14 +177,17 @@ int run_render(const RenderOptions& o) {
         {"resolution", {scene.render.width, scene.render.height}},
         {"embree_config", renderer.embree_config()},
         {"frames_requested", scene::format_frame_range(frames)},
+        {"chunk", chunk_index ? nlohmann::json{{"index", *chunk_index}, {"size", *o.chunk_size}}
+                              : nlohmann::json()},
         {"time_s", {{"load", load_s}, {"simulate", simulate_s}}},
         {"frames", nlohmann::json::array()},
     };
+    const std::string stats_path = expand_slurm_tokens(o.stats_json, chunk_index);
     auto save_stats = [&] {
-        if (o.stats_json.empty()) return;
+        if (stats_path.empty()) return;
         stats["peak_rss_mb"] = peak_rss_mb();
         stats["time_s"]["total"] = seconds_since(t_start);
-        write_file_atomically(o.stats_json, stats.dump(2) + "\n");
+        write_file_atomically(stats_path, stats.dump(2) + "\n");
     };
 
     image::Film film;
@@ -260,7 +272,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->check(CLI::Range(1, 1 << 20));
     sub->add_option("--res", o->res, "Resolution WIDTHxHEIGHT (overrides render.width/height)");
     sub->add_option("-t,--threads,--nthreads", o->threads,
-                    "Threads (0 = all; default SLURM_CPUS_PER_TASK if set)")
+                    "Threads (0 = all; default: SLURM_CPUS_PER_TASK, else the cgroup quota / "
+                    "affinity mask, else all cores)")
         ->check(CLI::Range(0, 4096));
     sub->add_option("--seed", o->seed, "Random seed (overrides render.seed)");
     sub->add_flag("--lock-seed", o->lock_seed,
@@ -273,7 +286,15 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->allow_extra_args(false);
     sub->add_flag("--skip-existing", o->skip_existing,
                   "Skip frames whose EXR exists with the same scene hash, spp and size");
-    sub->add_option("--stats-json", o->stats_json, "Write run and per-frame statistics as JSON");
+    sub->add_option("--stats-json", o->stats_json,
+                    "Write run and per-frame statistics as JSON; %A %a %j = Slurm array job id, "
+                    "task id, job id");
+    sub->add_option("--chunk-size", o->chunk_size,
+                    "Render only one chunk of N consecutive frames of the list (farm tasks)")
+        ->check(CLI::Range(1, 1000000));
+    sub->add_option("--chunk-index", o->chunk_index,
+                    "Which chunk, from 0 (default SLURM_ARRAY_TASK_ID)")
+        ->check(CLI::Range(0, 100000000));
     sub->add_option("--cache", o->cache,
                     "Use a simulation cache (iamatree simulate -o) instead of simulating");
     sub->add_option("--progress", o->progress,

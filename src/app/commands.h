@@ -14,5 +14,7 @@ void add_render_command(CLI::App& app, int& exit_code);
 void add_export_command(CLI::App& app, int& exit_code);
 void add_color_command(CLI::App& app, int& exit_code);
 void add_palette_command(CLI::App& app, int& exit_code);
+void add_clip_command(CLI::App& app, int& exit_code);
+void add_farm_command(CLI::App& app, int& exit_code);
 
 }  // namespace iamatree::app

@@ -1,6 +1,7 @@
 // iamatree: motion capture -> expressive descriptors -> mass-spring tree -> path-traced frames.
 // main only parses, dispatches, and turns exceptions into one message and an exit status:
-// 0 success, 2 bad input or usage, 1 internal failure.
+// 0 success, 2 bad input or usage, 1 internal failure; 143/130 on SIGTERM/SIGINT
+// (core/interrupt.h, docs/FARM.md "Exit codes").
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -10,6 +11,7 @@
 #include "app/commands.h"
 #include "app/version.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/log.h"
 
 namespace {
@@ -47,6 +49,10 @@ int main(int argc, char** argv) {
     app::add_export_command(app, exit_code);
     app::add_color_command(app, exit_code);
     app::add_palette_command(app, exit_code);
+    app::add_clip_command(app, exit_code);
+    app::add_farm_command(app, exit_code);
+    // SIGTERM/SIGINT (Slurm pre-emption, scancel, Ctrl-C): exit 143/130, no file at a final path.
+    install_interrupt_handlers();
 
     try {
         app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 
 namespace iamatree {
 namespace fs = std::filesystem;
@@ -19,6 +20,8 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
     // Keep the extension last so format-guessing writers (OIIO) still recognise the file type.
     tmp.replace_filename(target.stem().string() + ".tmp-" + std::to_string(::getpid()) +
                          target.extension().string());
+    // SIGTERM/SIGINT while writing removes the temporary (core/interrupt.h).
+    const ScopedTemporary guard(tmp.string());
     try {
         write(tmp);
     } catch (...) {

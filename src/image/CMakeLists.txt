@@ -1,6 +1,6 @@
 # Film, reconstruction filters, view transforms and EXR/PNG I/O. OIIO stays private: no other
 # module sees an OIIO type.
 iat_add_module(image
-  SOURCES film.cpp filter.cpp exr_writer.cpp png_writer.cpp view_transform.cpp image_reader.cpp image_output.cpp
+  SOURCES film.cpp filter.cpp exr_writer.cpp png_writer.cpp view_transform.cpp image_reader.cpp image_output.cpp display_frame.cpp
   DEPS iamatree::core
   PRIVATE_DEPS OpenImageIO::OpenImageIO)
