@@ -10,6 +10,8 @@ packages=(
   clang libclang-rt-14-dev   # libFuzzer targets
   clang-format               # tools/check-format.sh (run by run-tests.sh)
   gnuplot-nox                # analyze --plot
+  ffmpeg                     # clip (H.264, ProRes) and its ffprobe checks
+  slurm-wlm munge            # tests/farm: the Slurm round trip on a private single-node cluster
 )
 missing=()
 for p in "${packages[@]}"; do
