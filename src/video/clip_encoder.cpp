@@ -73,21 +73,27 @@ std::vector<std::string> ffmpeg_arguments(const std::string& ffmpeg, const ClipS
     // The pixels are sRGB-encoded display values; they are converted to Y'CbCr with the BT.709
     // matrix in TV range and tagged so (without out_color_matrix swscale would use BT.601 and
     // leave the stream untagged, and players would guess).
+    // setparams stamps the frames themselves: from a rawvideo RGB input the encoder would
+    // otherwise take the frames' "unknown" and ProRes would come out untagged.
+    const std::string tags =
+        ",setparams=color_primaries=bt709:color_trc=bt709:colorspace=bt709:range=tv";
     const std::string scale =
         "scale=trunc(iw/2)*2:trunc(ih/2)*2:out_color_matrix=bt709:out_range=tv";
     switch (s.codec) {
         case Codec::H264:
-            a.insert(a.end(),
-                     {"-vf", scale + ",format=yuv420p", "-c:v", "libx264", "-preset", "medium",
-                      "-crf", std::to_string(s.crf), "-profile:v", "high", "-pix_fmt", "yuv420p"});
+            a.insert(a.end(), {"-vf", scale + ",format=yuv420p" + tags, "-c:v", "libx264",
+                               "-preset", "medium", "-crf", std::to_string(s.crf), "-profile:v",
+                               "high", "-pix_fmt", "yuv420p"});
             break;
         case Codec::ProRes:  // ProRes 422 HQ, 10 bit
-            a.insert(a.end(), {"-vf", scale + ",format=yuv422p10le", "-c:v", "prores_ks",
+            a.insert(a.end(), {"-vf", scale + ",format=yuv422p10le" + tags, "-c:v", "prores_ks",
                                "-profile:v", "3", "-vendor", "apl0", "-pix_fmt", "yuv422p10le"});
             break;
         case Codec::ProRes4444:  // ProRes 4444 with alpha, 10 bit (no chroma subsampling)
             a.insert(a.end(),
-                     {"-vf", "scale=out_color_matrix=bt709:out_range=tv,format=yuva444p10le",
+                     {"-vf",
+                      std::string("scale=out_color_matrix=bt709:out_range=tv,format=yuva444p10le") +
+                          tags,
                       "-c:v", "prores_ks", "-profile:v", "4", "-vendor", "apl0", "-pix_fmt",
                       "yuva444p10le", "-alpha_bits", "16"});
             break;
@@ -139,9 +145,11 @@ fs::path temporary_name(const fs::path& target) {
     std::random_device rd;
     char tag[16];
     std::snprintf(tag, sizeof tag, "%08x", rd());
+    char name[512];
+    std::snprintf(name, sizeof name, ".%s.tmp-%s-%ld-%s%s", target.stem().c_str(), host,
+                  static_cast<long>(::getpid()), tag, target.extension().c_str());
     fs::path tmp = target;
-    tmp.replace_filename("." + target.stem().string() + ".tmp-" + host + "-" +
-                         std::to_string(::getpid()) + "-" + tag + target.extension().string());
+    tmp.replace_filename(name);
     return tmp;
 }
 

@@ -37,10 +37,15 @@ fs::path temp_dir() {
     return p;
 }
 
+std::string cli_binary() {
+    const char* bin = std::getenv("IAT_BINARY");
+    return bin ? bin : IAT_DEFAULT_BINARY;
+}
+
 CliResult run_cli(const std::vector<std::string>& args) {
     CliResult r;
-    const char* bin = std::getenv("IAT_BINARY");
-    if (!bin) bin = IAT_DEFAULT_BINARY;
+    const std::string binary = cli_binary();
+    const char* bin = binary.c_str();
     // Own scratch directory per call: must not reuse temp_dir(), which empties the test's
     // directory (and so would delete the inputs a test prepared there).
     static int call = 0;

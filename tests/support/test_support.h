@@ -24,6 +24,8 @@ struct CliResult {
 // Runs the iamatree binary (IAT_BINARY) with `args`; stdin is /dev/null. Does not touch
 // temp_dir(), so inputs prepared there survive.
 CliResult run_cli(const std::vector<std::string>& args);
+// The iamatree binary run_cli runs (IAT_BINARY, else the one built with the tests).
+std::string cli_binary();
 
 }  // namespace iamatree::test
 
