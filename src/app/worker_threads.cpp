@@ -2,6 +2,7 @@
 
 #include <sched.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -58,11 +59,13 @@ std::optional<int> affinity_cpu_count() {
 WorkerThreads default_worker_threads() {
     if (auto slurm = positive_int(std::getenv("SLURM_CPUS_PER_TASK")))
         return {*slurm, "SLURM_CPUS_PER_TASK"};
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int affinity = affinity_cpu_count().value_or(cores);
     const auto quota = cgroup_cpu_quota("/sys/fs/cgroup");
-    const auto affinity = affinity_cpu_count();
-    if (quota && (!affinity || *quota <= *affinity)) return {*quota, "cgroup CPU quota"};
-    if (affinity) return {*affinity, "affinity mask"};
-    return {static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), "cores"};
+    // Only a real limit counts: an unconstrained process keeps the scene's render.threads.
+    if (quota && *quota < std::min(affinity, cores)) return {*quota, "cgroup CPU quota"};
+    if (affinity < cores) return {affinity, "affinity mask"};
+    return {cores, "cores"};
 }
 
 }  // namespace iamatree::app

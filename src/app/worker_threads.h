@@ -4,7 +4,8 @@
 //   2. else the CPUs this process may really use: the cgroup CPU quota (v2 cpu.max, v1
 //      cpu.cfs_quota_us / cpu.cfs_period_us; containers, Kubernetes limits), rounded up, and the
 //      sched_getaffinity mask (taskset, cpusets), whichever is smaller;
-//   3. else the core count (std::thread::hardware_concurrency).
+//   3. else the core count (std::thread::hardware_concurrency); source "cores" means nothing
+//      limits the process, and render then keeps the scene's render.threads.
 // Threads never change pixels (the renderer is deterministic per tile), only speed.
 #include <optional>
 #include <string>

@@ -48,16 +48,21 @@ DisplayFrame read_display_frame(const std::string& path, const ViewTransform& vi
         frame.fps = static_cast<double>(rate[0]) / rate[1];
     // R,G,B(,A) are the first channels of both our EXRs (docs/RENDERING.md) and PNGs.
     const int read_channels = 3 + has_alpha;
+    if (!is_scene_linear(*in)) {  // display-referred already: bytes straight from the decoder
+        std::vector<std::uint8_t> px(count * read_channels);
+        if (!in->read_image(0, 0, 0, read_channels, OIIO::TypeDesc::UINT8, px.data()))
+            throw_input_error(SourceLoc{path}, "cannot read frame pixels: " + in->geterror());
+        for (std::size_t i = 0; i < count; ++i) {
+            std::copy_n(&px[i * read_channels], 3, &frame.pixels[i * frame.channels]);
+            if (alpha) frame.pixels[i * 4 + 3] = has_alpha ? px[i * read_channels + 3] : 255;
+        }
+        return frame;
+    }
     std::vector<float> px(count * read_channels);
     if (!in->read_image(0, 0, 0, read_channels, OIIO::TypeDesc::FLOAT, px.data()))
         throw_input_error(SourceLoc{path}, "cannot read frame pixels: " + in->geterror());
     std::vector<std::uint8_t> rgb(count * 3);
-    if (is_scene_linear(*in)) {
-        encode_display_rgb8(px.data(), count, read_channels, view, rgb.data());
-    } else {
-        for (std::size_t i = 0; i < count; ++i)
-            for (int k = 0; k < 3; ++k) rgb[i * 3 + k] = to_byte(px[i * read_channels + k]);
-    }
+    encode_display_rgb8(px.data(), count, read_channels, view, rgb.data());
     for (std::size_t i = 0; i < count; ++i) {
         std::copy_n(&rgb[i * 3], 3, &frame.pixels[i * frame.channels]);
         if (alpha) frame.pixels[i * 4 + 3] = has_alpha ? to_byte(px[i * read_channels + 3]) : 255;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <future>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -188,8 +189,11 @@ void encode_clip(const VideoTools& tools, const ClipSettings& settings, std::siz
                       });
         bool piped = true;
         try {
+            // Decode frame i+1 while frame i goes down the pipe (ffmpeg encodes meanwhile).
+            std::future<image::DisplayFrame> next = std::async(std::launch::async, frame, 0);
             for (std::size_t i = 0; i < count && piped; ++i) {
-                const image::DisplayFrame f = frame(i);
+                const image::DisplayFrame f = next.get();
+                if (i + 1 < count) next = std::async(std::launch::async, frame, i + 1);
                 piped = ff.write_stdin(f.pixels.data(), f.pixels.size());
             }
         } catch (...) {  // an unreadable frame: stop ffmpeg, keep nothing

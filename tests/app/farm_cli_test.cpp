@@ -66,6 +66,20 @@ TEST(RenderChunks, StatsPathTakesSlurmTokensAndThreadsTheAllocation) {
     EXPECT_FALSE(fs::exists(dir / "f.0001.exr")) << "chunk 1 of 2-frame chunks is frames 2-3";
 }
 
+TEST(RenderThreads, AffinityMaskLimitsTheDefault) {
+    if (test::shell_output("command -v taskset").empty() || std::thread::hardware_concurrency() < 2)
+        GTEST_SKIP() << "needs taskset and at least 2 cores";
+    const test::ScopedEnv cpus("SLURM_CPUS_PER_TASK", std::nullopt);
+    const fs::path dir = test::temp_dir();
+    const fs::path scene = test::write_sky_scene(dir);
+    test::shell_output("taskset -c 0 '" + test::cli_binary() + "' -q render '" + scene.string() +
+                       "' -o '" + (dir / "f.exr").string() + "' --progress none --stats-json '" +
+                       (dir / "s.json").string() + "'");
+    ASSERT_TRUE(fs::exists(dir / "s.json"));
+    EXPECT_NE(read_file(dir / "s.json").find("\"threads\": 1"), std::string::npos)
+        << read_file(dir / "s.json");
+}
+
 // SIGTERM in the middle of a run: exit 143, no temporary left, only whole frames.
 TEST(RenderSignals, SigtermExits143AndLeavesNoTemporary) {
     const fs::path dir = test::temp_dir();
