@@ -197,12 +197,7 @@ void add_clip_command(CLI::App& app, int& exit_code) {
     sub->add_option("--view", o->view, "View transform for EXR frames: filmic (default) or srgb")
         ->check(CLI::IsMember({"filmic", "srgb"}));
     sub->add_option("--exposure", o->exposure_ev, "Exposure in EV for EXR frames");
-    sub->add_option("--progress", o->progress,
-                    "auto (bar on a terminal, else lines), bar, lines, none")
-        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
-    sub->add_option("--progress-interval", o->progress_interval_s,
-                    "Seconds between progress lines (default 10)")
-        ->check(CLI::Range(0.0, 3600.0));
+    add_progress_options(*sub, o->progress, o->progress_interval_s);
     sub->callback([o, &exit_code] { exit_code = run_clip(*o); });
 }
 

@@ -297,12 +297,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->check(CLI::Range(0, 100000000));
     sub->add_option("--cache", o->cache,
                     "Use a simulation cache (iamatree simulate -o) instead of simulating");
-    sub->add_option("--progress", o->progress,
-                    "auto (bar on a terminal, else lines), bar, lines, none")
-        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
-    sub->add_option("--progress-interval", o->progress_interval_s,
-                    "Seconds between progress lines (default 10)")
-        ->check(CLI::Range(0.0, 3600.0));
+    add_progress_options(*sub, o->progress, o->progress_interval_s);
     sub->add_flag("--list-frames", o->list_frames,
                   "Print the frames that would be rendered and exit");
     sub->callback([o, &exit_code] { exit_code = run_render(*o); });

@@ -73,6 +73,13 @@ void FrameProgress::finish() {
     m_mode = ProgressMode::None;
 }
 
+void add_progress_options(CLI::App& sub, std::string& mode, double& interval_s) {
+    sub.add_option("--progress", mode, "auto (bar on a terminal, else lines), bar, lines, none")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}));
+    sub.add_option("--progress-interval", interval_s, "Seconds between progress lines (default 10)")
+        ->check(CLI::Range(0.0, 3600.0));
+}
+
 std::string process_command_line() {
     std::ifstream f("/proc/self/cmdline", std::ios::binary);
     std::string raw((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());

@@ -5,6 +5,7 @@
 //  - otherwise: plain, flushed lines on stdout at most every `interval_s` seconds (and at 100 %),
 //      Fra:12 Sample 32/64 | Elapsed:00:00:10 | Remaining:00:00:10
 //    which is what Deadline/OpenCue progress parsers scrape.
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <string>
 
@@ -31,6 +32,9 @@ private:
     int m_last_percent = -1;
     bool m_done = false;
 };
+
+// --progress MODE and --progress-interval S on a subcommand (render, clip).
+void add_progress_options(CLI::App& sub, std::string& mode, double& interval_s);
 
 // The process's command line as one string (from /proc/self/cmdline), for metadata.
 std::string process_command_line();

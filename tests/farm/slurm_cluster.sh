@@ -38,7 +38,7 @@ slurm_cluster_wait() {
 slurm_cluster_start() {
   SLURM_CLUSTER_T0=$(date +%s%N)
   local tool
-  for tool in munged munge unmunge slurmctld slurmd sbatch squeue scontrol python3; do
+  for tool in munged munge unmunge slurmctld slurmd sbatch squeue sinfo scontrol python3; do
     if ! command -v "$tool" >/dev/null; then
       echo "SKIP: $tool not found (apt-get install slurm-wlm munge; tools/install-deps.sh)" >&2
       return 77
@@ -57,16 +57,11 @@ slurm_cluster_start() {
   # munge: a fresh key and a private socket; Slurm finds it through AuthInfo=socket=...
   dd if=/dev/urandom of="$d/munge/munge.key" bs=1024 count=1 status=none
   chmod 0400 "$d/munge/munge.key"
-  munged -F -f --socket="$d/munge/munge.socket" --key-file="$d/munge/munge.key" \
+  slurm_cluster_daemon munged \
+    "munge -S '$d/munge/munge.socket' -n | unmunge -S '$d/munge/munge.socket'" 10 "$d/log/munged.log" \
+    munged -F -f --socket="$d/munge/munge.socket" --key-file="$d/munge/munge.key" \
     --pid-file="$d/munge/munged.pid" --log-file="$d/log/munged.log" \
-    --seed-file="$d/munge/munged.seed" >"$d/log/munged.stdout" 2>&1 &
-  SLURM_CLUSTER_PIDS+=($!)
-  if ! slurm_cluster_wait "munge -S '$d/munge/munge.socket' -n | unmunge -S '$d/munge/munge.socket'" 10; then
-    echo "SKIP: munged does not start here (log: $(tail -3 "$d/log/munged.log" 2>/dev/null))" >&2
-    slurm_cluster_stop
-    return 77
-  fi
-  slurm_cluster_log "munged up (pid ${SLURM_CLUSTER_PIDS[0]})"
+    --seed-file="$d/munge/munged.seed" || return 77
 
   local ports ctld_port slurmd_port host
   ports=$(slurm_cluster_free_ports)
@@ -106,24 +101,30 @@ PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
   export SLURM_CONF=$d/slurm.conf
 
-  slurmctld -D -i -f "$SLURM_CONF" >"$d/log/slurmctld.stdout" 2>&1 &
-  SLURM_CLUSTER_PIDS+=($!)
-  if ! slurm_cluster_wait "scontrol ping | grep -q UP" 20; then
-    echo "SKIP: slurmctld does not start here: $(tail -3 "$d/log/slurmctld.log" 2>/dev/null)" >&2
-    slurm_cluster_stop
-    return 77
-  fi
-  slurm_cluster_log "slurmctld up (pid ${SLURM_CLUSTER_PIDS[1]}, port $ctld_port)"
-
-  slurmd -D -f "$SLURM_CONF" >"$d/log/slurmd.stdout" 2>&1 &
-  SLURM_CLUSTER_PIDS+=($!)
-  if ! slurm_cluster_wait "sinfo -h -N -o %t | grep -qx idle" 30; then
-    echo "SKIP: slurmd does not register here: $(tail -3 "$d/log/slurmd.log" 2>/dev/null)" >&2
-    slurm_cluster_stop
-    return 77
-  fi
-  slurm_cluster_log "slurmd registered (pid ${SLURM_CLUSTER_PIDS[2]}, port $slurmd_port)"
+  slurm_cluster_daemon slurmctld "scontrol ping | grep -q UP" 20 "$d/log/slurmctld.log" \
+    slurmctld -D -i -f "$SLURM_CONF" || return 77
+  slurm_cluster_log "slurmctld port $ctld_port"
+  # Registered and idle, i.e. ready to run jobs.
+  slurm_cluster_daemon slurmd "sinfo -h -N -o %t | grep -qx idle" 30 "$d/log/slurmd.log" \
+    slurmd -D -f "$SLURM_CONF" || return 77
+  slurm_cluster_log "slurmd port $slurmd_port"
   return 0
+}
+
+# Starts a daemon in the background (its PID kept), then waits up to $3 s for check command $2;
+# on failure prints why (the tail of log $4) and stops what runs. Usage:
+#   slurm_cluster_daemon NAME CHECK SECONDS LOG COMMAND...
+slurm_cluster_daemon() {
+  local name=$1 check=$2 limit=$3 log=$4
+  shift 4
+  "$@" >"$SLURM_CLUSTER_DIR/log/$name.stdout" 2>&1 &
+  SLURM_CLUSTER_PIDS+=($!)
+  if ! slurm_cluster_wait "$check" "$limit"; then
+    echo "SKIP: $name does not start here: $(tail -3 "$log" 2>/dev/null)" >&2
+    slurm_cluster_stop
+    return 77
+  fi
+  slurm_cluster_log "$name up (pid $!)"
 }
 
 # Stops one daemon by PID: up to $2 seconds' grace, then TERM, then KILL.
