@@ -149,9 +149,10 @@ int run_clip(const ClipOptions& o) {
 
     ClipProgress progress(progress_mode_from_name(o.progress),
                           static_cast<long long>(sources.size()), o.progress_interval_s);
-    inform("encoding " + std::to_string(sources.size()) + " frame(s) " +
-           std::to_string(first.width) + "x" + std::to_string(first.height) + " at " +
-           std::to_string(settings.fps) + " fps as " + video::codec_name(codec));
+    char what[160];
+    std::snprintf(what, sizeof what, "encoding %zu frame(s) %dx%d at %g fps as %s", sources.size(),
+                  first.width, first.height, settings.fps, video::codec_name(codec).c_str());
+    inform(what);
     video::encode_clip(
         tools, settings, sources.size(),
         [&](std::size_t i) {

@@ -99,7 +99,7 @@ std::vector<std::pair<std::string, std::string>> slurm_job_set(const SlurmJobSpe
                             q_pattern + " --frames " + q_frames + " --scene " + q_scene + "\n"
                       : std::string()) +
         "exec \"$IAMATREE\" clip " + q_pattern + " --frames " + q_frames + " --scene " + q_scene +
-        " -o " + shell_quote(s.clip) + " --progress lines\n";
+        " --fps " + fps + " -o " + shell_quote(s.clip) + " --progress lines\n";
 
     std::string submit =
         "#!/bin/bash\n"

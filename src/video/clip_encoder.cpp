@@ -207,7 +207,12 @@ void encode_clip(const VideoTools& tools, const ClipSettings& settings, std::siz
                  (log.empty() ? std::string()
                               : ": " + log.substr(0, log.find_last_not_of('\n') + 1)));
     }
-    const ClipInfo info = probe_clip(tools.ffprobe, tmp.string());
+    ClipInfo info;
+    try {
+        info = probe_clip(tools.ffprobe, tmp.string());
+    } catch (const Error& e) {
+        fail(e.message());
+    }
     if (info.frames != static_cast<long long>(count))
         fail("the encoded clip has " + std::to_string(info.frames) + " frames, expected " +
              std::to_string(count) + " (not kept)");

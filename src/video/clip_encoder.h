@@ -1,5 +1,5 @@
 #pragma once
-// Frames -> a video clip through Debian's ffmpeg (docs/CLIP.md in docs/FARM.md "Clips"): raw
+// Frames -> a video clip through Debian's ffmpeg (docs/FARM.md "Clips"): raw
 // display pixels are piped to `ffmpeg -f rawvideo -i -`, so frames need not follow ffmpeg's
 // numbering rules and the EXR path has exactly the PNG's pixels. The clip is written under a
 // temporary name, verified with ffprobe (frame count, pixel format) and only then renamed.

@@ -146,7 +146,7 @@ if [ "${#pairs[@]}" -gt 0 ]; then
   diffs=$(oiiotool --fail 0 --warn 0 "${pairs[@]}" 2>&1) ||
     fail "EXR pixels differ from the local render: $(echo "$diffs" | grep -B1 FAIL | head -4)"
 fi
-echo "24 PNGs byte-identical; EXRs: $exr_bytes_same/24 byte-identical, all 24 pixel-identical (idiff)"
+echo "24 PNGs byte-identical; EXRs: $exr_bytes_same/24 byte-identical, all 24 pixel-identical (oiiotool --diff)"
 
 # `check` is the lead's half of issue #13; before it is merged this binary has no such command.
 if grep -Eq '^ +check +' <<<"$("$IAMATREE" --help)"; then
