@@ -78,7 +78,8 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$d/munge/munge.socket
+# cred_expire also sets how long a requeued job waits before it starts again (default 120 s).
+AuthInfo=socket=$d/munge/munge.socket,cred_expire=10
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/none
@@ -89,6 +90,8 @@ SlurmdParameters=config_overrides
 ReturnToService=2
 MinJobAge=600
 KillWait=5
+# Frequent scheduling passes, so a requeued job starts as soon as it may (tests, not production).
+SchedulerParameters=sched_interval=2,bf_interval=2
 MpiDefault=none
 StateSaveLocation=$d/state
 SlurmdSpoolDir=$d/spool

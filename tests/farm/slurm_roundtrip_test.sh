@@ -2,8 +2,9 @@
 # The farm round trip on a real scheduler (issue #13 deliverable 8; docs/FARM.md "Testing"):
 # a private single-node Slurm (slurm_cluster.sh) runs `iamatree farm slurm --submit` for the 24
 # frames of tests/data/scenes/farm_small.toml in 4 chunks; one chunk is cancelled mid-frame with
-# scancel and the job set resubmitted. Asserts:
+# scancel and the job set resubmitted, another is requeued mid-run (what pre-emption does). Asserts:
 #   - no torn file and no temporary is ever left (after the kill and at the end);
+#   - the requeued chunk ran again, skipped its finished frames and completed;
 #   - the 24 frames equal frames rendered locally in one process: PNGs byte for byte, EXR pixels
 #     with idiff (EXR bytes also differ in wall-clock/command-line metadata until the lead's
 #     deterministic EXR lands; set IAT_FARM_STRICT_EXR_BYTES=1 to require identical EXR bytes);
@@ -72,6 +73,17 @@ sleep 0.05
 scancel "${job_render}_1" || fail "scancel"
 step "cancelled chunk 1 (${job_render}_1)"
 
+# Pre-emption: requeue chunk 2 in the middle of its run (Slurm sends SIGTERM, iamatree exits 143,
+# the task runs again with the same index and skips the frames it had finished).
+step "waiting for chunk 2 to start rendering"
+log2=$W/job/logs/render_${job_render}_2.log
+for ((i = 0; i < 1200; i++)); do
+  grep -q "Saved: .*\.png" "$log2" 2>/dev/null && break
+  sleep 0.05
+done
+scontrol requeue "${job_render}_2" || fail "scontrol requeue"
+step "requeued chunk 2 (${job_render}_2)"
+
 wait_jobs() {  # until none of the given job ids is in the queue (at most $1 seconds)
   local limit=$1 i
   shift
@@ -104,6 +116,10 @@ else
   echo "chunk 1 had $chunk1 of 6 frames when it was cancelled"
 fi
 [ ! -e "$W/job/clip.mp4" ] || fail "the clip was assembled although a chunk was cancelled"
+state=$(scontrol show job -o "${job_render}_2" | grep -o 'JobState=[A-Z]*\|Restarts=[0-9]*\|ExitCode=[0-9:]*' | tr '\n' ' ')
+echo "chunk 2 after the requeue: $state"
+case "$state" in *JobState=COMPLETED*Restarts=1*ExitCode=0:0*) ;; *) fail "requeued chunk 2: $state" ;; esac
+grep -q "Skipped:" "$log2" || fail "the requeued chunk 2 did not skip its finished frames: $(cat "$log2")"
 
 # Resume: the same job set again; the cache is reused, finished frames are skipped.
 step "resubmitting"
