@@ -194,7 +194,10 @@ int run_render(const RenderOptions& o) {
     int rendered = 0, skipped = 0;
     for (int f : frames) {
         const auto [exr, png] = outputs(f);
-        if (o.skip_existing && !exr.empty() && valid_existing(exr, scene)) {
+        // The PNG too: a signal between the EXR's and the PNG's rename leaves only the EXR.
+        // (Stopgap until --skip-existing validates every file of a frame, issue #13.)
+        if (o.skip_existing && !exr.empty() && valid_existing(exr, scene) &&
+            fs::is_regular_file(png)) {
             std::printf("Skipped: '%s' (already rendered with this scene and spp)\n", exr.c_str());
             std::fflush(stdout);
             ++skipped;

@@ -61,27 +61,27 @@ for f in simulate.sbatch render.sbatch assemble.sbatch submit.sh; do
   bash -n "$W/job/$f" || fail "$f is not valid bash"
 done
 
-# Wait until chunk 1 has saved its first frame, then cancel it in the middle of the next one.
-step "waiting for chunk 1 to start rendering"
-log1=$W/job/logs/render_${job_render}_1.log
-for ((i = 0; i < 1200; i++)); do
-  grep -q "Saved: .*\.png" "$log1" 2>/dev/null && break
-  sleep 0.05
-done
-grep -q "Saved:" "$log1" 2>/dev/null || fail "chunk 1 never saved a frame ($(cat "$log1" 2>/dev/null))"
-sleep 0.05
+# Waits (at most 60 s) until chunk $1 has saved its first frame, so a signal now lands while
+# later frames are in flight.
+wait_first_frame() {
+  local log=$W/job/logs/render_${job_render}_$1.log i
+  step "waiting for chunk $1 to start rendering"
+  for ((i = 0; i < 1200; i++)); do
+    grep -q "Saved: .*\.png" "$log" 2>/dev/null && return 0
+    sleep 0.05
+  done
+  fail "chunk $1 never saved a frame ($(cat "$log" 2>/dev/null))"
+}
+
+wait_first_frame 1
 scancel "${job_render}_1" || fail "scancel"
 step "cancelled chunk 1 (${job_render}_1)"
 
 # Pre-emption: requeue chunk 2 in the middle of its run (Slurm sends SIGTERM, iamatree exits 143,
 # the task runs again with the same index and skips the frames it had finished).
-step "waiting for chunk 2 to start rendering"
+wait_first_frame 2
 log2=$W/job/logs/render_${job_render}_2.log
-for ((i = 0; i < 1200; i++)); do
-  grep -q "Saved: .*\.png" "$log2" 2>/dev/null && break
-  sleep 0.05
-done
-scontrol requeue "${job_render}_2" || fail "scontrol requeue"
+scontrol requeue "${job_render}_2" || fail "scontrol requeue (did chunk 2 finish first?)"
 step "requeued chunk 2 (${job_render}_2)"
 
 wait_jobs() {  # until none of the given job ids is in the queue (at most $1 seconds)
