@@ -12,10 +12,11 @@ packages=(
   fonts-dejavu-core          # compare: labels drawn in the mosaics (OIIO render_text)
   gnuplot-nox                # analyze --plot, study analyze
   libcpp-httplib-dev         # study serve (header-only HTTP server)
-  ffmpeg                     # study make (clips), the study browser test's clips
+  ffmpeg                     # clip, study make; ffprobe checks clips
   # render --renderer raster: EGL/OSMesa/GL headers to build (the libraries are opened at run
   # time), Mesa's EGL vendor and llvmpipe to run (libgbm1 comes with libegl-mesa0)
   libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
+  slurm-wlm munge            # tests/farm: the Slurm round trip on a private single-node cluster
 )
 # Installed without recommends (they pull in systemd, udev, avahi, cups helpers; infra.md §6).
 no_recommends=(

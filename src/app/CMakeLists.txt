@@ -37,12 +37,18 @@ add_executable(iamatree
   compare_scene.cpp
   subprocess.cpp
   # study make|serve|analyze (the perception study kit, src/study/)
-  cmd_study.cpp)
+  cmd_study.cpp
+  # clip (ffmpeg) and farm (Slurm job sets); render's farm side: chunks, worker threads
+  cmd_clip.cpp
+  cmd_farm.cpp
+  farm_slurm.cpp
+  render_chunk.cpp
+  worker_threads.cpp)
 target_include_directories(iamatree PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(iamatree PRIVATE
   iamatree::pipeline iamatree::render_path iamatree::render_raster iamatree::export iamatree::image iamatree::scene
   iamatree::sim iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion
-  iamatree::core iamatree::study CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb iat_warnings)
+  iamatree::core iamatree::study iamatree::video CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb iat_warnings)
 set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_dependencies(iamatree iat_version)
 # The default scene (scenes/figure1.toml) is found in the source tree the binary was built from.

@@ -71,7 +71,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->check(CLI::Range(1, 1 << 20));
     sub->add_option("--res", o->res, "Resolution WIDTHxHEIGHT (overrides render.width/height)");
     sub->add_option("-t,--threads,--nthreads", o->threads,
-                    "Threads (0 = all; default SLURM_CPUS_PER_TASK if set)")
+                    "Threads (0 = all; default: SLURM_CPUS_PER_TASK, else the cgroup quota / "
+                    "affinity mask, else all cores)")
         ->check(CLI::Range(0, 4096));
     sub->add_option("--seed", o->seed, "Random seed (overrides render.seed)");
     sub->add_flag("--lock-seed", o->lock_seed,
@@ -84,14 +85,18 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->allow_extra_args(false);
     sub->add_flag("--skip-existing", o->skip_existing,
                   "Skip frames whose EXR exists with the same scene hash, spp and size");
-    sub->add_option("--stats-json", o->stats_json, "Write run and per-frame statistics as JSON");
+    sub->add_option("--stats-json", o->stats_json,
+                    "Write run and per-frame statistics as JSON; %A %a %j = Slurm array job id, "
+                    "task id, job id");
+    sub->add_option("--chunk-size", o->chunk_size,
+                    "Render only one chunk of N consecutive frames of the list (farm tasks)")
+        ->check(CLI::Range(1, 1000000));
+    sub->add_option("--chunk-index", o->chunk_index,
+                    "Which chunk, from 0 (default SLURM_ARRAY_TASK_ID)")
+        ->check(CLI::Range(0, 100000000));
     sub->add_option("--cache", o->cache,
                     "Use a simulation cache (iamatree simulate -o) instead of simulating");
-    add_choice_option(*sub, "--progress", o->progress,
-                      "auto = a bar on a terminal, else lines (for farm log parsers)");
-    sub->add_option("--progress-interval", o->progress_interval_s,
-                    "Seconds between progress lines (default 10)")
-        ->check(CLI::Range(0.0, 3600.0));
+    add_progress_options(*sub, o->progress, o->progress_interval_s);
     add_choice_option(*sub, "--renderer", o->renderer,
                       "path (Embree path tracer; the scene's render.renderer by default) or "
                       "raster (OpenGL, the paper's look)");

@@ -16,5 +16,7 @@ void add_color_command(CLI::App& app, int& exit_code);
 void add_palette_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_study_command(CLI::App& app, int& exit_code);
+void add_clip_command(CLI::App& app, int& exit_code);
+void add_farm_command(CLI::App& app, int& exit_code);
 
 }  // namespace iamatree::app

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "app/cli_choice.h"
 #include "core/error.h"
 
 namespace iamatree::app {
@@ -68,6 +69,13 @@ void FrameProgress::finish() {
         std::fflush(stderr);
     }
     m_mode = ProgressMode::None;
+}
+
+void add_progress_options(CLI::App& sub, ProgressMode& mode, double& interval_s) {
+    add_choice_option(sub, "--progress", mode,
+                      "auto = a bar on a terminal, else lines (for farm log parsers)");
+    sub.add_option("--progress-interval", interval_s, "Seconds between progress lines (default 10)")
+        ->check(CLI::Range(0.0, 3600.0));
 }
 
 std::string process_command_line() {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "image/exr_writer.h"
 #include "image/image_header.h"
@@ -56,6 +57,9 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
 
 bool frame_is_current(const RenderPlan& plan, const FrameOutputs& outputs) {
     if (outputs.exr.empty()) return false;
+    // The PNG too: a signal between the EXR's and the PNG's rename leaves only the EXR.
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(outputs.png, ec)) return false;
     const auto h = image::read_image_header(outputs.exr);
     if (!h) return false;
     const scene::RenderSettings& r = plan.scene.render;

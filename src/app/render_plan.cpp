@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/render_chunk.h"
 #include "app/render_common.h"
+#include "app/worker_threads.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "scene/frame_range.h"
@@ -50,10 +52,11 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
         d.push_back("render.width=" + std::to_string(w));
         d.push_back("render.height=" + std::to_string(h));
     }
-    // On a Slurm allocation, default to the CPUs granted rather than every core of the node.
+    // On a Slurm allocation or in a container, default to the CPUs granted rather than every
+    // core of the node (app/worker_threads.h).
     if (!o.threads) {
-        if (const char* s = std::getenv("SLURM_CPUS_PER_TASK"); s && std::atoi(s) > 0)
-            d.push_back(std::string("render.threads=") + std::to_string(std::atoi(s)));
+        if (const WorkerThreads w = default_worker_threads(); w.source != "cores")
+            d.push_back("render.threads=" + std::to_string(w.count));
     }
     return d;
 }
@@ -67,8 +70,13 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     plan.load_s = seconds_since(t_start);
 
     // Frames: the scene's (or --frames) range; none given -> the middle of the performance.
+    // A farm task renders its chunk of the list (app/render_chunk.h), known before simulating.
+    if (o.chunk_size) plan.chunk_index = resolve_chunk_index(o.chunk_index);
+    auto chunk_of = [&](const std::vector<int>& all) {
+        return o.chunk_size ? select_chunk(all, *o.chunk_size, *plan.chunk_index) : all;
+    };
     if (!scene.render.frames.empty())
-        plan.frames = scene::parse_frame_range(scene.render.frames, "frames");
+        plan.frames = chunk_of(scene::parse_frame_range(scene.render.frames, "frames"));
     plan.pattern = scene.output;
     plan.png_only = fs::path(plan.pattern).extension() == ".png";
     if (!simulate && !plan.frames.empty()) return plan;
@@ -84,7 +92,7 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     }
     plan.simulate_s = seconds_since(t_sim);
     const int frame_count = plan.animation ? plan.animation->frame_count() : 0;
-    if (plan.frames.empty()) plan.frames = {frame_count > 0 ? frame_count / 2 : 0};
+    if (plan.frames.empty()) plan.frames = chunk_of({frame_count > 0 ? frame_count / 2 : 0});
     if (plan.animation) {
         for (int f : plan.frames)
             if (f < 0 || f >= frame_count)

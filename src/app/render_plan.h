@@ -19,7 +19,7 @@ struct RenderOptions {
     std::string scene;
     std::string frames, res, output, stats_json, cache;
     ProgressMode progress = ProgressMode::Auto;
-    std::optional<int> spp, threads;
+    std::optional<int> spp, threads, chunk_size, chunk_index;
     std::optional<std::uint64_t> seed;
     std::optional<scene::RendererKind> renderer;  // none = the scene's render.* value
     std::optional<scene::GlDevice> gl_device;
@@ -41,6 +41,7 @@ struct RenderPlan {
     bool png_only = false;  // the pattern ends in .png: no EXR
     std::optional<pipeline::SceneAnimation> animation;  // none: a scene without trees
     double load_s = 0.0, simulate_s = 0.0;
+    std::optional<int> chunk_index;  // --chunk-size: which chunk of the frame list this task has
 
     FrameOutputs outputs(int frame) const;
 };

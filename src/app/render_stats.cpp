@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include "app/render_chunk.h"
 #include "core/atomic_file.h"
 #include "scene/frame_range.h"
 
@@ -18,7 +19,7 @@ double peak_rss_mb() {
 RunStats::RunStats(std::string path, const RenderPlan& plan, const nlohmann::json& renderer,
                    const std::string& software, const std::string& command_line,
                    std::chrono::steady_clock::time_point start)
-    : m_path(std::move(path)), m_start(start) {
+    : m_path(expand_slurm_tokens(path, plan.chunk_index)), m_start(start) {
     const scene::Scene& scene = plan.scene;
     m_json = {
         {"software", software},
@@ -34,6 +35,8 @@ RunStats::RunStats(std::string path, const RenderPlan& plan, const nlohmann::jso
         {"time_s", {{"load", plan.load_s}, {"simulate", plan.simulate_s}}},
         {"frames", nlohmann::json::array()},
     };
+    if (plan.chunk_index)
+        m_json["chunk"] = {{"index", *plan.chunk_index}, {"size", plan.frames.size()}};
     m_json.update(renderer);  // renderer name, Embree config or GL strings
 }
 

@@ -36,3 +36,8 @@ iat_add_tests(app_compare
   SOURCES compare_cli_test.cpp
   DEPS iamatree::core nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 add_dependencies(iat_app_compare_tests iamatree)
+# CLI tests of `iamatree clip` (real ffmpeg/ffprobe) and the farm side of `render` and `farm`.
+iat_add_tests(app_farm
+  SOURCES clip_cli_test.cpp farm_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_farm_tests iamatree)
