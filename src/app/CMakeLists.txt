@@ -27,6 +27,7 @@ add_executable(iamatree
   render_plan.cpp
   render_frame.cpp
   render_stats.cpp
+  frame_status.cpp    # render --skip-existing and check: is a frame whole and current?
   frame_renderer.cpp  # path tracer or raster, one face for the frame loop
   progress.cpp
   render_common.cpp
@@ -40,6 +41,7 @@ add_executable(iamatree
   cmd_study.cpp
   # clip (ffmpeg) and farm (Slurm job sets); render's farm side: chunks, worker threads
   cmd_clip.cpp
+  cmd_check.cpp
   cmd_farm.cpp
   farm_slurm.cpp
   render_chunk.cpp

@@ -41,8 +41,8 @@ int run_render(const RenderOptions& o) {
     for (int f : plan.frames) {
         const FrameOutputs out = plan.outputs(f);
         if (o.skip_existing && frame_is_current(plan, out)) {
-            std::printf("Skipped: '%s' (already rendered with this scene and spp)\n",
-                        out.exr.c_str());
+            std::printf("Skipped: '%s' (whole, and current for this scene)\n",
+                        (out.exr.empty() ? out.png : out.exr).c_str());
             std::fflush(stdout);
             stats.add_skipped();
             continue;

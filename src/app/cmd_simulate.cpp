@@ -11,6 +11,7 @@
 
 #include "app/cli_choice.h"
 #include "app/commands.h"
+#include "app/render_common.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "pipeline/scene_animation.h"
@@ -41,7 +42,9 @@ int run_simulate(const SimulateOptions& o) {
         throw_input_error(scene.file, 0, "no [[tree]] table (a scene needs at least one tree)");
     pipeline::AnimationOptions options;
     options.fps = o.fps.value_or(scene.render.fps);
-    const pipeline::SceneAnimation anim = pipeline::SceneAnimation::simulate(scene.trees, options);
+    pipeline::SceneAnimation anim = pipeline::SceneAnimation::simulate(scene.trees, options);
+    // render --cache checks it (and the tree count and fps) against its scene.
+    anim.set_animation_hash(versioned_hash(scene.animation_hash));
     const bool json = o.format == CacheFormat::Json;
     std::string out = o.output;
     if (out.empty())

@@ -17,6 +17,7 @@ void add_palette_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_study_command(CLI::App& app, int& exit_code);
 void add_clip_command(CLI::App& app, int& exit_code);
+void add_check_command(CLI::App& app, int& exit_code);
 void add_farm_command(CLI::App& app, int& exit_code);
 
 }  // namespace iamatree::app

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
     app::add_compare_command(app, exit_code);
     app::add_study_command(app, exit_code);
     app::add_clip_command(app, exit_code);
+    app::add_check_command(app, exit_code);
     app::add_farm_command(app, exit_code);
     // SIGTERM/SIGINT (Slurm pre-emption, scancel, Ctrl-C): exit 143/130, no file at a final path.
     install_interrupt_handlers();

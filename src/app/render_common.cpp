@@ -2,7 +2,9 @@
 
 #include <filesystem>
 
+#include "app/version.h"
 #include "core/error.h"
+#include "core/hash.h"
 
 #ifndef IAT_SOURCE_ROOT
 #define IAT_SOURCE_ROOT "."
@@ -21,6 +23,10 @@ std::string default_scene_path() {
     throw_input_error("", 0,
                       "no SCENE given and the default scene was not found (looked for " +
                           built.string() + " and ./" + local.string() + "); pass a scene file");
+}
+
+std::string versioned_hash(const std::string& scene_hash) {
+    return hex16(fnv1a(std::string("iamatree ") + kVersion, fnv1a(scene_hash)));
 }
 
 std::string toml_quote(const std::string& s) {

@@ -10,6 +10,10 @@ namespace iamatree::app {
 // directory; throws an input error if neither exists.
 std::string default_scene_path();
 
+// A scene hash with the software version folded in (a new build may change pixels): the
+// content hash written into frames and the animation hash written into caches.
+std::string versioned_hash(const std::string& scene_hash);
+
 // A TOML basic string literal: "a\"b".
 std::string toml_quote(const std::string& s);
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/frame_status.h"
 #include "image/exr_writer.h"
 #include "image/image_header.h"
 #include "image/png_writer.h"
@@ -38,14 +39,12 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
     if (!out.exr.empty()) {
         image::ExrMetadata meta = c.renderer.metadata(f);
         meta.software = c.software;
-        meta.command_line = c.command_line;
-        meta.extra.emplace_back("sceneHash", scene.hash);
         meta.extra.emplace_back("sceneFile", scene.file);
         meta.extra.emplace_back("viewTransform", c.view.describe());
         image::write_exr(film, out.exr, meta);
         std::printf("Saved: '%s'\n", out.exr.c_str());
     }
-    image::write_png(film, out.png, c.view, c.software);
+    image::write_png(film, out.png, c.view, c.software, scene.hash);
     std::printf("Saved: '%s'\n", out.png.c_str());
     r.write_s = seconds_since(t_write);
     r.frame_s = seconds_since(t_frame);
@@ -56,19 +55,7 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
 }
 
 bool frame_is_current(const RenderPlan& plan, const FrameOutputs& outputs) {
-    if (outputs.exr.empty()) return false;
-    // The PNG too: a signal between the EXR's and the PNG's rename leaves only the EXR.
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(outputs.png, ec)) return false;
-    const auto h = image::read_image_header(outputs.exr);
-    if (!h) return false;
-    const scene::RenderSettings& r = plan.scene.render;
-    const bool raster = r.renderer == scene::RendererKind::Raster;  // its spp = MSAA samples
-    const std::string renderer = h->attribute("renderer");
-    return h->attribute("sceneHash") == plan.scene.hash &&
-           (renderer.empty() ? "path" : renderer) == enum_name(r.renderer) &&
-           h->attribute("samplesPerPixel") == std::to_string(raster ? r.msaa : r.spp) &&
-           h->width == r.width && h->height == r.height;
+    return frame_status(outputs, plan.scene.hash).state == FrameState::Current;
 }
 
 }  // namespace iamatree::app

@@ -33,8 +33,8 @@ struct FrameResult {
 // Renders and writes `frame`; prints "Saved: …" lines and the "Fra:…" stats line on stdout.
 FrameResult render_frame(const FrameContext& context, int frame, image::Film& film);
 
-// --skip-existing: the frame's files exist and were rendered from this scene (hash), with the
-// same renderer, samples per pixel (MSAA samples for the raster) and size.
+// --skip-existing: every file of the frame is whole and carries this scene's content hash (which
+// covers the renderer, samples, size, every input file and the software version).
 bool frame_is_current(const RenderPlan& plan, const FrameOutputs& outputs);
 
 }  // namespace iamatree::app

@@ -8,8 +8,10 @@
 #include "app/render_chunk.h"
 #include "app/render_common.h"
 #include "app/worker_threads.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "core/strings.h"
 #include "scene/frame_range.h"
 #include "scene/output_pattern.h"
 
@@ -21,6 +23,45 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+}  // namespace
+
+namespace {
+
+// The output pattern names an EXR (with a PNG beside it) or a PNG only, in a folder we can
+// write: found out now, not after the simulation.
+void check_output_pattern(const scene::Scene& scene) {
+    const std::string ext = lower(fs::path(scene.output).extension().string());
+    if (ext != ".exr" && ext != ".png")
+        throw_input_error(scene.output, 0,
+                          "unsupported output format '" + ext +
+                              "' (expected .exr, which writes a PNG beside it, or .png)");
+    check_writable_directory(scene.output);
+}
+
+// A cache made from another scene (other trees, motions, mapping, fps or software) is refused,
+// naming what differs.
+void check_cache_matches(const pipeline::SceneAnimation& a, const scene::Scene& scene,
+                         const std::string& cache) {
+    if (a.trees().size() != scene.trees.size())
+        throw_input_error(cache, 0,
+                          "the cache has " + std::to_string(a.trees().size()) +
+                              " tree(s), the scene " + std::to_string(scene.trees.size()) +
+                              " (re-run 'iamatree simulate " + scene.file + "')");
+    if (a.fps() != scene.render.fps)
+        throw_input_error(cache, 0,
+                          "the cache is at " + std::to_string(a.fps()) + " fps, the scene's " +
+                              "render.fps is " + std::to_string(scene.render.fps) +
+                              " (re-run 'iamatree simulate " + scene.file + "')");
+    const std::string expected = versioned_hash(scene.animation_hash);
+    if (a.animation_hash() != expected)
+        throw_input_error(cache, 0,
+                          "the cache was made from other inputs (animation hash " +
+                              a.animation_hash() + ", the scene's is " + expected +
+                              ": a tree, motion, calibration, mapping, palette or the software "
+                              "changed); re-run 'iamatree simulate " +
+                              scene.file + "'");
+}
+
 }  // namespace
 
 FrameOutputs RenderPlan::outputs(int frame) const {
@@ -66,8 +107,11 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     RenderPlan plan;
     const std::string scene_path = o.scene.empty() ? default_scene_path() : o.scene;
     plan.scene = scene::load_scene(scene_path, option_defines(o));
+    plan.scene.hash = versioned_hash(plan.scene.hash);
     const scene::Scene& scene = plan.scene;
     plan.load_s = seconds_since(t_start);
+    // Checked before any long work: the output's format and folder.
+    check_output_pattern(scene);
 
     // Frames: the scene's (or --frames) range; none given -> the middle of the performance.
     // A farm task renders its chunk of the list (app/render_chunk.h), known before simulating.
@@ -86,6 +130,7 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     const auto t_sim = std::chrono::steady_clock::now();
     if (!o.cache.empty()) {
         plan.animation = pipeline::SceneAnimation::read_cache(o.cache);
+        check_cache_matches(*plan.animation, scene, o.cache);
     } else if (!scene.trees.empty()) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
         plan.animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});

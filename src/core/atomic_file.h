@@ -1,5 +1,6 @@
 #pragma once
-// Outputs are never half-written: write to a temporary name beside the target, then rename.
+// Outputs are never half-written or torn: each is written to a unique temporary name beside the
+// target, checked, fsynced and renamed (docs/CLI.md "Output files").
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -7,15 +8,31 @@
 
 namespace iamatree {
 
-// Calls write(tmp_path) where tmp_path is "<target>.tmp-<pid>" in the same directory (so the
-// rename is atomic on one filesystem), then renames it over `target`. If write throws, the
-// temporary is removed and the exception propagates; `target` is untouched. Creates missing
-// parent directories.
-void write_atomically(const std::filesystem::path& target,
-                      const std::function<void(const std::filesystem::path& tmp_path)>& write);
+// The temporary name of `target`: "<stem>.tmp-<host>-<pid>-<16 random hex><ext>" beside it, so
+// two workers on shared storage (separate hosts or PID namespaces) never collide, and the
+// extension stays last for format-guessing writers. `iamatree check` and --skip-existing never
+// take such a name for a frame.
+std::filesystem::path temporary_name(const std::filesystem::path& target);
+bool is_temporary_name(const std::filesystem::path& path);
 
-// Convenience: write bytes/text atomically.
+// Calls write(tmp) for a temporary beside `target`, then fsyncs it, runs `verify(tmp)` if given
+// (throw to reject), renames it over `target` and fsyncs the directory. If anything fails or
+// throws, the temporary is removed and `target` is untouched; errors name `target` and give the
+// system's reason (e.g. "No space left on device"). SIGTERM/SIGINT meanwhile remove the
+// temporary (core/interrupt.h). Creates missing parent directories. For writers that must
+// write a file themselves (gnuplot, ffmpeg); bytes in memory go through write_file_atomically.
+void write_atomically(
+    const std::filesystem::path& target,
+    const std::function<void(const std::filesystem::path& tmp_path)>& write,
+    const std::function<void(const std::filesystem::path& tmp_path)>& verify = {});
+
+// Bytes to `target`: the temporary is created exclusively (O_EXCL), every write(2) is checked
+// (a full disk is an input error, never a short file), fsynced, renamed, directory fsynced.
 void write_file_atomically(const std::filesystem::path& target, std::string_view contents);
+
+// Throws an input error naming `path` unless a file could be created in its directory (created
+// if missing): checked before long work, so a bad output path fails at once.
+void check_writable_directory(const std::filesystem::path& path);
 
 // Reads a whole file; throws an input error naming the file if it cannot be opened.
 // Refuses files larger than max_bytes (default 2 GiB) before allocating.

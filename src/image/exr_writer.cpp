@@ -2,14 +2,32 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cstdlib>
+#include <ctime>
 #include <memory>
 
 #include "core/error.h"
+#include "core/hash.h"
 #include "image/image_output_oiio.h"
+#include "image/pixel_hash.h"
 
 namespace iamatree::image {
 namespace {
 constexpr int kChannels = 12;
+
+std::string source_date_time() {
+    const char* e = std::getenv("SOURCE_DATE_EPOCH");
+    if (!e || !*e) return "";
+    char* end = nullptr;
+    const long long t = std::strtoll(e, &end, 10);
+    if (*end != '\0' || t < 0) return "";
+    const std::time_t tt = static_cast<std::time_t>(t);
+    std::tm tm{};
+    gmtime_r(&tt, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
+    return buf;
+}
 constexpr int kZChannel = 10;
 }  // namespace
 
@@ -31,14 +49,16 @@ void write_exr(const Film& film, const std::filesystem::path& path, const ExrMet
     spec.attribute("worldToCamera", OIIO::TypeMatrix44, &md.world_to_camera[0][0]);
     spec.attribute("worldToNDC", OIIO::TypeMatrix44, &md.world_to_ndc[0][0]);
     spec.attribute("samplesPerPixel", md.samples_per_pixel);
-    spec.attribute("renderTimeSeconds", static_cast<float>(md.render_time_s));
     spec.attribute("seed", std::to_string(md.seed));
     spec.attribute("frame", md.frame);
     spec.attribute("software", md.software);
-    spec.attribute("commandLine", md.command_line);
     spec.attribute("embreeConfig", md.embree_config);
     spec.attribute("colorSpace", "lin_rec709_scene");
     for (const auto& [key, value] : md.extra) spec.attribute(key, value);
+    // No wall clock in the file, so equal renders are equal files (docs/RENDERING.md): OIIO
+    // stamps DateTime itself unless it is set; "" writes none. SOURCE_DATE_EPOCH (the
+    // reproducible-builds convention) gives a fixed one.
+    spec.attribute("DateTime", source_date_time());
 
     // Interleave the channels into one float buffer; OIIO converts to each channel's format.
     std::vector<float> pixels(film.pixel_count() * kChannels);
@@ -58,6 +78,10 @@ void write_exr(const Film& film, const std::filesystem::path& path, const ExrMet
         p[10] = film.depth[i];
         p[11] = film.sample_count[i];
     }
+    std::vector<bool> half(kChannels);
+    for (int c = 0; c < kChannels; ++c) half[c] = spec.channelformats[c] == OIIO::TypeDesc::HALF;
+    spec.attribute("pixelHash",
+                   hex16(pixel_hash(spec.channelnames, half, pixels.data(), film.pixel_count())));
     detail::write_oiio_atomically(path, "openexr", spec, OIIO::TypeDesc::FLOAT, pixels.data());
 }
 

@@ -21,11 +21,9 @@ struct ExrMetadata {
     Mat4f world_to_camera{1.0f};  // camera looks down -Z, +Y up (OpenGL / OpenEXR convention)
     Mat4f world_to_ndc{1.0f};     // projection · view; NDC in [-1, 1]
     int samples_per_pixel = 0;
-    double render_time_s = 0.0;
     std::uint64_t seed = 0;  // written as a decimal string (EXR has no 64-bit integers)
     int frame = 0;
     std::string software;  // "iamatree <version> <git sha>"
-    std::string command_line;
     std::string
         embree_config;  // rtcNewDevice config string, pins the ISA (written as embreeConfig)
     std::vector<std::pair<std::string, std::string>> extra;  // more string attributes

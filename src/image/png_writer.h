@@ -9,7 +9,9 @@
 
 namespace iamatree::image {
 
+// `content_hash` (if any) is stored as the `contentHash` text attribute, as in the EXR, so a
+// PNG-only job can be resumed and checked too.
 void write_png(const Film& film, const std::filesystem::path& path, const ViewTransform& view,
-               const std::string& software = "iamatree");
+               const std::string& software = "iamatree", const std::string& content_hash = "");
 
 }  // namespace iamatree::image

@@ -124,13 +124,16 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
 
 SceneAnimation SceneAnimation::read_cache(const std::string& path) {
     sim::CacheData d = sim::read_cache(path);
-    return SceneAnimation(d.fps, d.rate_hz, std::move(d.trees), std::move(d.frames));
+    SceneAnimation a(d.fps, d.rate_hz, std::move(d.trees), std::move(d.frames));
+    a.set_animation_hash(std::move(d.animation_hash));
+    return a;
 }
 
 namespace {
 sim::CacheData to_cache(double fps, double rate, const std::vector<sim::TreeInfo>& trees,
-                        const std::vector<sim::FrameState>& frames) {
+                        const std::vector<sim::FrameState>& frames, const std::string& hash) {
     sim::CacheData d;
+    d.animation_hash = hash;
     d.fps = fps;
     d.rate_hz = rate;
     d.trees = trees;
@@ -140,11 +143,11 @@ sim::CacheData to_cache(double fps, double rate, const std::vector<sim::TreeInfo
 }  // namespace
 
 void SceneAnimation::write_cache(const std::string& path) const {
-    sim::write_cache_binary(to_cache(m_fps, m_rate_hz, m_trees, m_frames), path);
+    sim::write_cache_binary(to_cache(m_fps, m_rate_hz, m_trees, m_frames, m_animation_hash), path);
 }
 
 void SceneAnimation::write_cache_json(const std::string& path) const {
-    sim::write_cache_json(to_cache(m_fps, m_rate_hz, m_trees, m_frames), path);
+    sim::write_cache_json(to_cache(m_fps, m_rate_hz, m_trees, m_frames, m_animation_hash), path);
 }
 
 const sim::FrameState& SceneAnimation::state(int frame) const {

@@ -29,6 +29,10 @@ public:
     void write_cache_json(const std::string& path) const;  // for inspection, atomic
 
     int frame_count() const { return static_cast<int>(m_frames.size()); }
+    // The scene's animation hash this animation was made from (stored in the cache header, so
+    // render --cache refuses a cache of another scene); "" if unknown.
+    const std::string& animation_hash() const { return m_animation_hash; }
+    void set_animation_hash(std::string h) { m_animation_hash = std::move(h); }
     double fps() const { return m_fps; }
     double rate_hz() const { return m_rate_hz; }
     const std::vector<sim::TreeInfo>& trees() const { return m_trees; }
@@ -44,6 +48,7 @@ public:
 
 private:
     double m_fps = 25.0, m_rate_hz = 200.0;
+    std::string m_animation_hash;
     std::vector<sim::TreeInfo> m_trees;
     std::vector<sim::FrameState> m_frames;
 };

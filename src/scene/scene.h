@@ -127,9 +127,10 @@ struct RenderSettings {
 };
 
 struct Scene {
-    std::string file;  // absolute path of the scene file
-    std::string dir;   // its directory
-    std::string hash;  // 16 hex digits over the file text and -D overrides
+    std::string file;            // absolute path of the scene file
+    std::string dir;             // its directory
+    std::string hash;            // content hash (scene_file.h content_hash), 16 hex digits
+    std::string animation_hash;  // what the simulation depends on (scene_file.h)
     std::vector<TreeSpec> trees;
     Camera camera;
     Sun sun;

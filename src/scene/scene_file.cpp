@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -234,6 +235,64 @@ std::string resolve_output_path(const std::string& pattern, const std::string& s
     return p.lexically_normal().string();
 }
 
+namespace {
+
+// A file's bytes, labelled by what the scene uses it for (never by its path: farm nodes mount
+// the same files at different places).
+std::uint64_t hash_file(std::uint64_t h, std::string_view role, const std::string& path) {
+    if (path.empty()) return fnv1a(std::string("\n") + std::string(role) + " -\n", h);
+    h = fnv1a("\n" + std::string(role) + "\n", h);
+    return fnv1a(read_file(path), h);
+}
+
+// The scene after overrides, as TOML text in toml++'s canonical form (keys sorted, comments and
+// layout gone), without the keys in `drop` ("render.frames" or a top-level key).
+std::string canonical(toml::table table, std::initializer_list<std::string_view> drop) {
+    for (std::string_view key : drop) {
+        const auto dot = key.find('.');
+        if (dot == std::string_view::npos) {
+            table.erase(key);
+        } else if (auto* t = table.get_as<toml::table>(key.substr(0, dot))) {
+            t->erase(key.substr(dot + 1));
+        }
+    }
+    std::ostringstream os;
+    os << toml::toml_formatter(table);
+    return os.str();
+}
+
+std::uint64_t hash_tree_inputs(std::uint64_t h, const Scene& scene) {
+    for (const TreeSpec& t : scene.trees) {
+        h = hash_file(h, "motion", t.motion);
+        h = hash_file(h, "calibration", t.calibration.file);
+        h = hash_file(h, "mapping", t.mapping);
+        h = hash_file(h, "palette", t.palette);
+    }
+    return h;
+}
+
+}  // namespace
+
+std::string content_hash(const toml::table& table, const Scene& scene) {
+    // What only says where or how fast frames are made does not change their pixels.
+    std::uint64_t h = fnv1a(canonical(table, {"render.frames", "render.threads", "output"}));
+    h = hash_tree_inputs(h, scene);
+    for (const Material& m : scene.materials) {
+        h = hash_file(h, "material", m.file.rfind("<embedded>", 0) == 0 ? "" : m.file);
+        h = hash_file(h, "opacity_mask", m.opacity_mask);
+    }
+    h = hash_file(h, "environment", scene.sky.environment);
+    return hex16(h);
+}
+
+std::string animation_hash(const toml::table& table, const Scene& scene) {
+    // The simulation reads the trees and the frame rate only.
+    toml::table part;
+    if (const toml::node* trees = table.get("tree")) part.insert("tree", *trees);
+    std::uint64_t h = fnv1a(canonical(part, {}) + "\nfps " + std::to_string(scene.render.fps));
+    return hex16(hash_tree_inputs(h, scene));
+}
+
 int Scene::material_index(const std::string& name) const {
     for (std::size_t i = 0; i < materials.size(); ++i)
         if (materials[i].name == name) return static_cast<int>(i);
@@ -249,14 +308,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
 
     const std::string text = read_file(scene.file, 64u << 20);
     TomlDocument doc = parse_toml_string(text, path);
-    // Seeded with 1469598103934665603 (a digit short of FNV's offset basis), as every scene
-    // hash so far was, so existing frames stay current for --skip-existing.
-    std::uint64_t h = fnv1a(text, 1469598103934665603ull);
-    for (const auto& d : defines) {
-        apply_define(doc.table, d);
-        h = fnv1a("\n-D " + d, h);
-    }
-    scene.hash = hex16(h);
+    for (const auto& d : defines) apply_define(doc.table, d);
 
     // Top-level typos first (before any section's own messages): the sections are listed once.
     const TomlTable root = doc.root();
@@ -302,6 +354,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
         if (auto g = root.table("ground")) line = g->line_of("material");
         need(scene.ground.material, line);
     }
+    scene.hash = content_hash(doc.table, scene);
+    scene.animation_hash = animation_hash(doc.table, scene);
     return scene;
 }
 

@@ -44,6 +44,16 @@ Sky parse_sky(const TomlTable& t, const std::string& scene_dir);
 Ground parse_ground(const TomlTable& t);
 RenderSettings parse_render_settings(const TomlTable& t);
 
+// The scene's content hash (Scene::hash, docs/RENDERING.md "Content hash"): the scene after
+// -D overrides in canonical TOML form, without render.frames, render.threads and output (they
+// change which frames are made, where and how fast, not their pixels), plus the bytes of every
+// file it pulls in: motions, calibrations, mappings, palettes, material files, opacity masks
+// and the environment map. The app folds in the software version (render_plan.cpp).
+std::string content_hash(const toml::table& table_after_defines, const Scene& scene);
+// The part the simulation depends on (Scene::animation_hash, in the cache header): the
+// [[tree]] tables, render.fps and the trees' files.
+std::string animation_hash(const toml::table& table_after_defines, const Scene& scene);
+
 // "//x" -> scene_dir/x (Blender), relative -> current directory, absolute unchanged.
 std::string resolve_output_path(const std::string& pattern, const std::string& scene_dir);
 

@@ -167,6 +167,7 @@ std::string encode_cache(const CacheData& d) {
     w.put(kCacheVersion);
     w.put(d.fps);
     w.put(d.rate_hz);
+    w.str(d.animation_hash);
     w.put(static_cast<std::uint32_t>(d.trees.size()));
     w.put(static_cast<std::uint32_t>(d.frames.size()));
     for (const TreeInfo& t : d.trees) {
@@ -221,6 +222,7 @@ CacheData decode_cache(const std::string& bytes, const std::string& name) {
     CacheData d;
     d.fps = r.get<double>();
     d.rate_hz = r.get<double>();
+    d.animation_hash = r.str();
     const auto trees = r.get<std::uint32_t>(), frames = r.get<std::uint32_t>();
     if (!(d.fps > 0 && d.rate_hz > 0) || trees > 1000) r.fail("corrupt cache header");
     for (std::uint32_t i = 0; i < trees; ++i) {
@@ -265,6 +267,7 @@ void write_cache_json(const CacheData& d, const std::string& path) {
     root["version"] = kCacheVersion;
     root["fps"] = d.fps;
     root["rate_hz"] = d.rate_hz;
+    root["animation_hash"] = d.animation_hash;
     json trees = json::array();
     for (const TreeInfo& t : d.trees) {
         trees.push_back({{"name", t.name},

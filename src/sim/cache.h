@@ -10,11 +10,13 @@
 
 namespace iamatree::sim {
 
-inline constexpr std::uint32_t kCacheVersion = 1;
+// 2: the header carries the animation hash (docs/CACHE.md).
+inline constexpr std::uint32_t kCacheVersion = 2;
 
 struct CacheData {
     double fps = 25.0;
     double rate_hz = 200.0;
+    std::string animation_hash;  // what made it (scene_file.h animation_hash + software version)
     std::vector<TreeInfo> trees;
     std::vector<FrameState> frames;
 };

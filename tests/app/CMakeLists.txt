@@ -41,3 +41,9 @@ iat_add_tests(app_farm
   SOURCES clip_cli_test.cpp farm_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_farm_tests iamatree)
+# `iamatree check` and render --skip-existing: torn, stale and missing frames, byte-identical
+# files, outputs checked before the work, a full disk.
+iat_add_tests(app_check
+  SOURCES check_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_check_tests iamatree)

@@ -7,7 +7,8 @@
 #   - the requeued chunk ran again, skipped its finished frames and completed;
 #   - the 24 frames equal frames rendered locally in one process: PNGs byte for byte, EXR pixels
 #     with idiff (EXR bytes also differ in wall-clock/command-line metadata until the lead's
-#     deterministic EXR lands; set IAT_FARM_STRICT_EXR_BYTES=1 to require identical EXR bytes);
+#     EXRs carry no wall-clock metadata, so their bytes must match too; IAT_FARM_STRICT_EXR_BYTES=0
+#     relaxes that to pixels);
 #   - the final set passes `iamatree check` (when this binary has `check`);
 #   - the clip exists and ffprobe reports 24 frames, yuv420p and BT.709 tags.
 # Usage: slurm_roundtrip_test.sh IAMATREE SOURCE_DIR WORK_ROOT. Exit 77 (CTest SKIP) only when
@@ -153,7 +154,7 @@ for ((f = 0; f < 24; f++)); do
   if cmp -s "$W/local/f.$n.exr" "$W/farm/f.$n.exr"; then
     exr_bytes_same=$((exr_bytes_same + 1))
   else
-    [ -z "${IAT_FARM_STRICT_EXR_BYTES:-}" ] || fail "EXR $n bytes differ from the local render"
+    [ "${IAT_FARM_STRICT_EXR_BYTES:-1}" = 0 ] || fail "EXR $n bytes differ from the local render"
     pairs+=("$W/local/f.$n.exr" "$W/farm/f.$n.exr" --diff --pop --pop)
   fi
 done

@@ -31,11 +31,9 @@ TEST(ExrWriter, ChannelsTypesAndMetadataReadBack) {
     ExrMetadata md;
     md.world_to_camera[3][0] = 5.0f;  // translation, to see it survives
     md.samples_per_pixel = 16;
-    md.render_time_s = 1.5;
     md.seed = 12345678901234ULL;
     md.frame = 42;
     md.software = "iamatree test";
-    md.command_line = "iamatree render x.toml";
     md.embree_config = "max_isa=avx2";
     const auto path = test::temp_dir() / "out.exr";
     write_exr(f, path, md);
@@ -62,11 +60,14 @@ TEST(ExrWriter, ChannelsTypesAndMetadataReadBack) {
     EXPECT_EQ(format_of("sampleCount"), OIIO::TypeDesc::FLOAT);
     EXPECT_EQ(spec.get_string_attribute("compression"), "zip");
     EXPECT_EQ(spec.get_int_attribute("samplesPerPixel"), 16);
-    EXPECT_FLOAT_EQ(spec.get_float_attribute("renderTimeSeconds"), 1.5f);
+    // The run's own facts (render time, command line, date) stay out of the file.
+    EXPECT_EQ(spec.find_attribute("renderTimeSeconds"), nullptr);
+    EXPECT_EQ(spec.find_attribute("DateTime"), nullptr);
+    EXPECT_EQ(spec.get_string_attribute("pixelHash").size(), 16u);
     EXPECT_EQ(spec.get_string_attribute("seed"), "12345678901234");
     EXPECT_EQ(spec.get_int_attribute("frame"), 42);
     EXPECT_EQ(spec.get_string_attribute("software"), "iamatree test");
-    EXPECT_EQ(spec.get_string_attribute("commandLine"), "iamatree render x.toml");
+    EXPECT_EQ(spec.find_attribute("commandLine"), nullptr);
     EXPECT_EQ(spec.get_string_attribute("embreeConfig"), "max_isa=avx2");
     const OIIO::ParamValue* w2c = spec.find_attribute("worldToCamera", OIIO::TypeMatrix44);
     ASSERT_NE(w2c, nullptr);

@@ -104,13 +104,12 @@ image::ExrMetadata PathRenderer::metadata(int frame, const RenderStats& stats) c
     md.world_to_camera = camera.world_to_camera();
     md.world_to_ndc = camera.world_to_ndc();
     md.samples_per_pixel = r.spp;
-    md.render_time_s = stats.render_s;
     md.seed = r.seed;
     md.frame = frame;
     md.embree_config = m_impl->device.config();
     md.extra.emplace_back("renderer", "path");
     md.extra.emplace_back("filter", std::string(enum_name(r.filter)));
-    if (!m_impl->scene.hash.empty()) md.extra.emplace_back("sceneHash", m_impl->scene.hash);
+    if (!m_impl->scene.hash.empty()) md.extra.emplace_back("contentHash", m_impl->scene.hash);
     return md;
 }
 

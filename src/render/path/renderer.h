@@ -59,7 +59,7 @@ public:
                        const std::function<void(double fraction)>& progress = {});
 
     // EXR metadata the renderer knows (matrices, spp, seed, frame, Embree config, render time);
-    // the caller adds software and commandLine.
+    // the caller adds software.
     image::ExrMetadata metadata(int frame, const RenderStats& stats) const;
 
     const std::string& embree_config() const;

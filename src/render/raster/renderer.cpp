@@ -93,7 +93,6 @@ image::ExrMetadata RasterRenderer::metadata(int frame, const RasterStats& stats)
     md.world_to_camera = scene::world_to_camera(s.camera);
     md.world_to_ndc = scene::world_to_ndc(s.camera, s.render.width, s.render.height);
     md.samples_per_pixel = m_impl->options.msaa;
-    md.render_time_s = stats.render_s;
     md.seed = s.render.seed;
     md.frame = frame;
     md.extra.emplace_back("renderer", "raster");
@@ -105,7 +104,7 @@ image::ExrMetadata RasterRenderer::metadata(int frame, const RasterStats& stats)
     md.extra.emplace_back("shadowMap", std::to_string(m_impl->options.shadow_map));
     const char* threads = std::getenv("LP_NUM_THREADS");
     md.extra.emplace_back("llvmpipeThreads", threads ? threads : "default");
-    if (!s.hash.empty()) md.extra.emplace_back("sceneHash", s.hash);
+    if (!s.hash.empty()) md.extra.emplace_back("contentHash", s.hash);
     return md;
 }
 
