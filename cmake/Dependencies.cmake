@@ -17,7 +17,7 @@ find_package(embree 3 CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian 12 bug: OpenImageIOTargets.cmake lists /usr/include/opencv4, which exists only with
-# libopencv-dev; CMake then refuses to generate. Strip that path (infra.md §1).
+# libopencv-dev; CMake then refuses to generate. Strip that path (found with OIIO 2.4.7 on Debian 12).
 foreach(_p INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
   get_target_property(_inc OpenImageIO::OpenImageIO ${_p})
   if(_inc)

@@ -18,7 +18,8 @@ packages=(
   libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
   slurm-wlm munge            # tests/farm: the Slurm round trip on a private single-node cluster
 )
-# Installed without recommends (they pull in systemd, udev, avahi, cups helpers; infra.md §6).
+# Installed without recommends (on Debian 12, chromium's recommends are ~130 packages
+# pulling in systemd, udev, avahi and cups helpers; without them, 25).
 no_recommends=(
   chromium                   # the study browser test (headless, driven by playwright-core)
 )

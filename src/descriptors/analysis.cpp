@@ -102,7 +102,7 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
         throw_input_error(input.source, 0, s.str());
     }
 
-    // Joint sets (descriptors.md §0.3, §3.1, §3.6).
+    // Joint sets (docs/DESCRIPTORS.md spec §0.3, §3.1, §3.6).
     JointSet joints = skeleton_joints(m);
     std::string missing;
     std::vector<int> hands = roles_present(m, {Role::LeftHand, Role::RightHand}, nullptr);

@@ -1,7 +1,7 @@
 #pragma once
 // Motion -> descriptor table: resample to the analysis rate (natural cubic spline,
 // motion::resample), optional zero-phase low-pass, finite differences once, then every descriptor
-// of descriptor_names() (docs/DESCRIPTORS.md; spec ../shared/design/descriptors.md).
+// of descriptor_names() (docs/DESCRIPTORS.md, "The specification").
 #include <map>
 #include <span>
 #include <string>

@@ -1,5 +1,6 @@
 #pragma once
-// Bounding Volume (descriptors.md §2): volume of the world-axis-aligned box of the joints,
+// Bounding Volume (docs/DESCRIPTORS.md spec §2): volume of the world-axis-aligned box of the
+// joints,
 //   BV(k) = (max_i x_i,x − min_i x_i,x)·(max_i x_i,y − min_i x_i,y)·(max_i x_i,z − min_i x_i,z)
 //   [m³]
 // per frame (T = 1), over the skeleton joints (End Sites excluded so files with and without

@@ -1,5 +1,5 @@
 #pragma once
-// Root→CoM offset with the heading removed (descriptors.md §1, [PROPOSAL] vector form):
+// Root→CoM offset with the heading removed (docs/DESCRIPTORS.md spec §1, [PROPOSAL] vector form):
 //   d(k) = R_yaw(k)ᵀ · (CoM(k) − x_root(k))
 // R_yaw is the rotation about the up axis (Z) taking world +X to the horizontal hip line
 // h = x_leftHip − x_rightHip (the Motion model has no joint rotations, so the heading comes from

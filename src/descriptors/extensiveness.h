@@ -1,5 +1,5 @@
 #pragma once
-// Extensiveness (descriptors.md §3.6): mean distance of the 7 end effectors to the CoM,
+// Extensiveness (docs/DESCRIPTORS.md spec §3.6): mean distance of the 7 end effectors to the CoM,
 //   E = {LeftHand, RightHand, LeftFoot(ankle), RightFoot, LeftShoulder(glenohumeral),
 //        RightShoulder, Head}
 //   Ext(k) = (1/|E|) Σ_{e∈E} ‖x_e(k) − CoM(k)‖          [m], per frame (T = 1).

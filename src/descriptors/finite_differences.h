@@ -1,5 +1,5 @@
 #pragma once
-// Central finite differences of joint positions (descriptors.md §0.2), computed once per
+// Central finite differences of joint positions (docs/DESCRIPTORS.md spec §0.2), computed once per
 // analysis so every descriptor reads the same v, a, j arrays.
 //   v(k) = (x(k+1) - x(k-1)) / (2Δt)                               valid k ∈ [1, N-2]
 //   a(k) = (x(k+1) - 2x(k) + x(k-1)) / Δt²                         valid k ∈ [1, N-2]

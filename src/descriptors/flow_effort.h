@@ -1,5 +1,5 @@
 #pragma once
-// Flow Effort, Free vs Bound (descriptors.md §3.2), T = 20 frames at 200 Hz:
+// Flow Effort, Free vs Bound (docs/DESCRIPTORS.md spec §3.2), T = 20 frames at 200 Hz:
 //   F(k) = (1/|W|) Σ_{k'∈W} Σ_i α_i ‖j_i(k')‖            [m/s³]
 // W = W_T(k) clipped to the frames where jerk is valid ([2, N-3]).
 #include <vector>

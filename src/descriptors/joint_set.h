@@ -1,6 +1,7 @@
 #pragma once
-// Which body points a descriptor aggregates, and their weights α_i (Σ α_i = 1), descriptors.md
-// §0.3. Default: every skeleton joint (End Sites and finger joints excluded) with α_i = 1/N.
+// Which body points a descriptor aggregates, and their weights α_i (Σ α_i = 1),
+// docs/DESCRIPTORS.md spec §0.3. Default: every skeleton joint (End Sites and finger joints
+// excluded) with α_i = 1/N.
 #include <string>
 #include <vector>
 

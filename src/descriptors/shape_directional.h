@@ -1,6 +1,7 @@
 #pragma once
-// Shape Directional, arc-like vs spoke-like (descriptors.md §3.1): speed-weighted curvature of
-// the hand paths on non-overlapping blocks of B = 10 frames (at 200 Hz), interpolated per frame.
+// Shape Directional, arc-like vs spoke-like (docs/DESCRIPTORS.md spec §3.1): speed-weighted
+// curvature of the hand paths on non-overlapping blocks of B = 10 frames (at 200 Hz), interpolated
+// per frame.
 //   κ_i(k)  = ‖v_i(k) × a_i(k)‖ / ‖v_i(k)‖³                                   [1/m]
 //   SD(b)   = Σ_i α_i · Σ_{k∈B_b} ‖v_i × a_i‖ / Σ_{k∈B_b} ‖v_i‖³               (ratio of sums)
 // B_b = {bB, …, bB+B−1} (the last block may be shorter); SD(b) is placed at the block centre

@@ -1,5 +1,5 @@
 #pragma once
-// Space Effort, Direct vs Indirect (descriptors.md §3.4), T = 10 frames at 200 Hz:
+// Space Effort, Direct vs Indirect (docs/DESCRIPTORS.md spec §3.4), T = 10 frames at 200 Hz:
 //   L_i(k) = Σ_{k'=k0+1}^{k1} ‖x_i(k') − x_i(k'−1)‖   (path length over the window [k0, k1])
 //   D_i(k) = ‖x_i(k1) − x_i(k0)‖                        (net displacement)
 //   S(k)   = Σ_i α_i (L_i + ε) / (D_i + ε)              dimensionless, ≥ 1; ε = 1e-4 m

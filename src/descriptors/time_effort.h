@@ -1,5 +1,5 @@
 #pragma once
-// Time Effort, Sudden vs Sustained (descriptors.md §3.3), T = 10 (time_effort) and T = 1
+// Time Effort, Sudden vs Sustained (docs/DESCRIPTORS.md spec §3.3), T = 10 (time_effort) and T = 1
 // (time_effort_1) frames at 200 Hz:
 //   Tm(k) = (1/|W|) Σ_{k'∈W} Σ_i α_i ‖a_i(k')‖          [m/s²]
 // W = W_T(k) clipped to the frames where acceleration is valid ([1, N-2]).

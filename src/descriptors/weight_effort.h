@@ -1,5 +1,5 @@
 #pragma once
-// Weight Effort, Strong vs Light (descriptors.md §3.5), T = 20 frames at 200 Hz:
+// Weight Effort, Strong vs Light (docs/DESCRIPTORS.md spec §3.5), T = 20 frames at 200 Hz:
 //   E(k') = Σ_i α_i ‖v_i(k')‖² ;  Wt(k) = max_{k'∈W} E(k')      [m²/s²]
 // (2× the kinetic energy per kg with mass weights.) W = W_T(k) clipped to [1, N-2].
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Sliding-window conventions (descriptors.md §0.4). T = window length in frames.
+// Sliding-window conventions (docs/DESCRIPTORS.md spec §0.4). T = window length in frames.
 //   trailing: W_T(k) = { k-T+1, …, k }
 //   centred:  W_T(k) = { k-⌊T/2⌋, …, k+⌈T/2⌉-1 }
 // Both are clipped to the frames where the quantity is valid ([kmin, kmax]), so a window shrinks

@@ -7,7 +7,7 @@
 namespace iamatree::motion {
 namespace {
 
-// de Leva (1996) Table 4 (descriptors.md §5.1): mass fraction and CoM distance from the
+// de Leva (1996) Table 4 (docs/DESCRIPTORS.md spec §5.1): mass fraction and CoM distance from the
 // proximal end as a fraction of segment length; foot mass from de Leva with Dempster geometry.
 struct SegmentParams {
     double mass, r;

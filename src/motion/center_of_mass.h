@@ -1,6 +1,6 @@
 #pragma once
-// Whole-body centre of mass from the de Leva (1996) segment table (descriptors.md §5.1), with the
-// Dempster foot (ankle -> MTP, r = 0.5) because BVH has no heel.
+// Whole-body centre of mass from the de Leva (1996) segment table (docs/DESCRIPTORS.md spec §5.1),
+// with the Dempster foot (ankle -> MTP, r = 0.5) because BVH has no heel.
 #include <vector>
 
 #include "motion/motion.h"
@@ -9,11 +9,11 @@ namespace iamatree::motion {
 
 enum class BodyModel { DeLevaMale, DeLevaFemale };
 
-// Whole-body CoM per frame from the segment table of descriptors.md §5 (de Leva, Dempster foot),
-// using roles (pelvis/hips, neck, head, head_top (fallback head + 0.5*(head-neck)), shoulders,
-// elbows, hands, hand tips, hips, knees, ankles, toes). Throws an input error naming the missing
-// roles. Fallbacks: hand tip missing -> hand + 0.3 (hand - elbow) (wrist to 3rd metacarpale is
-// about 0.3 forearm lengths); toe missing -> toe tip, else the foot mass sits at the ankle.
+// Whole-body CoM per frame from the segment table of docs/DESCRIPTORS.md spec §5 (de Leva, Dempster
+// foot), using roles (pelvis/hips, neck, head, head_top (fallback head + 0.5*(head-neck)),
+// shoulders, elbows, hands, hand tips, hips, knees, ankles, toes). Throws an input error naming the
+// missing roles. Fallbacks: hand tip missing -> hand + 0.3 (hand - elbow) (wrist to 3rd metacarpale
+// is about 0.3 forearm lengths); toe missing -> toe tip, else the foot mass sits at the ankle.
 // Required: neck, head, both shoulders, elbows, hands, hips, knees, ankles.
 // A frame where a needed point is NaN gives a NaN CoM.
 std::vector<Vec3> center_of_mass(const Motion& m, BodyModel model = BodyModel::DeLevaMale);

@@ -12,7 +12,8 @@ double snap_frame_time(double frame_time_s) {
     const double n = std::round(1.0 / frame_time_s);
     if (n < 1.0) return frame_time_s;
     const double snapped = 1.0 / n;
-    // Relative tolerance 1e-4 (descriptors.md §0.1): 0.0333333 -> 1/30, 0.0083333 -> 1/120.
+    // Relative tolerance 1e-4 (docs/DESCRIPTORS.md spec §0.1): 0.0333333 -> 1/30, 0.0083333 ->
+    // 1/120.
     if (std::abs(frame_time_s - snapped) <= 1e-4 * snapped) return snapped;
     return frame_time_s;
 }

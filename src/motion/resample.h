@@ -1,15 +1,15 @@
 #pragma once
-// Resampling a motion to the analysis rate (descriptors.md §0.1): world positions by a natural
-// cubic spline in time (C2, so acceleration is continuous), so a 30 fps capture is analysed like
-// a 200 Hz one.
+// Resampling a motion to the analysis rate (docs/DESCRIPTORS.md spec §0.1): world positions by a
+// natural cubic spline in time (C2, so acceleration is continuous), so a 30 fps capture is analysed
+// like a 200 Hz one.
 #include "motion/motion.h"
 
 namespace iamatree::motion {
 
 // Resamples every point to rate_hz by a natural cubic spline in time (C2). Frame time is
-// snapped to exactly 1/n when within 1e-4 relative (Bandai 0.0333333 -> 1/30), descriptors.md §0.1.
-// Output frame j is at t = j / rate_hz, j = 0 .. floor((N-1) * dt * rate_hz) (the last input
-// frame's time, never extrapolated). Points with NaN gaps: each finite run is splined on its
+// snapped to exactly 1/n when within 1e-4 relative (Bandai 0.0333333 -> 1/30), docs/DESCRIPTORS.md
+// spec §0.1. Output frame j is at t = j / rate_hz, j = 0 .. floor((N-1) * dt * rate_hz) (the last
+// input frame's time, never extrapolated). Points with NaN gaps: each finite run is splined on its
 // own; samples inside a gap (or outside every run) stay NaN. A run of 2 frames is linear, a
 // single frame is kept only where an output time falls on it. Roles, names and provenance are
 // copied; fps becomes rate_hz. Throws an input error for rate_hz <= 0 or m.fps <= 0.

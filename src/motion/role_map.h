@@ -1,7 +1,7 @@
 #pragma once
 // Semantic roles for a skeleton: by joint-name aliases (CMU/LaFAN1/Mixamo-like "LeftArm",
-// Bandai-style "UpperArm_L", "lshoulder"/"lcollar", ...; descriptors.md §5.3), then by hierarchy
-// shape for whatever is still missing, then an optional TOML override file.
+// Bandai-style "UpperArm_L", "lshoulder"/"lcollar", ...; docs/DESCRIPTORS.md spec §5.3), then by
+// hierarchy shape for whatever is still missing, then an optional TOML override file.
 #include <array>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Frame-range expressions as render farms write them (docs/CLI.md, ecosystem.md §1.6):
+// Frame-range expressions as render farms write them (docs/CLI.md "Frame ranges"):
 //   12            one frame
 //   1-100         inclusive range        1..40    the same, Blender's spelling
 //   1-100x2       every 2nd frame        1-100:2  the same (Open Job Description, Slurm)

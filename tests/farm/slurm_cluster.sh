@@ -1,6 +1,6 @@
 #!/bin/bash
-# A private single-node Slurm cluster for tests, on loopback ports (design: infra.md §3; docs/FARM.md
-# "Testing"). Source this file, then:
+# A private single-node Slurm cluster for tests, on loopback ports (docs/FARM.md
+# "Testing": tested with Debian 12's slurm-wlm 22.05 and munge, no systemd). Source this file, then:
 #   slurm_cluster_start   # sets SLURM_CLUSTER_DIR and exports SLURM_CONF; returns 77 when Slurm or
 #                         # munge is not installed or cannot start here (the caller skips)
 #   slurm_cluster_stop    # stops slurmd, slurmctld and munged by PID, removes the directory;

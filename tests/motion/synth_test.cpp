@@ -1,6 +1,6 @@
 // The demo performer: skeleton, determinism, ground contact, smoothness, and the emotion
 // orderings the descriptors must later find (computed here from the performer's own FK with
-// the formulas of descriptors.md §3.3, §3.5, §3.6 and the de Leva CoM of §5.1).
+// the formulas of docs/DESCRIPTORS.md spec §3.3, §3.5, §3.6 and the de Leva CoM of §5.1).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -30,7 +30,7 @@ std::vector<WorldPose> world_poses(const std::vector<Pose>& poses) {
 
 Vec3 joint_m(const WorldPose& w, Joint j) { return w.joint[idx(j)] * 0.01; }
 
-// Whole-body CoM, de Leva (1996) male fractions (descriptors.md §5.1); metres.
+// Whole-body CoM, de Leva (1996) male fractions (docs/DESCRIPTORS.md spec §5.1); metres.
 Vec3 centre_of_mass(const WorldPose& w) {
     auto seg = [&](Vec3 a, Vec3 b, double r) { return a + r * (b - a); };
     const Vec3 mid_hip = 0.5 * (joint_m(w, Joint::LeftUpLeg) + joint_m(w, Joint::RightUpLeg));
@@ -94,8 +94,8 @@ Descriptors descriptors_of(Emotion e, std::uint64_t seed, double seconds = 24.0)
         d.extensiveness += s / 7.0;
     }
     d.extensiveness /= n;
-    // Shape Directional (descriptors.md §3.1): blocks whose hand barely moves reuse the previous
-    // value.
+    // Shape Directional (docs/DESCRIPTORS.md spec §3.1): blocks whose hand barely moves reuse the
+    // previous value.
     std::array<double, 2> previous{0.0, 0.0};
     int blocks = 0;
     for (int b = 0; 10 * b + 10 < n - 1; ++b, ++blocks) {
@@ -241,9 +241,10 @@ TEST(SynthPerformance, EmotionOrderingsMatchRealCaptures) {
                 << emotion_name(e) << " seed " << seed;
         }
         EXPECT_GT(d[Emotion::Happy].extensiveness, 1.06 * sad.extensiveness) << "seed " << seed;
-        // descriptors.md §6.4: slower, smaller sad paths are more curved than happy ones.
+        // docs/DESCRIPTORS.md spec §6.4: slower, smaller sad paths are more curved than happy ones.
         EXPECT_GT(sad.shape_directional, d[Emotion::Happy].shape_directional) << "seed " << seed;
-        // Arousal order of descriptors.md §6.7: cool and neutral between happy/stressed and sad.
+        // Arousal order of docs/DESCRIPTORS.md spec §6.7: cool and neutral between happy/stressed
+        // and sad.
         for (Emotion e : {Emotion::Cool, Emotion::Neutral}) {
             EXPECT_GT(d[e].time_effort, sad.time_effort) << emotion_name(e);
             EXPECT_LT(d[e].time_effort,

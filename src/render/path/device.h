@@ -1,6 +1,7 @@
 #pragma once
-// The Embree device, with the instruction set pinned (infra.md §2: hit bits differ between
-// sse2/avx/avx2/avx512, and unknown config tokens are silently ignored, so we check errors).
+// The Embree device, with the instruction set pinned (tested with Embree 3.13.5 on Debian 12: hit
+// bits differ between sse2/avx/avx2/avx512, and unknown config tokens are silently ignored, so we
+// check errors).
 #include <embree3/rtcore.h>
 
 #include <atomic>

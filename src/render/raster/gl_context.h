@@ -2,7 +2,8 @@
 // An offscreen OpenGL 4.x core context with no window and no display: EGL on the
 // EGL_MESA_platform_surfaceless platform, or OSMesa. libEGL.so.1 / libOSMesa.so.8 are opened at
 // run time (dlopen), so a machine without them gets an iamatree error naming the package.
-// Recipes: /work/shared/design/infra.md §4 (tested on Debian 12, Mesa 22.3 llvmpipe).
+// Tested on Debian 12 (Mesa 22.3.6 llvmpipe): EGL surfaceless and OSMesa both give 4.5 core
+// contexts and byte-identical pixels (docs/RENDERING.md "Raster renderer").
 #include <memory>
 #include <string>
 
