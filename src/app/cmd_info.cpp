@@ -12,6 +12,7 @@
 #include "app/descriptor_cli.h"
 #include "app/info_c3d.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/log.h"
 #include "motion/bvh_motion.h"
 #include "motion/center_of_mass.h"
@@ -74,6 +75,7 @@ void add_pose(nlohmann::json& j, const motion::Motion& m, int frame) {
 }
 
 int run_info(const InfoArgs& args) {
+    require_regular_file(args.path);  // a directory is not an unknown format
     const std::string ext = lower_extension(args.path);
     nlohmann::json j;
     if (ext == ".bvh") {

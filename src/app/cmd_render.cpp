@@ -94,6 +94,12 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option("--chunk-index", o->chunk_index,
                     "Which chunk, from 0 (default SLURM_ARRAY_TASK_ID)")
         ->check(CLI::Range(0, 100000000));
+    sub->add_option("--max-film-gib", o->limits.max_film_gib,
+                    "Refuse films larger than this (GiB, estimated before simulating; default 4)")
+        ->check(CLI::PositiveNumber);
+    sub->add_option("--max-leaves", o->limits.max_leaves,
+                    "Refuse scenes that could keep more leaves alive (default 20000000)")
+        ->check(CLI::PositiveNumber);
     sub->add_option("--cache", o->cache,
                     "Use a simulation cache (iamatree simulate -o) instead of simulating");
     add_progress_options(*sub, o->progress, o->progress_interval_s);

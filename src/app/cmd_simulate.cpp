@@ -11,6 +11,7 @@
 
 #include "app/cli_choice.h"
 #include "app/commands.h"
+#include "app/cost_limits.h"
 #include "core/error.h"
 #include "core/log.h"
 #include "pipeline/scene_animation.h"
@@ -33,12 +34,14 @@ struct SimulateOptions {
     std::optional<double> fps;
     CacheFormat format = CacheFormat::Binary;
     std::vector<std::string> defines;
+    CostLimits limits;
 };
 
 int run_simulate(const SimulateOptions& o) {
     const scene::Scene scene = scene::load_scene(o.scene, o.defines);
     if (scene.trees.empty())
         throw_input_error(scene.file, 0, "no [[tree]] table (a scene needs at least one tree)");
+    check_leaf_limit(scene, o.limits);
     pipeline::AnimationOptions options;
     options.fps = o.fps.value_or(scene.render.fps);
     const pipeline::SceneAnimation anim = pipeline::SceneAnimation::simulate(scene.trees, options);
@@ -72,6 +75,9 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                       "binary (for render --cache) or json (for inspection)");
     sub->add_option("-D,--define", opts->defines,
                     "Override a scene value, e.g. -D tree[0].seed=7 (repeatable)");
+    sub->add_option("--max-leaves", opts->limits.max_leaves,
+                    "Refuse scenes that could keep more leaves alive (default 20000000)")
+        ->check(CLI::PositiveNumber);
     sub->callback([&exit_code, opts] { exit_code = run_simulate(*opts); });
 }
 

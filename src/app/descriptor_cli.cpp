@@ -22,6 +22,12 @@ void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o) {
            "Zero-phase 4th-order Butterworth on positions at this cutoff (Hz); off by default")
         ->check(CLI::PositiveNumber);
     add_choice_option(sub, "--gaps", o.analysis.gaps, "NaN gaps: fail, or skip (NaN rows)");
+    add_choice_option(sub, "--com", o.analysis.com,
+                      "Centre of mass: body (de Leva, needs the body roles; default) or "
+                      "markers-mean (a partial model, chosen explicitly)");
+    sub.add_option("--max-duration", o.analysis.max_duration_s,
+                   "Refuse motions longer than this many seconds, before analysing (default 3600)")
+        ->check(CLI::PositiveNumber);
     add_load_options(sub, o.load);
 }
 

@@ -80,6 +80,8 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     plan.pattern = scene.output;
     plan.png_only = fs::path(plan.pattern).extension() == ".png";
     if (!simulate && !plan.frames.empty()) return plan;
+    check_film_limit(scene, o.limits);
+    if (o.cache.empty()) check_leaf_limit(scene, o.limits);
 
     // Simulate once (or read a cache) — every frame of a chunk comes from the same animation,
     // so frames do not depend on where a farm splits the range.

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cost_limits.h"
 #include "app/progress.h"
 #include "pipeline/scene_animation.h"
 #include "scene/scene.h"
@@ -27,6 +28,7 @@ struct RenderOptions {
     bool lock_seed = false, skip_existing = false, list_frames = false;
     double progress_interval_s = 10.0;
     std::vector<std::string> defines;
+    CostLimits limits;  // checked before simulating (app/cost_limits.h)
 };
 
 // The files one frame writes: the EXR ("" for a PNG-only pattern) and the PNG.

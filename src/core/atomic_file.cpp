@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/interrupt.h"
 
 namespace iamatree {
@@ -50,24 +51,7 @@ void write_file_atomically(const fs::path& target, std::string_view contents) {
 }
 
 std::string read_file(const fs::path& path, std::size_t max_bytes) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec))
-        throw_input_error(path.string(), 0, "is a directory (expected a file)");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw_input_error(path.string(), 0, std::string("cannot open: ") + std::strerror(errno));
-    in.seekg(0, std::ios::end);
-    std::streamoff size = in.tellg();
-    if (size < 0) throw_input_error(path.string(), 0, "cannot determine file size");
-    if (static_cast<std::uintmax_t>(size) > max_bytes)
-        throw_input_error(path.string(), 0,
-                          "file too large (" + std::to_string(size) + " bytes, limit " +
-                              std::to_string(max_bytes) + ")");
-    std::string data(static_cast<std::size_t>(size), '\0');
-    in.seekg(0);
-    in.read(data.data(), size);
-    if (!in) throw_input_error(path.string(), 0, "read failed");
-    return data;
+    return read_regular_file(path, max_bytes);
 }
 
 }  // namespace iamatree

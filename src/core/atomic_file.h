@@ -17,7 +17,8 @@ void write_atomically(const std::filesystem::path& target,
 // Convenience: write bytes/text atomically.
 void write_file_atomically(const std::filesystem::path& target, std::string_view contents);
 
-// Reads a whole file; throws an input error naming the file if it cannot be opened.
+// Reads a whole regular file (core/input_file.h: a FIFO, device, socket or directory is refused
+// at once); throws an input error naming the file if it cannot be opened.
 // Refuses files larger than max_bytes (default 2 GiB) before allocating.
 std::string read_file(const std::filesystem::path& path,
                       std::size_t max_bytes = (std::size_t{2} << 30));

@@ -14,6 +14,7 @@ iat_add_module(descriptors
     weight_effort.cpp
     extensiveness.cpp
     analysis.cpp
+    analysis_limits.cpp
     calibration.cpp
     summary.cpp
     descriptor_csv.cpp

@@ -84,6 +84,7 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
     if (input.frame_count < 2 || input.point_count() == 0)
         throw_input_error(input.source, 0,
                           "motion has fewer than 2 frames or no points; nothing to analyse");
+    check_duration_limit(input, o.rate_hz, o.max_duration_s);
     // Already at the analysis rate: the spline through the samples returns the samples, so skip it
     // (and the copy, unless the low-pass needs a private one).
     motion::Motion owned;
@@ -132,16 +133,21 @@ DescriptorTable analyze_motion(const motion::Motion& input, const AnalysisOption
 
     if (o.lowpass) lowpass_positions(owned.positions, n, m.point_count(), o.rate_hz, o.lowpass_hz);
 
-    // CoM: de Leva segment model; a motion without the roles it needs falls back to the mean of
-    // the joints (said on stderr, since that is a cruder estimate).
+    // CoM: de Leva segment model, which needs the body roles; the mean of the joints only when
+    // chosen (--com markers-mean): a leg-only marker set would otherwise get a CoM at the knees.
     std::vector<Vec3> com;
     std::vector<double> point_weights;
-    try {
-        com = motion::center_of_mass(m);
-        if (o.weights == JointWeights::Mass) point_weights = motion::point_mass_weights(m);
-    } catch (const Error& e) {
-        if (o.weights == JointWeights::Mass) throw;
-        warn(m.source + ": " + e.message() + "; CoM falls back to the mean of the joints");
+    if (o.weights == JointWeights::Mass) point_weights = motion::point_mass_weights(m);
+    if (o.com == ComModel::Body) {
+        try {
+            com = motion::center_of_mass(m);
+        } catch (const Error& e) {
+            throw Error(e.kind(), e.loc(),
+                        e.message() +
+                            "; or choose the partial model explicitly with --com "
+                            "markers-mean (the mean of the markers)");
+        }
+    } else {
         com.assign(static_cast<std::size_t>(n), Vec3(0.0));
         for (int k = 0; k < n; ++k)
             for (int q = 0; q < joints.size(); ++q)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/enum_names.h"
+#include "descriptors/analysis_limits.h"
 #include "descriptors/descriptor_table.h"
 #include "descriptors/windows.h"
 #include "motion/motion.h"
@@ -28,6 +29,14 @@ inline constexpr EnumName<GapPolicy> kGapPolicyNames[] = {{GapPolicy::Fail, "fai
                                                           {GapPolicy::Skip, "skip"}};
 constexpr std::span<const EnumName<GapPolicy>> enum_names(GapPolicy) { return kGapPolicyNames; }
 
+// The centre of mass: the de Leva body model, which needs the body roles (a motion without them
+// is an input error naming the missing roles), or — chosen explicitly, for marker sets that do
+// not cover the body — the mean of the skeleton joints / markers, a partial model.
+enum class ComModel { Body, MarkersMean };
+inline constexpr EnumName<ComModel> kComModelNames[] = {{ComModel::Body, "body"},
+                                                        {ComModel::MarkersMean, "markers-mean"}};
+constexpr std::span<const EnumName<ComModel>> enum_names(ComModel) { return kComModelNames; }
+
 struct AnalysisOptions {
     double rate_hz = 200.0;
     JointWeights weights = JointWeights::Uniform;
@@ -38,6 +47,8 @@ struct AnalysisOptions {
     bool lowpass = false;
     double lowpass_hz = 10.0;          // 4th-order Butterworth, forward-backward (zero phase)
     GapPolicy gaps = GapPolicy::Fail;  // skip: NaN rows for frames touching a gap
+    ComModel com = ComModel::Body;
+    double max_duration_s = kDefaultMaxDurationS;  // longer: refused up front (analysis_limits.h)
 };
 
 // Throws an input error (naming the motion's source) for bad options, motions without the roles

@@ -60,7 +60,7 @@ std::string summary_json(const DescriptorTable& t, const std::string& source,
                     {"lowpass", o.lowpass ? nlohmann::ordered_json(o.lowpass_hz)
                                           : nlohmann::ordered_json(nullptr)},
                     {"gaps", std::string(enum_name(o.gaps))},
-                    {"com_model", "de Leva male"}};
+                    {"com_model", o.com == ComModel::Body ? "de Leva male" : "markers mean"}};
     nlohmann::ordered_json d = nlohmann::ordered_json::object();
     auto num = [](double v) {
         return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace iamatree::image {
 namespace {
@@ -31,6 +32,7 @@ void encode_display_rgb8(const float* linear, std::size_t count, int stride,
 }
 
 DisplayFrame read_display_frame(const std::string& path, const ViewTransform& view, bool alpha) {
+    require_regular_file(path);  // OIIO would block on a FIFO
     std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
     if (!in) throw_input_error(SourceLoc{path}, "cannot read frame: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();

@@ -5,10 +5,12 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace iamatree::image {
 
 FloatImage read_float_image(const std::string& path) {
+    require_regular_file(path);  // OIIO would block on a FIFO
     std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
     if (!in) throw_input_error(SourceLoc{path}, "cannot read image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();

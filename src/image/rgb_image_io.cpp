@@ -6,12 +6,14 @@
 #include <memory>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "image/image_output_oiio.h"
 
 namespace iamatree::image {
 namespace {
 
 std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path) {
+    require_regular_file(path);  // OIIO would block on a FIFO
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw_input_error(SourceLoc{path.string()}, "no such image file");

@@ -40,6 +40,7 @@ iat_add_module(motion
     # C3D (docs/C3D.md)
     c3d_reader.cpp
     c3d_parameters.cpp
+    c3d_header_check.cpp  # header words vs parameters: warnings
     c3d_motion.cpp
     gap_fill.cpp
     marker_set.cpp

@@ -31,17 +31,28 @@ double chain_length(const BvhFile& bvh, int from, int to) {
 bool is_dummy_root(const BvhFile& bvh, int joint) {
     const BvhJoint& j = bvh.joints[joint];
     if (j.parent >= 0 || j.end_site) return false;
-    int child_joints = 0;
-    for (const BvhJoint& k : bvh.joints)
-        if (k.parent == joint && !k.end_site) ++child_joints;
-    if (child_joints != 1) return false;
+    auto child_joints_of = [&](int parent) {
+        std::vector<int> out;
+        for (int k = 0; k < static_cast<int>(bvh.joints.size()); ++k)
+            if (bvh.joints[k].parent == parent && !bvh.joints[k].end_site) out.push_back(k);
+        return out;
+    };
+    const std::vector<int> children = child_joints_of(joint);
+    if (children.size() != 1) return false;
+    const std::string n = lower(j.name);
+    // Not a body segment whatever its channels: a root above the joint where the legs and the
+    // spine part (so that child is the pelvis), unless the root itself is named as the pelvis.
+    // Its translation (the forward travel of some captures) still reaches every joint through
+    // forward kinematics; it only leaves the descriptors' joint set.
+    const bool pelvis_name =
+        n.find("hip") != std::string::npos || n.find("pelvis") != std::string::npos;
+    if (!pelvis_name && child_joints_of(children.front()).size() >= 2) return true;
     for (std::size_t c = 0; c < j.channels.size(); ++c) {
         const double v0 = bvh.value(0, j.first_channel + static_cast<int>(c));
         for (int f = 1; f < bvh.frame_count; ++f)
             if (bvh.value(f, j.first_channel + static_cast<int>(c)) != v0) return false;
     }
     if (bvh.frame_count >= 2) return true;
-    const std::string n = lower(j.name);
     return n == "root" || n == "joint_root" || n == "reference" || n == "world";
 }
 

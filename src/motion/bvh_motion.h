@@ -9,8 +9,11 @@
 
 namespace iamatree::motion {
 
-// Dummy root: a ROOT with exactly one child joint whose channels are constant over all frames
-// (Bandai joint_Root); with a single frame only when its name is root-like ("root", "joint_Root").
+// Dummy root (not a body segment, left out of the body points): a ROOT with exactly one child
+// joint that either branches into two or more joints (the child is the pelvis; the root carries
+// the forward travel or nothing — any channels), unless the root is named hips/pelvis; or whose
+// channels are constant over all frames (Bandai joint_Root); with a single frame only when its
+// name is root-like ("root", "joint_Root").
 bool is_dummy_root(const BvhFile& bvh, int joint);
 
 // Standing height in file units, independent of the pose: bone-length chains head top (or

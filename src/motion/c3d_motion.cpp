@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/log.h"
 #include "core/strings.h"
 #include "motion/marker_set.h"
@@ -60,6 +61,7 @@ MarkerSetMatch select_marker_set(const C3dFile& f, const LoadOptions& o,
         if (lower(s.name) == lower(o.markerset)) set = &s;
     if (!set) {
         std::error_code ec;
+        require_regular_file(o.markerset);
         if (!std::filesystem::is_regular_file(o.markerset, ec)) {
             std::string names;
             for (const auto& s : builtin) names += (names.empty() ? "" : ", ") + s.name;
@@ -195,6 +197,7 @@ Motion c3d_to_motion(const C3dFile& f, const LoadOptions& o, C3dLoadReport* repo
 Motion load_c3d_motion(const std::string& path, const LoadOptions& options) {
     const C3dFile f = read_c3d(path);
     for (const auto& n : f.label_notes) warn(path + ": " + n);
+    for (const auto& n : f.header_conflicts) warn(path + ": " + n);
     return c3d_to_motion(f, options);
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "motion/c3d_header_check.h"
 
 namespace iamatree::motion {
 namespace {
@@ -145,6 +146,8 @@ C3dFile parse_c3d(std::string_view bytes, std::string name) {
     const int h_data_block = dec.uint16(data + 16);
     const int h_analog_spf = dec.uint16(data + 18);
     const float h_rate = dec.float32(data + 20);
+    f.header_conflicts = c3d_header_conflicts({h_points, h_first, h_last, h_scale, h_rate}, ps);
+    f.notes.insert(f.notes.end(), f.header_conflicts.begin(), f.header_conflicts.end());
 
     // --- Rate: POINT:RATE, else the header's.
     const C3dParameter* p_rate = ps.find("POINT", "RATE");

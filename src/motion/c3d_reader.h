@@ -34,8 +34,9 @@ struct C3dFile {
 
     std::int64_t data_start = 0;  // byte offset of the first frame
     std::int64_t frame_bytes = 0;
-    std::int64_t trailing_bytes = 0;  // after the last frame (block padding)
-    std::vector<std::string> notes;   // tolerated inconsistencies, for `info`
+    std::int64_t trailing_bytes = 0;            // after the last frame (block padding)
+    std::vector<std::string> notes;             // tolerated inconsistencies, for `info`
+    std::vector<std::string> header_conflicts;  // header vs parameters (c3d_header_check.h)
 
     // Frame-major [frame * point_count + point]: x, y, z in file units; NaN when invalid
     // (residual word negative, or all three coordinates exactly 0).

@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/input_file.h"
 #include "scene/frame_range.h"
 #include "scene/material_library.h"
 
@@ -165,6 +166,8 @@ Sky parse_sky(const TomlTable& t, const std::string& scene_dir) {
         fs::path p(env);
         if (p.is_relative()) p = fs::path(scene_dir) / p;
         p = p.lexically_normal();
+        if (const std::string why = irregular_file_problem(p); !why.empty())
+            t.fail("environment", p.string() + ": " + why);
         if (!fs::is_regular_file(p)) t.fail("environment", "file not found: " + p.string());
         s.environment = p.string();
     }
@@ -243,6 +246,7 @@ int Scene::material_index(const std::string& name) const {
 Scene load_scene(const std::string& path, const std::vector<std::string>& defines) {
     Scene scene;
     std::error_code ec;
+    require_regular_file(path);
     if (!fs::is_regular_file(path, ec)) throw_input_error(path, 0, "scene file not found");
     scene.file = fs::absolute(path).lexically_normal().string();
     scene.dir = fs::path(scene.file).parent_path().string();

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace fs = std::filesystem;
 
@@ -23,6 +24,8 @@ std::string existing_file(const TomlTable& t, const std::string& key, const std:
                           const std::string& scene_dir) {
     const std::string p = resolve(value, scene_dir);
     std::error_code ec;
+    if (const std::string why = irregular_file_problem(p); !why.empty())
+        t.fail(key, p + ": " + why);
     if (!fs::is_regular_file(p, ec)) t.fail(key, "file not found: " + p);
     return p;
 }

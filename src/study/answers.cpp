@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace iamatree::study {
 namespace fs = std::filesystem;
@@ -186,6 +187,7 @@ std::set<std::string> AnswerLog::answered(const std::string& participant) {
 
 AnswerFile read_answers(const fs::path& file) {
     AnswerFile out;
+    require_regular_file(file);
     std::ifstream in(file, std::ios::binary);
     if (!in) return out;  // nobody has answered yet
     std::stringstream ss;

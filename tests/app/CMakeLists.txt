@@ -41,3 +41,9 @@ iat_add_tests(app_farm
   SOURCES clip_cli_test.cpp farm_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_farm_tests iamatree)
+# Inputs that are not regular files (FIFO, device, directory) and inputs over a cost limit
+# (duration, film, leaves): exit 2 at once, under a watchdog.
+iat_add_tests(app_inputs
+  SOURCES input_files_cli_test.cpp cost_limits_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_inputs_tests iamatree)

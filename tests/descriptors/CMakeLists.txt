@@ -8,3 +8,7 @@ iat_add_tests(descriptors
     calibration_test.cpp
     analysis_test.cpp
   DEPS iamatree::descriptors)
+# A travelling dummy root above the hips is not a body joint (BVH files, so also motion).
+iat_add_tests(descriptors_bvh_root
+  SOURCES dummy_root_test.cpp
+  DEPS iamatree::descriptors iamatree::motion)

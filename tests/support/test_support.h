@@ -19,11 +19,14 @@ std::filesystem::path temp_dir();
 struct CliResult {
     int exit_code = -1;  // -1 if killed by a signal
     int signal = 0;
+    bool timed_out = false;  // killed by run_cli's watchdog (timeout_s)
     std::string out, err;
 };
 // Runs the iamatree binary (IAT_BINARY) with `args`; stdin is /dev/null. Does not touch
-// temp_dir(), so inputs prepared there survive.
-CliResult run_cli(const std::vector<std::string>& args);
+// temp_dir(), so inputs prepared there survive. With timeout_s > 0 a watchdog kills the run
+// (SIGKILL) after that many seconds and sets timed_out, so a hang fails the test instead of
+// hanging the suite.
+CliResult run_cli(const std::vector<std::string>& args, double timeout_s = 0);
 // The iamatree binary run_cli runs (IAT_BINARY, else the one built with the tests).
 std::string cli_binary();
 

@@ -1,0 +1,34 @@
+#pragma once
+// Cost checked before the work starts (issue #14): the film a render allocates and the leaves a
+// simulation keeps alive are estimated from the scene alone, so a scene that would run out of
+// memory after minutes of simulation is refused at once, with the scene keys that cause it and
+// the option that raises the limit. The motion's duration is checked by the analysis itself
+// (descriptors/analysis_limits.h, `--max-duration`).
+#include <cstdint>
+
+#include "scene/scene.h"
+
+namespace iamatree::app {
+
+struct CostLimits {
+    double max_film_gib = 4.0;              // --max-film-gib
+    std::uint64_t max_leaves = 20'000'000;  // --max-leaves: live leaves over all trees
+};
+
+// Bytes of the film and its output copy per pixel: beauty RGBA, albedo and normal (3 floats
+// each), depth and sample count (image/film.h: 48 bytes), twice.
+inline constexpr std::uint64_t kFilmBytesPerPixel = 2 * (4 + 3 + 3 + 1 + 1) * sizeof(float);
+
+// render.width × render.height × kFilmBytesPerPixel.
+std::uint64_t film_bytes(const scene::Scene& scene);
+
+// Upper bound of the leaves alive at once: per tree, every branch tip emits at most rate_max
+// leaves/s, each living at most lifetime_s (or, when 0, until the ground: at most
+// sim::kMaxLeafLifetimeS).
+std::uint64_t peak_leaf_bound(const scene::Scene& scene);
+
+// Throw a located input error (exit 2) when the estimate exceeds the limit.
+void check_film_limit(const scene::Scene& scene, const CostLimits& limits);
+void check_leaf_limit(const scene::Scene& scene, const CostLimits& limits);
+
+}  // namespace iamatree::app
