@@ -23,6 +23,7 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
     r.outputs = c.plan.outputs(f);
     scene::FrameGeometry geometry;
     if (c.plan.animation) geometry = c.plan.animation->frame_geometry(f);
+    if (c.plan.performers) c.plan.performers->add_to(geometry, f);
     geometry.frame = f;
     r.leaves = geometry.leaves.size();
 

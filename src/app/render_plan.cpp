@@ -90,10 +90,15 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
         plan.animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
     }
+    if (!scene.performers.empty())
+        plan.performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);
     plan.simulate_s = seconds_since(t_sim);
-    const int frame_count = plan.animation ? plan.animation->frame_count() : 0;
+    // The trees set the length; a scene with performers only, the longest performer.
+    const int frame_count = plan.animation    ? plan.animation->frame_count()
+                            : plan.performers ? plan.performers->frame_count()
+                                              : 0;
     if (plan.frames.empty()) plan.frames = chunk_of({frame_count > 0 ? frame_count / 2 : 0});
-    if (plan.animation) {
+    if (plan.animation || plan.performers) {
         for (int f : plan.frames)
             if (f < 0 || f >= frame_count)
                 throw_input_error(scene.file, 0,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/progress.h"
+#include "pipeline/performer_animation.h"
 #include "pipeline/scene_animation.h"
 #include "scene/scene.h"
 
@@ -40,6 +41,8 @@ struct RenderPlan {
     std::string pattern;    // output pattern (a frame token added when there are several frames)
     bool png_only = false;  // the pattern ends in .png: no EXR
     std::optional<pipeline::SceneAnimation> animation;  // none: a scene without trees
+    // none: a scene without [[performer]]; read from the motions even with --cache.
+    std::optional<pipeline::PerformerAnimation> performers;
     double load_s = 0.0, simulate_s = 0.0;
     std::optional<int> chunk_index;  // --chunk-size: which chunk of the frame list this task has
 

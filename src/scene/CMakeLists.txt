@@ -21,6 +21,8 @@ iat_add_module(scene
   SOURCES
     scene_file.cpp      # the one scene-file reader
     tree_spec.cpp       # [[tree]] tables
+    performer_spec.cpp  # [[performer]] tables
+    performer_mesh.cpp  # stick-figure bones and joints as triangles (raster, export)
     material_library.cpp
     frame_range.cpp
     output_pattern.cpp

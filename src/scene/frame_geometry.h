@@ -40,11 +40,28 @@ struct TreeGeometry {
     std::vector<BranchGeometry> branches;
 };
 
+// A stick-figure performer ([[performer]]): bones are capsules (round cones) between two joint
+// centres, joints spheres. FrameGeometry::performers[i] is the scene's performers[i]; the
+// renderer maps its PerformerSpec::material name like the trees' bark.
+struct BoneGeometry {
+    Vec3f p0{0.0f}, p1{0.0f};
+    float radius = 0.02f;
+};
+struct JointGeometry {
+    Vec3f centre{0.0f};
+    float radius = 0.035f;
+};
+struct PerformerGeometry {
+    std::vector<BoneGeometry> bones;
+    std::vector<JointGeometry> joints;
+};
+
 struct FrameGeometry {
     int frame = 0;
     double time_s = 0.0;
     std::vector<TreeGeometry> trees;
     std::vector<LeafGeometry> leaves;  // all trees' leaves
+    std::vector<PerformerGeometry> performers;
 };
 
 }  // namespace iamatree::scene

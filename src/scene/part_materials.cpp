@@ -16,6 +16,10 @@ Material builtin(const std::string& name) {
         m.base_color = {0.2, 0.4, 0.08};
         m.transmission_weight = 0.35;
         m.geometry_thin_walled = true;
+    } else if (name == "performer") {  // as materials/performer.toml
+        m.base_color = {0.45, 0.5, 0.6};
+        m.specular_weight = 0.5;
+        m.specular_roughness = 0.4;
     } else {  // ground
         m.base_color = {0.25, 0.23, 0.2};
     }
@@ -26,7 +30,7 @@ Material builtin(const std::string& name) {
 Material resolve_material(const Scene& scene, const std::string& name) {
     for (const auto& m : scene.materials)
         if (m.name == name) return m;
-    if (name != "bark" && name != "leaf" && name != "ground")
+    if (name != "bark" && name != "leaf" && name != "ground" && name != "performer")
         throw_input_error(
             SourceLoc{scene.file},
             "material '" + name + "' is used but not defined (expected a materials/*.toml entry)");

@@ -1,8 +1,8 @@
 #pragma once
 // Which material draws each part of a frame (ground, each tree's bark and leaves), resolved the
 // same way for every renderer: by name in Scene::materials, falling back to built-in defaults
-// for "bark", "leaf" and "ground" only (scenes built in code, tests); any other missing name
-// is an input error.
+// for "bark", "leaf", "ground" and "performer" only (scenes built in code, tests); any other
+// missing name is an input error.
 #include <string>
 
 #include "scene/scene.h"

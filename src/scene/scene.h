@@ -12,6 +12,7 @@
 #include "core/math.h"
 #include "image/filter.h"
 #include "image/view_transform.h"
+#include "scene/performer_spec.h"
 #include "scene/tree_spec.h"
 
 namespace iamatree::scene {
@@ -131,6 +132,7 @@ struct Scene {
     std::string dir;   // its directory
     std::string hash;  // 16 hex digits over the file text and -D overrides
     std::vector<TreeSpec> trees;
+    std::vector<PerformerSpec> performers;  // stick figures (the paper's "Character")
     Camera camera;
     Sun sun;
     Sky sky;

@@ -266,6 +266,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
     root.string("description", "");
     for (const auto& tree : root.table_array("tree"))
         scene.trees.push_back(parse_tree_spec(tree, scene.dir));
+    for (const auto& performer : root.table_array("performer"))
+        scene.performers.push_back(parse_performer_spec(performer, scene.dir));
     if (auto t = root.table("camera")) scene.camera = parse_camera(*t);
     if (auto t = root.table("sun")) scene.sun = parse_sun(*t);
     if (auto t = root.table("sky")) scene.sky = parse_sky(*t, scene.dir);
@@ -297,6 +299,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
         need(tree.bark_material, tree.source_line);
         need(tree.leaf_material, tree.source_line);
     }
+    for (const auto& performer : scene.performers) need(performer.material, performer.source_line);
     if (scene.ground.enabled) {
         int line = 0;
         if (auto g = root.table("ground")) line = g->line_of("material");

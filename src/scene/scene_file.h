@@ -23,6 +23,7 @@ inline constexpr SceneSection kSceneSections[] = {
     {"description", "free text"},
     {"output", "output pattern of render"},
     {"tree", "[[tree]]: a motion and its tree"},
+    {"performer", "[[performer]]: a motion drawn as a stick figure"},
     {"camera", "[camera]"},
     {"sun", "[sun]"},
     {"sky", "[sky]"},

@@ -9,12 +9,14 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "render/path/device.h"
+#include "render/path/performer_shapes.h"
 #include "scene/hermite.h"
 #include "scene/tessellate.h"
 
 namespace iamatree::render {
 namespace {
-constexpr unsigned kLeafGeometryId = 0, kCurveGeometryId = 1;
+constexpr unsigned kLeafGeometryId = 0, kCurveGeometryId = 1, kBoneGeometryId = 2,
+                   kJointGeometryId = 3;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -157,6 +159,7 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry,
         m_has_static = true;
     }
     build_leaves(geometry, camera, materials);
+    build_performers(geometry, materials);
     rtcCommitScene(m_scene);  // Embree keeps one BVH per primitive type and rebuilds both
     m_device.check("building the BVH");
     times.build_ms = ms_since(t0);
@@ -275,6 +278,29 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
     m_leaf_attached = true;
 }
 
+void FrameScene::build_performers(const scene::FrameGeometry& geometry,
+                                  const PartMaterials& materials) {
+    if (m_bone_attached) rtcDetachGeometry(m_scene, kBoneGeometryId);
+    if (m_joint_attached) rtcDetachGeometry(m_scene, kJointGeometryId);
+    m_bone_attached = m_joint_attached = false;
+    if (geometry.performers.empty()) return;
+    PerformerShapes shapes =
+        build_performer_shapes(m_device.handle(), geometry, materials.performer);
+    m_bone_material = std::move(shapes.bone_material);
+    m_joint_material = std::move(shapes.joint_material);
+    if (shapes.bones) {
+        rtcAttachGeometryByID(m_scene, shapes.bones, kBoneGeometryId);
+        rtcReleaseGeometry(shapes.bones);  // the scene holds it
+        m_bone_attached = true;
+    }
+    if (shapes.joints) {
+        rtcAttachGeometryByID(m_scene, shapes.joints, kJointGeometryId);
+        rtcReleaseGeometry(shapes.joints);
+        m_joint_attached = true;
+    }
+    m_device.check("creating the performer shapes");
+}
+
 // The ground square |x|, |y| <= half in z = height, hit from either side.
 bool FrameScene::ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, float& t) const {
     if (m_ground_half <= 0.0f || dir.z == 0.0f) return false;
@@ -308,6 +334,9 @@ bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const V
         hit.part = HitPart::Leaf;
         hit.material = rec.material;
         hit.albedo = rec.albedo;
+    } else if (geom_id == kBoneGeometryId || geom_id == kJointGeometryId) {
+        hit.part = HitPart::Bark;  // a solid like the bark, with the performer's material
+        hit.material = (geom_id == kBoneGeometryId ? m_bone_material : m_joint_material)[prim_id];
     } else {
         hit.part = HitPart::Bark;
         hit.material = m_segment_material[prim_id];
@@ -318,7 +347,7 @@ bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const V
 bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const {
     tfar = ground_first(org, dir, tfar, hit);
     const bool ground = hit.part == HitPart::Ground;
-    if (!m_leaf_attached && !m_curve_attached) return ground;
+    if (!any_attached()) return ground;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh;
@@ -368,7 +397,7 @@ void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count,
         rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
     }
-    if (!m_leaf_attached && !m_curve_attached) return;
+    if (!any_attached()) return;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -382,7 +411,7 @@ void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count,
 bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const {
     float t_ground = 0.0f;
     if (ground_hit(org, dir, tfar, t_ground)) return true;
-    if (!m_leaf_attached && !m_curve_attached) return false;
+    if (!any_attached()) return false;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;

@@ -5,6 +5,8 @@
 //    hash changes;
 //  - leaves: one quad geometry re-filled every frame from eye-facing quads (scene::leaf_quad),
 //    the leaf outline cut out by an intersection/occlusion filter;
+//  - performers (stick figures): round linear curves and sphere points, re-created every frame
+//    (render/path/performer_shapes.h), hits reported as HitPart::Bark with their own material;
 //  - the ground: an analytic square in z = height, tested before Embree and clipping its ray
 //    (as a quad in the BVH its huge box overlapped every other primitive).
 // Embree keeps the curves and the quads in separate BVHs inside the scene but rebuilds both on
@@ -41,7 +43,8 @@ struct PartMaterials {
     std::vector<int> leaf;       // per tree
     std::vector<int> leaf_mask;  // per tree: index into masks, -1 = analytic outline
     std::vector<float>
-        leaf_opacity;  // per tree: geometry_opacity of the leaf material (1 if absent)
+        leaf_opacity;            // per tree: geometry_opacity of the leaf material (1 if absent)
+    std::vector<int> performer;  // per [[performer]] (+1 default): bones and joints
 };
 
 // Leaf outline in quad coordinates x ∈ [-1,1] (across), y ∈ [-1,1] (stem -> tip):
@@ -107,6 +110,10 @@ private:
     void build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials);
     void build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                       const PartMaterials& materials);
+    void build_performers(const scene::FrameGeometry& geometry, const PartMaterials& materials);
+    bool any_attached() const {
+        return m_leaf_attached || m_curve_attached || m_bone_attached || m_joint_attached;
+    }
 
     bool ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, float& t) const;
     float ground_first(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;
@@ -122,6 +129,8 @@ private:
     float m_ground_height = 0.0f, m_ground_half = 0.0f;  // half-extent 0 = no ground
     int m_ground_material = 0;
     std::vector<int> m_segment_material;  // curve primID -> material
+    bool m_bone_attached = false, m_joint_attached = false;
+    std::vector<int> m_bone_material, m_joint_material;  // performer primID -> material
     std::vector<LeafRecord> m_leaf_records;
     std::vector<float> m_leaf_vertices;
     std::vector<unsigned> m_leaf_indices;

@@ -55,6 +55,9 @@ MaterialTable build_material_table(const scene::Scene& scene) {
         table.parts.leaf_mask.push_back(table.params[static_cast<std::size_t>(leaf)].mask);
         table.parts.leaf_opacity.push_back(table.params[static_cast<std::size_t>(leaf)].opacity);
     }
+    for (const auto& performer : scene.performers)
+        table.parts.performer.push_back(resolve(performer.material, false));
+    table.parts.performer.push_back(resolve("performer", false));
     // Frames with more trees than the scene lists (hand-built test geometry) use the defaults.
     table.parts.bark.push_back(resolve("bark", false));
     table.parts.leaf.push_back(resolve("leaf", true));

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "scene/part_materials.h"
+#include "scene/performer_mesh.h"
 #include "scene/tessellate.h"
 
 namespace iamatree::render::raster {
@@ -51,6 +52,9 @@ RasterMaterials raster_materials(const scene::Scene& scene) {
     }
     out.bark.push_back(resolve("bark", false));
     out.leaf.push_back(resolve("leaf", true));
+    for (const auto& performer : scene.performers)
+        out.performer.push_back(resolve(performer.material, false));
+    out.performer.push_back(resolve("performer", false));
     if (out.table.size() > static_cast<std::size_t>(kMaxMaterials))
         throw_input_error(SourceLoc{scene.file}, "the raster renderer draws at most " +
                                                      std::to_string(kMaxMaterials) +
@@ -87,6 +91,11 @@ RasterMesh raster_mesh(const scene::Scene& scene, const scene::FrameGeometry& ge
         scene::tessellate_trunk(geometry.trees[t].trunk, options, mesh);
         for (const auto& b : geometry.trees[t].branches) scene::tessellate_branch(b, options, mesh);
         append(mesh, bark, out);
+    }
+    for (std::size_t p = 0; p < geometry.performers.size(); ++p) {
+        scene::Mesh mesh;
+        scene::tessellate_performer(geometry.performers[p], options, mesh);
+        append(mesh, per_tree(materials.performer, static_cast<int>(p)), out);
     }
     out.bark_vertex_count = out.vertices.size();
     if (scene.ground.enabled) {

@@ -40,6 +40,7 @@ MaskTexture mask_texture(const image::FloatImage& image);
 struct RasterMaterials {
     std::vector<ShadingMaterial> table;  // [0] ground
     std::vector<int> bark, leaf;         // per tree, one more for trees the scene does not list
+    std::vector<int> performer;          // per [[performer]], one more likewise
     std::vector<MaskTexture> masks;
 };
 inline constexpr int kMaxMaterials = 16;  // uniform array size in the shaders
@@ -50,12 +51,12 @@ struct MeshVertex {
     Vec3f position, normal;
     std::int32_t material;
 };
-// Trunks and branches (scene::tessellate_trunk / tessellate_branch) and, when enabled, the
-// ground square as two triangles.
+// Trunks and branches (scene::tessellate_trunk / tessellate_branch), the performers' bones and
+// joints (scene::tessellate_performer) and, when enabled, the ground square as two triangles.
 struct RasterMesh {
     std::vector<MeshVertex> vertices;
     std::vector<std::uint32_t> indices;
-    std::size_t bark_vertex_count = 0;  // the ground's vertices (if any) come after these
+    std::size_t bark_vertex_count = 0;  // trees and performers; the ground's come after these
 };
 RasterMesh raster_mesh(const scene::Scene& scene, const scene::FrameGeometry& geometry,
                        const RasterMaterials& materials);
