@@ -11,3 +11,7 @@ iat_add_tests(scene_rendering
     ${CMAKE_CURRENT_LIST_DIR}/output_pattern_test.cpp
     ${CMAKE_CURRENT_LIST_DIR}/tessellate_test.cpp
   DEPS iamatree::scene)
+# [[performer]] tables and the stick-figure mesh (suite scene_performers).
+iat_add_tests(scene_performers
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/performer_spec_test.cpp
+  DEPS iamatree::scene)
