@@ -41,3 +41,8 @@ iat_add_tests(app_farm
   SOURCES clip_cli_test.cpp farm_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_farm_tests iamatree)
+# `render` with [[performer]] sections (suite app_performer).
+iat_add_tests(app_performer
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/performer_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_performer_tests iamatree)

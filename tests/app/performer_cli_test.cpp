@@ -1,0 +1,73 @@
+// `iamatree render` with [[performer]] sections: bad sections are `iamatree: error:` with the
+// scene line and exit 2; a performer-only scene takes its length from the motion and renders in
+// both renderers.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/test_support.h"
+
+namespace fs = std::filesystem;
+
+namespace iamatree {
+namespace {
+
+fs::path write(const fs::path& path, const std::string& text) {
+    fs::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+    return path;
+}
+
+std::string happy() { return (test::source_dir() / "motions/happy.bvh").string(); }
+
+const char* kCameraAndRender =
+    "[camera]\nposition = [0, -5, 1.1]\nlook_at = [0, 0, 0.9]\n"
+    "[render]\nwidth = 48\nheight = 32\nspp = 2\n";
+
+void expect_input_error(const std::string& body, const std::string& where,
+                        const std::string& what) {
+    const fs::path dir = test::temp_dir();
+    const fs::path scene = write(dir / "bad.toml", body);
+    const auto r = test::run_cli({"render", scene.string(), "-o", (dir / "x.png").string()});
+    EXPECT_EQ(r.exit_code, 2) << body << "\n" << r.err;
+    EXPECT_NE(r.err.find("iamatree: error: " + scene.string() + where), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
+TEST(PerformerCli, BadPerformerSectionsExitTwoWithTheLine) {
+    const std::string m = "motion = \"" + happy() + "\"\n";
+    expect_input_error("[[performer]]\n" + m + "bone_radious = 0.1\n", ":3", "bone_radious");
+    expect_input_error("[[performer]]\n" + m + "scale = -1\n", ":3", "scale");
+    expect_input_error("[[performer]]\nmotion = \"missing.bvh\"\n", ":2", "file not found");
+    expect_input_error("[[performer]]\nname = \"x\"\n", ":", "motion");
+    expect_input_error("[[performer]]\n" + m + "material = \"velvet\"\n", ":", "velvet");
+    expect_input_error("[[performer]]\n" + m + "\nunits = \"furlongs\"\n", ":4", "furlongs");
+    expect_input_error("[[performer]]\n" + m + "up_axis = \"w\"\n", ":3", "up_axis");
+    expect_input_error("[[performer]]\n" + m + "position = \"left\"\n", ":3", "position");
+}
+
+TEST(PerformerCli, APerformerAloneSetsTheLengthAndRendersInBothRenderers) {
+    const fs::path dir = test::temp_dir();
+    const fs::path scene = write(
+        dir / "alone.toml", "[[performer]]\nmotion = \"" + happy() + "\"\n" + kCameraAndRender);
+    // happy.bvh: 4800 frames at 200 Hz -> 600 output frames at 25 fps, the middle one by default.
+    const auto list = test::run_cli({"render", scene.string(), "--list-frames"});
+    ASSERT_EQ(list.exit_code, 0) << list.err;
+    EXPECT_EQ(list.out, "300\n");
+    const auto late = test::run_cli(
+        {"render", scene.string(), "--frames", "600", "-o", (dir / "late.png").string()});
+    EXPECT_EQ(late.exit_code, 2) << late.err;
+    EXPECT_NE(late.err.find("frames 0-599"), std::string::npos) << late.err;
+    for (const std::string renderer : {"path", "raster"}) {
+        const auto r = test::run_cli({"render", scene.string(), "--frames", "40", "--renderer",
+                                      renderer, "-o", (dir / (renderer + ".png")).string()});
+        if (renderer == "raster" && r.exit_code == 1) GTEST_SKIP() << "no GL here: " << r.err;
+        ASSERT_EQ(r.exit_code, 0) << renderer << ": " << r.err;
+        EXPECT_TRUE(fs::exists(dir / (renderer + ".png")));
+    }
+}
+
+}  // namespace
+}  // namespace iamatree
