@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
+#include <string>
 
 #include "core/error.h"
 #include "core/log.h"
@@ -60,24 +62,21 @@ std::vector<std::pair<int, int>> stick_figure_bones(const motion::Motion& m) {
 
 namespace {
 
+// A load option's value in motion's vocabulary; an unknown name is an error at the scene key.
+template <class E>
+std::optional<E> option(const scene::PerformerSpec& spec, const std::string& key,
+                        const std::string& value, int line) {
+    if (value.empty()) return std::nullopt;
+    if (auto e = enum_from_name<E>(value)) return e;
+    throw_input_error(spec.file, line,
+                      "[[performer]] " + key + ": unknown value '" + value +
+                          "' (expected one of: " + enum_choices_text<E>() + ")");
+}
+
 motion::LoadOptions load_options(const scene::PerformerSpec& spec) {
     motion::LoadOptions o;
-    if (!spec.units.empty()) {
-        o.units = enum_from_name<motion::LengthUnit>(spec.units);
-        if (!o.units)
-            throw_input_error(spec.file, spec.units_line,
-                              "[[performer]] units: unknown value '" + spec.units +
-                                  "' (expected one of: " + enum_choices_text<motion::LengthUnit>() +
-                                  ")");
-    }
-    if (!spec.up_axis.empty()) {
-        o.up_axis = enum_from_name<motion::UpAxis>(spec.up_axis);
-        if (!o.up_axis)
-            throw_input_error(spec.file, spec.up_axis_line,
-                              "[[performer]] up_axis: unknown value '" + spec.up_axis +
-                                  "' (expected one of: " + enum_choices_text<motion::UpAxis>() +
-                                  ")");
-    }
+    o.units = option<motion::LengthUnit>(spec, "units", spec.units, spec.units_line);
+    o.up_axis = option<motion::UpAxis>(spec, "up_axis", spec.up_axis, spec.up_axis_line);
     return o;
 }
 
