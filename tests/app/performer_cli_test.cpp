@@ -69,5 +69,36 @@ TEST(PerformerCli, APerformerAloneSetsTheLengthAndRendersInBothRenderers) {
     }
 }
 
+TEST(PerformerCli, ACachedAnimationStillDrawsThePerformer) {
+    // The cache holds the trees only; the performer is rebuilt from its motion, identically.
+    const fs::path dir = test::temp_dir();
+    const std::string scene = (test::source_dir() / "scenes/character.toml").string();
+    const auto sim = test::run_cli({"simulate", scene, "-o", (dir / "c.cache").string()});
+    ASSERT_EQ(sim.exit_code, 0) << sim.err;
+    const std::vector<std::string> common = {"render", scene,   "--frames", "100",
+                                             "--res",  "64x36", "--spp",    "2"};
+    auto with = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = common;
+        args.insert(args.end(), extra.begin(), extra.end());
+        return test::run_cli(args);
+    };
+    const auto fresh = with({"-o", (dir / "fresh.png").string()});
+    const auto cached =
+        with({"--cache", (dir / "c.cache").string(), "-o", (dir / "cached.png").string()});
+    ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
+    ASSERT_EQ(cached.exit_code, 0) << cached.err;
+    std::ifstream a(dir / "fresh.png", std::ios::binary), b(dir / "cached.png", std::ios::binary);
+    const std::string fa((std::istreambuf_iterator<char>(a)), {}),
+        fb((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(fa.empty());
+    EXPECT_EQ(fa, fb);
+    // Without the performer the frame differs: the figure is really drawn from the cache path.
+    const auto bare = with({"--cache", (dir / "c.cache").string(), "-D", "performer[0].scale=0.001",
+                            "-o", (dir / "bare.png").string()});
+    ASSERT_EQ(bare.exit_code, 0) << bare.err;
+    std::ifstream c(dir / "bare.png", std::ios::binary);
+    EXPECT_NE(fa, std::string((std::istreambuf_iterator<char>(c)), {}));
+}
+
 }  // namespace
 }  // namespace iamatree
