@@ -23,6 +23,7 @@ inline constexpr SceneSection kSceneSections[] = {
     {"description", "free text"},
     {"output", "output pattern of render"},
     {"tree", "[[tree]]: a motion and its tree"},
+    {"performer", "[[performer]]: a motion drawn as a stick figure"},
     {"camera", "[camera]"},
     {"sun", "[sun]"},
     {"sky", "[sky]"},
@@ -47,8 +48,9 @@ RenderSettings parse_render_settings(const TomlTable& t);
 // The scene's content hash (Scene::hash, docs/RENDERING.md "Content hash"): the scene after
 // -D overrides in canonical TOML form, without render.frames, render.threads and output (they
 // change which frames are made, where and how fast, not their pixels), plus the bytes of every
-// file it pulls in: motions, calibrations, mappings, palettes, material files, opacity masks
-// and the environment map. The app folds in the software version (render_plan.cpp).
+// file it pulls in: motions (trees' and performers'), calibrations, mappings, palettes, material
+// files, opacity masks and the environment map. The app folds in the software version
+// (render_plan.cpp).
 std::string content_hash(const toml::table& table_after_defines, const Scene& scene);
 // The part the simulation depends on (Scene::animation_hash, in the cache header): the
 // [[tree]] tables, render.fps and the trees' files.

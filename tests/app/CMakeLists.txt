@@ -53,3 +53,8 @@ iat_add_tests(app_inputs
   SOURCES input_files_cli_test.cpp cost_limits_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_inputs_tests iamatree)
+# `render` with [[performer]] sections (suite app_performer).
+iat_add_tests(app_performer
+  SOURCES performer_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_performer_tests iamatree)
