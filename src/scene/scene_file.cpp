@@ -277,8 +277,10 @@ std::uint64_t hash_tree_inputs(std::uint64_t h, const Scene& scene) {
 }  // namespace
 
 std::string content_hash(const toml::table& table, const Scene& scene) {
-    // What only says where or how fast frames are made does not change their pixels.
-    std::uint64_t h = fnv1a(canonical(table, {"render.frames", "render.threads", "output"}));
+    // What only says where or how fast frames are made does not change their pixels (the two GL
+    // backends draw the same pixels on llvmpipe: render_raster tests).
+    std::uint64_t h =
+        fnv1a(canonical(table, {"render.frames", "render.threads", "render.gl_backend", "output"}));
     h = hash_tree_inputs(h, scene);
     for (const Material& m : scene.materials) {
         h = hash_file(h, "material", m.file.rfind("<embedded>", 0) == 0 ? "" : m.file);

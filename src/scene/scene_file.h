@@ -46,10 +46,10 @@ Ground parse_ground(const TomlTable& t);
 RenderSettings parse_render_settings(const TomlTable& t);
 
 // The scene's content hash (Scene::hash, docs/RENDERING.md "Content hash"): the scene after
-// -D overrides in canonical TOML form, without render.frames, render.threads and output (they
-// change which frames are made, where and how fast, not their pixels), plus the bytes of every
-// file it pulls in: motions (trees' and performers'), calibrations, mappings, palettes, material
-// files, opacity masks and the environment map. The app folds in the software version
+// -D overrides in canonical TOML form, without render.frames, render.threads, render.gl_backend and
+// output (they change which frames are made, where and how fast, not their pixels), plus the bytes
+// of every file it pulls in: motions (trees' and performers'), calibrations, mappings, palettes,
+// material files, opacity masks and the environment map. The app folds in the software version
 // (render_plan.cpp).
 std::string content_hash(const toml::table& table_after_defines, const Scene& scene);
 // The part the simulation depends on (Scene::animation_hash, in the cache header): the

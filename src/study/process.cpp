@@ -51,7 +51,9 @@ int wait_for(pid_t pid) {
 }  // namespace
 
 int run_process(const std::vector<std::string>& argv, bool quiet) {
-    return wait_for(spawn(argv, quiet ? -2 : -1, quiet));
+    // A child's stdout (render's "Saved:" lines) goes to our stderr: `study make` prints its
+    // JSON summary on stdout, and that must stay parseable.
+    return wait_for(spawn(argv, quiet ? -2 : STDERR_FILENO, quiet));
 }
 
 int run_process_output(const std::vector<std::string>& argv, std::string& out) {

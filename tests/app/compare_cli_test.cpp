@@ -244,8 +244,7 @@ TEST(CompareCli, SceneModeWritesMosaicsCsvAndSummary) {
     for (const auto& e : fs::recursive_directory_iterator(out))
         EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 
-    // A frame that says another renderer made it is not current for this condition:
-    // render --skip-existing renders it again (the renderer is part of the check).
+    // A frame that says another renderer made it is not compared as this condition.
     const fs::path frame = out / "path" / "tiny.0000.exr";
     {
         OIIO::ImageBuf buf(frame.string());
@@ -255,11 +254,11 @@ TEST(CompareCli, SceneModeWritesMosaicsCsvAndSummary) {
     }
     fs::rename(out / "relabelled.exr", frame);
     r = test::run_cli(args);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.err.find("Skipped: '" + frame.string()), std::string::npos) << r.err;
-    OIIO::ImageBuf again(frame.string());
-    ASSERT_TRUE(again.read(0, 0, true));
-    EXPECT_EQ(again.spec().get_string_attribute("renderer"), "path");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("iamatree: error: " + frame.string() +
+                         ": rendered by 'raster' but condition 'path' expects 'path'"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(CompareCli, SceneModeRejectsUnavailableAndUnknownConditions) {

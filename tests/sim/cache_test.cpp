@@ -70,9 +70,9 @@ TEST(Cache, BrokenFilesAreNamedErrors) {
     };
     EXPECT_NE(error(bytes.substr(0, bytes.size() - 20)).find("bad.cache"), std::string::npos);
     EXPECT_NE(error("hello world, not a cache").find("not an iamatree cache"), std::string::npos);
-    std::string v2 = bytes;
-    v2[8] = 2;
-    EXPECT_NE(error(v2).find("version 2"), std::string::npos);
+    std::string v1 = bytes;  // the format before the animation hash
+    v1[8] = 1;
+    EXPECT_NE(error(v1).find("version 1 is not supported"), std::string::npos) << error(v1);
     std::string flipped = bytes;
     flipped[100] ^= 1;
     EXPECT_NE(error(flipped).find("checksum"), std::string::npos);
