@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/plot_files.h"
 #include "descriptors/descriptor_table.h"
 
 extern char** environ;
@@ -124,8 +125,19 @@ void write_plots(const std::vector<PlotSeries>& series, const std::string& out_d
         for (const auto& [tmp, target] : renames) fs::remove(tmp);
         throw_internal_error("gnuplot failed on " + script.string() + " (see its messages above)");
     }
-    for (const auto& [tmp, target] : renames) fs::rename(tmp, target);
     fs::remove(script);
+    // gnuplot exits 0 even when cairo could not write (a full disk): every figure is checked
+    // before any is renamed, so no empty or cut figure reaches its final name.
+    for (const auto& [tmp, target] : renames) {
+        const bool whole = tmp.extension() == ".png" ? png_complete(tmp) : pdf_complete(tmp);
+        if (!whole) {
+            for (const auto& [t, unused] : renames) fs::remove(t);
+            throw_input_error(target.string(), 0,
+                              "gnuplot did not write a complete figure (disk full?); no figure "
+                              "was kept");
+        }
+    }
+    for (const auto& [tmp, target] : renames) fs::rename(tmp, target);
 }
 
 }  // namespace iamatree::descriptors

@@ -17,17 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string tail_of(const fs::path& file, std::size_t n) {
-    std::ifstream in(file, std::ios::binary | std::ios::ate);
-    if (!in) return {};
-    const auto size = static_cast<std::size_t>(in.tellg());
-    const std::size_t take = std::min(size, n);
-    std::string s(take, '\0');
-    in.seekg(static_cast<std::streamoff>(size - take));
-    in.read(s.data(), static_cast<std::streamsize>(take));
-    return s;
-}
-
 // gnuplot single-quoted string: only ' needs escaping (doubled).
 std::string quoted(const std::string& s) {
     std::string q = "'";
@@ -107,15 +96,6 @@ std::string chart_script(const Design& d, const std::string& emotion, const fs::
 }
 
 }  // namespace
-
-bool png_complete(const fs::path& file) {
-    static const std::string iend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
-    return tail_of(file, 12) == iend;
-}
-
-bool pdf_complete(const fs::path& file) {
-    return tail_of(file, 1024).find("%%EOF") != std::string::npos;
-}
 
 void write_valence_arousal_charts(const Design& d, const StudyAnalysis& a, const fs::path& dir) {
     const fs::path out = fs::absolute(dir);

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include "core/plot_files.h"
+
 namespace iamatree::study {
 
 struct Design;
@@ -15,8 +17,6 @@ struct StudyAnalysis;
 void write_valence_arousal_charts(const Design& d, const StudyAnalysis& a,
                                   const std::filesystem::path& out_dir);
 
-// True when the file is a complete PNG (last chunk IEND) / PDF (%%EOF in its last 1 KiB).
-bool png_complete(const std::filesystem::path& file);
-bool pdf_complete(const std::filesystem::path& file);
+// png_complete / pdf_complete: core/plot_files.h.
 
 }  // namespace iamatree::study

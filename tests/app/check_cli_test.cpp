@@ -139,5 +139,38 @@ TEST(CheckCli, FullDiskIsExit2AndLeavesNoFrame) {
     EXPECT_EQ(left, 0u) << "no frame and no temporary on the full disk";
 }
 
+// analyze --plot on a full disk: gnuplot exits 0 when cairo cannot write, so the figures are
+// checked (PNG IEND, PDF %%EOF) before any is renamed: exit 2, no figure at a final name.
+TEST(CheckCli, FullDiskPlotsAreExit2AndLeaveNoFigure) {
+    const fs::path dir = test::temp_dir();
+    ASSERT_EQ(test::run_cli(
+                  {"synth", "--emotion", "happy", "--seconds", "1", "-o", (dir / "m.bvh").string()})
+                  .exit_code,
+              0);
+    const fs::path small = dir / "small";
+    fs::create_directories(small);
+    if (std::system(
+            ("mount -t tmpfs -o size=200k tmpfs '" + small.string() + "' 2>/dev/null").c_str()) !=
+        0)
+        GTEST_SKIP() << "cannot mount a small tmpfs here (needs root and mount permission)";
+    const auto r =
+        test::run_cli({"analyze", (dir / "m.bvh").string(), "-o", small.string(), "--plot"});
+    std::size_t figures = 0;
+    if (fs::exists(small / "plots"))
+        for (const auto& e : fs::directory_iterator(small / "plots")) {
+            const std::string n = e.path().filename().string();
+            if (n.find(".tmp") == std::string::npos &&
+                (e.path().extension() == ".png" || e.path().extension() == ".pdf"))
+                ++figures;
+        }
+    std::size_t temporaries = 0;
+    for (const auto& e : fs::recursive_directory_iterator(small))
+        if (e.path().filename().string().find(".tmp") != std::string::npos) ++temporaries;
+    std::system(("umount '" + small.string() + "'").c_str());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(figures, 0u) << "no figure at a final name on the full disk";
+    EXPECT_EQ(temporaries, 0u);
+}
+
 }  // namespace
 }  // namespace iamatree
