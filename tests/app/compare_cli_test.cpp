@@ -16,11 +16,6 @@ namespace fs = std::filesystem;
 namespace iamatree {
 namespace {
 
-fs::path write(const fs::path& path, const std::string& text) {
-    write_file_atomically(path, text);  // creates the parent directories
-    return path;
-}
-
 // Ground, sky and sun: noisy enough at 2 spp for two seeds to differ.
 const char* kTinyScene = R"(
 [camera]
@@ -39,7 +34,7 @@ spp = 2
 // Renders the tiny scene with `seed` to DIR/NAME.exr (+ .png beside it).
 fs::path render_tiny(const fs::path& dir, const std::string& name, int seed,
                      const std::string& res = "40x24") {
-    const fs::path scene = write(dir / "tiny.toml", kTinyScene);
+    const fs::path scene = test::write_text(dir / "tiny.toml", kTinyScene);
     const fs::path out = dir / (name + ".exr");
     const auto r = test::run_cli({"render", scene.string(), "-o", out.string(), "--seed",
                                   std::to_string(seed), "--res", res, "--progress", "none"});
@@ -166,7 +161,7 @@ TEST(CompareCli, BadInputsExitWith2AndNameTheFile) {
     EXPECT_NE(r.err.find("iamatree: error: " + missing.string() + ": "), std::string::npos)
         << r.err;
 
-    const fs::path garbage = write(dir / "garbage.exr", "not an image at all\n");
+    const fs::path garbage = test::write_text(dir / "garbage.exr", "not an image at all\n");
     r = test::run_cli({"compare", garbage.string(), a.string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("iamatree: error: " + garbage.string() + ": "), std::string::npos)
@@ -194,7 +189,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 TEST(CompareCli, SceneModeWritesMosaicsCsvAndSummary) {
     const fs::path dir = test::temp_dir();
-    const fs::path scene = write(dir / "tiny.toml", kTinyScene);
+    const fs::path scene = test::write_text(dir / "tiny.toml", kTinyScene);
     const fs::path out = dir / "cmp";
     // Two conditions of the path tracer (another sample count): the test device of
     // docs/COMPARE.md until the raster renderer is there.
@@ -263,7 +258,7 @@ TEST(CompareCli, SceneModeWritesMosaicsCsvAndSummary) {
 
 TEST(CompareCli, SceneModeRejectsUnavailableAndUnknownConditions) {
     const fs::path dir = test::temp_dir();
-    const fs::path scene = write(dir / "tiny.toml", kTinyScene);
+    const fs::path scene = test::write_text(dir / "tiny.toml", kTinyScene);
     const std::string out = (dir / "cmp").string();
     auto run = [&](const std::string& conditions) {
         return test::run_cli(

@@ -13,12 +13,6 @@ namespace fs = std::filesystem;
 namespace iamatree {
 namespace {
 
-fs::path write(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path;
-}
-
 std::string happy() { return (test::source_dir() / "motions/happy.bvh").string(); }
 
 const char* kCameraAndRender =
@@ -28,7 +22,7 @@ const char* kCameraAndRender =
 void expect_input_error(const std::string& body, const std::string& where,
                         const std::string& what) {
     const fs::path dir = test::temp_dir();
-    const fs::path scene = write(dir / "bad.toml", body);
+    const fs::path scene = test::write_text(dir / "bad.toml", body);
     const auto r = test::run_cli({"render", scene.string(), "-o", (dir / "x.png").string()});
     EXPECT_EQ(r.exit_code, 2) << body << "\n" << r.err;
     EXPECT_NE(r.err.find("iamatree: error: " + scene.string() + where), std::string::npos) << r.err;
@@ -50,7 +44,7 @@ TEST(PerformerCli, BadPerformerSectionsExitTwoWithTheLine) {
 
 TEST(PerformerCli, APerformerAloneSetsTheLengthAndRendersInBothRenderers) {
     const fs::path dir = test::temp_dir();
-    const fs::path scene = write(
+    const fs::path scene = test::write_text(
         dir / "alone.toml", "[[performer]]\nmotion = \"" + happy() + "\"\n" + kCameraAndRender);
     // happy.bvh: 4800 frames at 200 Hz -> 600 output frames at 25 fps, the middle one by default.
     const auto list = test::run_cli({"render", scene.string(), "--list-frames"});

@@ -11,12 +11,6 @@ namespace fs = std::filesystem;
 namespace iamatree {
 namespace {
 
-fs::path write(const fs::path& path, const std::string& text) {
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path;
-}
-
 bool starts_with_bytes(const fs::path& p, const std::string& magic) {
     if (!fs::exists(p)) return false;
     return read_file(p).rfind(magic, 0) == 0;
@@ -50,7 +44,7 @@ std::string tree_scene(const fs::path& motion) {
 
 TEST(RenderCli, RendersATinySceneToExrAndPng) {
     const fs::path dir = test::temp_dir();
-    const fs::path scene = write(dir / "tiny.toml", kEmptyScene);
+    const fs::path scene = test::write_text(dir / "tiny.toml", kEmptyScene);
     const auto r =
         test::run_cli({"render", scene.string(), "-o", (dir / "out/tiny.exr").string(),
                        "--stats-json", (dir / "stats.json").string(), "--progress", "lines"});
@@ -68,7 +62,7 @@ TEST(RenderCli, RendersATinySceneToExrAndPng) {
 
 TEST(RenderCli, FrameRangesUsePaddedPatternsAndSkipExisting) {
     const fs::path dir = test::temp_dir();
-    const fs::path scene = write(dir / "tiny.toml", kEmptyScene);
+    const fs::path scene = test::write_text(dir / "tiny.toml", kEmptyScene);
     const std::string out = (dir / "seq/shot.exr").string();
     auto r =
         test::run_cli({"render", scene.string(), "--frames", "1-3x2", "-o", out, "--res", "16x12"});
@@ -87,7 +81,7 @@ TEST(RenderCli, FrameRangesUsePaddedPatternsAndSkipExisting) {
 }
 
 TEST(RenderCli, ListFramesPrintsTheCanonicalRange) {
-    const fs::path scene = write(test::temp_dir() / "tiny.toml", kEmptyScene);
+    const fs::path scene = test::write_text(test::temp_dir() / "tiny.toml", kEmptyScene);
     const auto r =
         test::run_cli({"render", scene.string(), "--frames", "1,2,3,10-20:5", "--list-frames"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -96,13 +90,13 @@ TEST(RenderCli, ListFramesPrintsTheCanonicalRange) {
 
 TEST(RenderCli, BadInputExitsTwoWithFileAndLine) {
     const fs::path dir = test::temp_dir();
-    const fs::path bad = write(dir / "bad.toml", "[render]\nwidth = 32\nsamples = 4\n");
+    const fs::path bad = test::write_text(dir / "bad.toml", "[render]\nwidth = 32\nsamples = 4\n");
     auto r = test::run_cli({"render", bad.string()});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("bad.toml:3: unknown key 'render.samples'"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("unknown key"), std::string::npos) << r.err;
 
-    const fs::path scene = write(dir / "tiny.toml", kEmptyScene);
+    const fs::path scene = test::write_text(dir / "tiny.toml", kEmptyScene);
     r = test::run_cli({"render", scene.string(), "--frames", "9-1"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("frames"), std::string::npos) << r.err;
@@ -121,7 +115,7 @@ TEST(RenderCli, RendersATreeFromTheDemoPerformance) {
     const fs::path motion = test::source_dir() / "motions/happy.bvh";
     if (!fs::exists(motion)) GTEST_SKIP() << "motions/happy.bvh not in the repository yet";
     const fs::path dir = test::temp_dir();
-    const fs::path scene = write(dir / "tree.toml", tree_scene(motion));
+    const fs::path scene = test::write_text(dir / "tree.toml", tree_scene(motion));
     const auto r = test::run_cli({"render", scene.string(), "-o", (dir / "tree.exr").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(starts_with_bytes(dir / "tree.exr", kExrMagic));
@@ -133,7 +127,7 @@ TEST(RenderCli, ExportsObjAndEmbreeXml) {
     const fs::path dir = test::temp_dir();
     const bool with_tree = fs::exists(motion);
     const fs::path scene =
-        write(dir / "s.toml", with_tree ? tree_scene(motion) : std::string(kEmptyScene));
+        test::write_text(dir / "s.toml", with_tree ? tree_scene(motion) : std::string(kEmptyScene));
     auto r = test::run_cli({"export", scene.string(), "--frame", "10", "--format", "obj", "-o",
                             (dir / "obj").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;

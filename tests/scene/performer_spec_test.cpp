@@ -10,29 +10,14 @@
 #include "core/error.h"
 #include "scene/performer_mesh.h"
 #include "scene/scene.h"
+#include "scene/section_fixture.h"
 #include "support/test_support.h"
 
 namespace iamatree::scene {
 namespace {
 
-struct Fixture {
-    std::filesystem::path dir = test::temp_dir();
-    Fixture() { std::ofstream(dir / "m.bvh") << "HIERARCHY\n"; }
-    PerformerSpec parse(const std::string& text) {
-        doc = parse_toml_string(text, (dir / "s.toml").string());
-        const auto tables = doc.root().table_array("performer");
-        if (tables.empty()) throw std::runtime_error("no performer");
-        return parse_performer_spec(tables[0], dir.string());
-    }
-    std::string error(const std::string& text) {
-        try {
-            parse(text);
-        } catch (const Error& e) {
-            return e.what();
-        }
-        return "";
-    }
-    TomlDocument doc;
+struct Fixture : test_support::SectionFixture<PerformerSpec> {
+    Fixture() : SectionFixture("performer", parse_performer_spec) {}
 };
 
 TEST(PerformerSpec, MinimalPerformerGetsTheDefaults) {

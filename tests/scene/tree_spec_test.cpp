@@ -6,29 +6,14 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "scene/section_fixture.h"
 #include "support/test_support.h"
 
 namespace iamatree::scene {
 namespace {
 
-struct Fixture {
-    std::filesystem::path dir = test::temp_dir();
-    Fixture() { std::ofstream(dir / "m.bvh") << "HIERARCHY\n"; }
-    TreeSpec parse(const std::string& text) {
-        doc = parse_toml_string(text, (dir / "s.toml").string());
-        const auto trees = doc.root().table_array("tree");
-        if (trees.empty()) throw std::runtime_error("no tree");
-        return parse_tree_spec(trees[0], dir.string());
-    }
-    std::string error(const std::string& text) {
-        try {
-            parse(text);
-        } catch (const Error& e) {
-            return e.what();
-        }
-        return "";
-    }
-    TomlDocument doc;
+struct Fixture : test_support::SectionFixture<TreeSpec> {
+    Fixture() : SectionFixture("tree", parse_tree_spec) {}
 };
 
 TEST(TreeSpec, MinimalTreeGetsTheDefaults) {

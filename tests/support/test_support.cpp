@@ -29,6 +29,12 @@ fs::path source_dir() {
     return fs::path(env ? env : IAT_DEFAULT_SOURCE_DIR);
 }
 
+std::filesystem::path write_text(const std::filesystem::path& path, const std::string& text) {
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream(path) << text;
+    return path;
+}
+
 fs::path temp_dir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "test";

@@ -15,6 +15,8 @@ std::optional<std::filesystem::path> shared_dir();
 std::filesystem::path source_dir();
 // A fresh, empty directory under the build tree, unique per test.
 std::filesystem::path temp_dir();
+// Writes `text` to `path` (creating its parent directories) and returns `path`.
+std::filesystem::path write_text(const std::filesystem::path& path, const std::string& text);
 
 struct CliResult {
     int exit_code = -1;  // -1 if killed by a signal
