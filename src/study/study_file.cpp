@@ -13,11 +13,17 @@ namespace fs = std::filesystem;
 namespace {
 
 // Study ids end up in file names and URLs: keep them to [a-z0-9_-].
-void check_identifier(const TomlTable& t, const std::string& key, const std::string& value) {
+// The required name `key` of one table of a [[list]]: a valid identifier, not seen before in
+// the list (`what` names the list in the message: "emotion", "chunk").
+std::string unique_identifier(const TomlTable& t, const std::string& key, const std::string& what,
+                              std::set<std::string>& seen) {
+    const std::string value = t.required_string(key);
     bool ok = !value.empty() && value.size() <= 40;
     for (char c : value)
         ok = ok && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-');
     if (!ok) t.fail(key, "'" + value + "' is not a valid name (expected 1-40 of a-z 0-9 _ -)");
+    if (!seen.insert(value).second) t.fail(key, what + " '" + value + "' is listed twice");
+    return value;
 }
 
 fs::path resolve(const fs::path& base, const std::string& p) {
@@ -75,10 +81,7 @@ Study parse_study(const std::string& text, const fs::path& path) {
     std::set<std::string> emotions;
     for (const TomlTable& m : root.table_array("motion")) {
         MotionSpec spec;
-        spec.emotion = m.required_string("emotion");
-        check_identifier(m, "emotion", spec.emotion);
-        if (!emotions.insert(spec.emotion).second)
-            m.fail("emotion", "emotion '" + spec.emotion + "' is listed twice");
+        spec.emotion = unique_identifier(m, "emotion", "emotion", emotions);
         if (m.has("motion") == m.has("scene"))
             m.fail("", "give exactly one of 'motion' (a BVH/C3D file) or 'scene' (a scene file)");
         if (m.has("motion")) spec.motion = existing_file(m, "motion", base);
@@ -96,10 +99,7 @@ Study parse_study(const std::string& text, const fs::path& path) {
     std::set<std::string> chunk_names;
     for (const TomlTable& c : root.table_array("chunk")) {
         ChunkSpec spec;
-        spec.name = c.required_string("name");
-        check_identifier(c, "name", spec.name);
-        if (!chunk_names.insert(spec.name).second)
-            c.fail("name", "chunk '" + spec.name + "' is listed twice");
+        spec.name = unique_identifier(c, "name", "chunk", chunk_names);
         spec.start_s = c.required_number("start_s", 0.0, 1e6);
         spec.end_s = c.required_number("end_s", 0.0, 1e6);
         if (spec.end_s <= spec.start_s) c.fail("end_s", "must be after start_s");
