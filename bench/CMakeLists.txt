@@ -41,3 +41,8 @@ target_link_libraries(image_rmse PRIVATE iamatree::image iat_warnings)
 set_target_properties(anchor_spp image_rmse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 # Image metrics of `iamatree compare` (docs/PERFORMANCE.md ## compare).
 iat_add_bench(bench_compare SOURCES compare_bench.cpp DEPS iamatree::image)
+# bench/scale/run.sh: what a cache holds, its version-2 size, the cost of reading one frame.
+add_executable(cache_stats cache_stats.cpp)
+target_include_directories(cache_stats PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cache_stats PRIVATE iamatree::sim iat_warnings)
+set_target_properties(cache_stats PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

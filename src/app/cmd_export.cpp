@@ -7,6 +7,7 @@
 
 #include "app/cli_choice.h"
 #include "app/commands.h"
+#include "app/cost_limits.h"
 #include "app/render_common.h"
 #include "core/error.h"
 #include "core/log.h"
@@ -33,10 +34,13 @@ int run_export(const ExportOptions& o) {
     const std::string scene_path = o.scene.empty() ? default_scene_path() : o.scene;
     const scene::Scene scene = scene::load_scene(scene_path, o.defines);
     std::optional<pipeline::SceneAnimation> animation;
-    if (!o.cache.empty())
+    if (!o.cache.empty()) {
+        check_cache_file_limit(o.cache, CostLimits{});
         animation = pipeline::SceneAnimation::read_cache(o.cache);
-    else if (!scene.trees.empty())
-        animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
+    } else if (!scene.trees.empty()) {
+        animation = pipeline::SceneAnimation::simulate(
+            scene.trees, checked_animation_options(scene, scene.render.fps, CostLimits{}));
+    }
     const int frame_count = animation ? animation->frame_count() : 0;
     int frame = 0;
     if (o.frame)

@@ -43,8 +43,8 @@ int run_simulate(const SimulateOptions& o) {
     if (scene.trees.empty())
         throw_input_error(scene.file, 0, "no [[tree]] table (a scene needs at least one tree)");
     check_leaf_limit(scene, o.limits);
-    pipeline::AnimationOptions options;
-    options.fps = o.fps.value_or(scene.render.fps);
+    const pipeline::AnimationOptions options =
+        checked_animation_options(scene, o.fps.value_or(scene.render.fps), o.limits);
     pipeline::SceneAnimation anim = pipeline::SceneAnimation::simulate(scene.trees, options);
     // render --cache checks it (and the tree count and fps) against its scene.
     anim.set_animation_hash(versioned_hash(scene.animation_hash));
@@ -80,6 +80,10 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                     "Override a scene value, e.g. -D tree[0].seed=7 (repeatable)");
     sub->add_option("--max-leaves", opts->limits.max_leaves,
                     "Refuse scenes that could keep more leaves alive (default 20000000)")
+        ->check(CLI::PositiveNumber);
+    sub->add_option("--max-cache-gib", opts->limits.max_cache_gib,
+                    "Refuse animations whose cache could exceed this (GiB, estimated before "
+                    "simulating; default 2)")
         ->check(CLI::PositiveNumber);
     sub->callback([&exit_code, opts] { exit_code = run_simulate(*opts); });
 }

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <system_error>
 
 #include "core/error.h"
+#include "sim/cache.h"
 #include "sim/leaves.h"
 
 namespace iamatree::app {
@@ -69,6 +72,48 @@ void check_leaf_limit(const scene::Scene& scene, const CostLimits& limits) {
                           ") (expected at most " + std::to_string(limits.max_leaves) +
                           ": lower [tree.leaves] rate_max or lifetime_s, or raise the limit "
                           "with --max-leaves N)");
+}
+
+namespace {
+double cache_limit_bytes(const CostLimits& limits) {
+    return limits.max_cache_gib * double(1ull << 30);
+}
+}  // namespace
+
+void check_cache_limit(const scene::Scene& scene, const pipeline::AnimationPlan& plan,
+                       const CostLimits& limits) {
+    const auto bytes =
+        static_cast<double>(sim::cache_size_bound(plan.trees, plan.frames, plan.births_bound));
+    if (bytes <= cache_limit_bytes(limits)) return;
+    throw_input_error(
+        scene.file, 0,
+        "the animation's cache (" + std::to_string(plan.trees) + " tree(s) × " +
+            std::to_string(plan.frames) + " frames × " + std::to_string(sim::kCacheTreeStateBytes) +
+            " bytes of tree state, + up to " + std::to_string(plan.births_bound) +
+            " leaf births × " + std::to_string(sim::kCacheBirthBytes) + " bytes) could take " +
+            gib(bytes) + " (expected at most " + gib(cache_limit_bytes(limits)) +
+            ": fewer trees, shorter motions, a lower [tree.leaves] rate_max or --fps, or raise "
+            "the limit with --max-cache-gib G)");
+}
+
+void check_cache_file_limit(const std::string& path, const CostLimits& limits) {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec || static_cast<double>(size) <= cache_limit_bytes(limits)) return;  // open() reports
+    throw_input_error(path, 0,
+                      "the cache is " + gib(static_cast<double>(size)) + " (expected at most " +
+                          gib(cache_limit_bytes(limits)) +
+                          ": raise the limit with --max-cache-gib G)");
+}
+
+pipeline::AnimationOptions checked_animation_options(const scene::Scene& scene, double fps,
+                                                     const CostLimits& limits) {
+    pipeline::AnimationOptions options;
+    options.fps = fps;
+    options.before_simulating = [&scene, limits](const pipeline::AnimationPlan& plan) {
+        check_cache_limit(scene, plan, limits);
+    };
+    return options;
 }
 
 }  // namespace iamatree::app

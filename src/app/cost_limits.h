@@ -5,7 +5,9 @@
 // the option that raises the limit. The motion's duration is checked by the analysis itself
 // (descriptors/analysis_limits.h, `--max-duration`).
 #include <cstdint>
+#include <string>
 
+#include "pipeline/scene_animation.h"
 #include "scene/scene.h"
 
 namespace iamatree::app {
@@ -13,6 +15,9 @@ namespace iamatree::app {
 struct CostLimits {
     double max_film_gib = 4.0;              // --max-film-gib
     std::uint64_t max_leaves = 20'000'000;  // --max-leaves: live leaves over all trees
+    // --max-cache-gib: one limit for the cache simulate writes, the one render/export --cache
+    // read, and the same records an in-process render keeps in memory.
+    double max_cache_gib = 2.0;
 };
 
 // Bytes of the film and its output copy per pixel: beauty RGBA, albedo and normal (3 floats
@@ -30,5 +35,16 @@ std::uint64_t peak_leaf_bound(const scene::Scene& scene);
 // Throw a located input error (exit 2) when the estimate exceeds the limit.
 void check_film_limit(const scene::Scene& scene, const CostLimits& limits);
 void check_leaf_limit(const scene::Scene& scene, const CostLimits& limits);
+
+// The cache's size bound from the plan (trees × frames × tree-state record + births bound ×
+// birth record, sim/cache.h cache_size_bound), known after the analysis and before the first
+// simulation step; a located error naming --max-cache-gib above the limit.
+void check_cache_limit(const scene::Scene& scene, const pipeline::AnimationPlan& plan,
+                       const CostLimits& limits);
+// A cache file larger than the limit is refused before it is opened.
+void check_cache_file_limit(const std::string& path, const CostLimits& limits);
+// AnimationOptions for `scene` at `fps` with check_cache_limit as the pre-simulation hook.
+pipeline::AnimationOptions checked_animation_options(const scene::Scene& scene, double fps,
+                                                     const CostLimits& limits);
 
 }  // namespace iamatree::app

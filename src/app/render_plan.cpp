@@ -131,11 +131,13 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     // so frames do not depend on where a farm splits the range.
     const auto t_sim = std::chrono::steady_clock::now();
     if (!o.cache.empty()) {
+        check_cache_file_limit(o.cache, o.limits);
         plan.animation = pipeline::SceneAnimation::read_cache(o.cache);
         check_cache_matches(*plan.animation, scene, o.cache);
     } else if (!scene.trees.empty()) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
-        plan.animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
+        plan.animation = pipeline::SceneAnimation::simulate(
+            scene.trees, checked_animation_options(scene, scene.render.fps, o.limits));
     }
     if (!scene.performers.empty())
         plan.performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);

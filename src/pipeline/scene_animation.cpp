@@ -18,8 +18,13 @@
 namespace iamatree::pipeline {
 
 SceneAnimation::SceneAnimation(double fps, double rate_hz, std::vector<sim::TreeInfo> trees,
-                               std::vector<sim::FrameState> frames)
-    : m_fps(fps), m_rate_hz(rate_hz), m_trees(std::move(trees)), m_frames(std::move(frames)) {}
+                               std::vector<sim::FrameRecord> records)
+    : m_fps(fps),
+      m_rate_hz(rate_hz),
+      m_trees(std::move(trees)),
+      m_records(std::make_shared<sim::MemoryFrames>(std::move(records), rate_hz)) {
+    m_frames = m_records;
+}
 
 namespace {
 
@@ -82,20 +87,39 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     }
 
     // 4. Step all trees; sample the output frames. The longest motion sets the length; shorter
-    // ones hold their last controls.
+    // ones hold their last controls. Each frame records the trees' states and the leaves born
+    // since the previous frame (sim/frame_record.h): memory grows with births, not frames x
+    // live leaves.
     std::int64_t total_steps = 0;
     for (const auto& s : sims) total_steps = std::max(total_steps, s.natural_steps());
     const int frames =
         static_cast<int>(std::floor(static_cast<double>(total_steps) * options.fps / rate + 1e-9)) +
         1;
-    std::vector<sim::FrameState> states;
-    states.reserve(static_cast<std::size_t>(frames));
+    if (options.before_simulating) {
+        AnimationPlan plan;
+        plan.trees = trees.size();
+        plan.frames = static_cast<std::uint64_t>(frames);
+        for (const scene::TreeSpec& spec : trees)  // emission adds at most rate_max dt a step
+            plan.births_bound +=
+                sim::kBranchCount *
+                (static_cast<std::uint64_t>(
+                     std::ceil(spec.leaves.rate_max * static_cast<double>(total_steps) / rate)) +
+                 1);
+        options.before_simulating(plan);
+    }
+    for (const auto& s : sims)
+        if (s.dt() != 1.0 / rate)
+            throw_internal_error("a tree's time step differs from 1 / the analysis rate");
+    std::vector<sim::FrameRecord> records;
+    records.reserve(static_cast<std::size_t>(frames));
+    sim::LiveWindow window;
+    std::uint64_t births = 0;
     for (int f = 0; f < frames; ++f) {
         const std::int64_t target = step_of_frame(f, rate, options.fps);
-        sim::FrameState fs;
-        fs.frame = f;
-        fs.step = target;
-        fs.time_s = static_cast<double>(target) / rate;
+        sim::FrameRecord rec;
+        rec.frame = f;
+        rec.step = target;
+        rec.time_s = static_cast<double>(target) / rate;
         for (std::size_t i = 0; i < sims.size(); ++i) {
             try {
                 while (sims[i].step_index() < target) sims[i].step();
@@ -104,59 +128,77 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
                                                    e.message() + " (scene line " +
                                                    std::to_string(trees[i].source_line) + ")");
             }
-            sim::TreeState ts = sims[i].state();
-            for (sim::LeafState& l : ts.leaves)
+            rec.trees.push_back(sims[i].state(/*with_leaves=*/false));
+            std::vector<sim::LeafBirth> born = sims[i].take_births();
+            for (sim::LeafBirth& b : born) {
+                sim::LeafState& l = b.born;
                 l.albedo = Vec3f(color::leaf_albedo(palettes[i], l.hue_control, l.value_control));
-            fs.trees.push_back(std::move(ts));
+                if (!sim::all_finite(l))
+                    throw_internal_error("frame " + std::to_string(f) +
+                                         " has a non-finite leaf after the stability guard");
+            }
+            births += born.size();
+            rec.births.push_back(std::move(born));
         }
-        if (!sim::all_finite(fs))
+        sim::FrameState check;
+        check.trees = rec.trees;
+        if (!sim::all_finite(check))
             throw_internal_error("frame " + std::to_string(f) +
                                  " has non-finite values after the stability guard");
-        states.push_back(std::move(fs));
+        rec.first_live_frame = window.add(rec);
+        records.push_back(std::move(rec));
     }
     std::size_t peak = 0;
     for (const auto& s : sims) peak += s.leaves().peak_live();
     inform("simulated " + std::to_string(trees.size()) + " tree(s), " +
            std::to_string(total_steps) + " steps at " + std::to_string(static_cast<int>(rate)) +
-           " Hz, " + std::to_string(frames) + " frames; peak live leaves " + std::to_string(peak));
-    return SceneAnimation(options.fps, rate, std::move(infos), std::move(states));
+           " Hz, " + std::to_string(frames) + " frames; peak live leaves " + std::to_string(peak) +
+           ", " + std::to_string(births) + " leaf births");
+    return SceneAnimation(options.fps, rate, std::move(infos), std::move(records));
 }
 
 SceneAnimation SceneAnimation::read_cache(const std::string& path) {
-    sim::CacheData d = sim::read_cache(path);
-    SceneAnimation a(d.fps, d.rate_hz, std::move(d.trees), std::move(d.frames));
-    a.set_animation_hash(std::move(d.animation_hash));
+    std::shared_ptr<sim::CacheReader> reader = sim::CacheReader::open(path);
+    SceneAnimation a;
+    a.m_fps = reader->header().fps;
+    a.m_rate_hz = reader->header().rate_hz;
+    a.m_trees = reader->header().trees;
+    a.m_animation_hash = reader->header().animation_hash;
+    a.m_frames = std::move(reader);
     return a;
 }
 
 namespace {
-sim::CacheData to_cache(double fps, double rate, const std::vector<sim::TreeInfo>& trees,
-                        const std::vector<sim::FrameState>& frames, const std::string& hash) {
-    sim::CacheData d;
+sim::CacheHeader cache_header(double fps, double rate, const std::vector<sim::TreeInfo>& trees,
+                              const std::string& hash) {
+    sim::CacheHeader d;
     d.animation_hash = hash;
     d.fps = fps;
     d.rate_hz = rate;
     d.trees = trees;
-    d.frames = frames;
     return d;
 }
 }  // namespace
 
 void SceneAnimation::write_cache(const std::string& path) const {
-    sim::write_cache_binary(to_cache(m_fps, m_rate_hz, m_trees, m_frames, m_animation_hash), path);
+    if (!m_records) throw_internal_error("only a simulated animation can be written as a cache");
+    sim::write_cache_binary(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash),
+                            m_records->records(), path);
 }
 
 void SceneAnimation::write_cache_json(const std::string& path) const {
-    sim::write_cache_json(to_cache(m_fps, m_rate_hz, m_trees, m_frames, m_animation_hash), path);
+    if (!m_frames) throw_internal_error("writing an empty animation");
+    sim::write_cache_json(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash), *m_frames,
+                          path);
 }
 
-const sim::FrameState& SceneAnimation::state(int frame) const {
+sim::FrameState SceneAnimation::state(int frame) const {
     if (frame < 0 || frame >= frame_count())
         throw_input_error(SourceLoc{}, "frame " + std::to_string(frame) +
                                            " out of range (the animation has " +
                                            std::to_string(frame_count()) + " frames, 0.." +
                                            std::to_string(frame_count() - 1) + ")");
-    return m_frames[static_cast<std::size_t>(frame)];
+    return m_frames->state(frame);
 }
 
 scene::FrameGeometry SceneAnimation::frame_geometry(int frame) const {

@@ -4,17 +4,30 @@
 // calibration file + check_compatible) -> mapping -> sim::TreeSim, sampled at the output fps.
 // Deterministic (no threads), and the cache round-trips it exactly, so a render node can build
 // any frame's FrameGeometry from the cache without re-simulating.
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "scene/frame_geometry.h"
 #include "scene/tree_spec.h"
+#include "sim/frame_record.h"
 #include "sim/frame_state.h"
 
 namespace iamatree::pipeline {
 
+// What a simulation will make, known after the analysis and before any step: enough to
+// estimate its memory and cache size (app/cost_limits.h check_cache_limit).
+struct AnimationPlan {
+    std::uint64_t trees = 0, frames = 0;
+    std::uint64_t births_bound = 0;  // every emitter at rate_max for the whole animation
+};
+
 struct AnimationOptions {
     double fps = 25.0;  // output frames per second
+    // Called with the plan before simulating; throws to refuse (nothing is simulated).
+    std::function<void(const AnimationPlan&)> before_simulating;
 };
 
 class SceneAnimation {
@@ -23,12 +36,14 @@ public:
     // simulation (naming the tree, frame and spring); never returns a broken animation.
     static SceneAnimation simulate(const std::vector<scene::TreeSpec>& trees,
                                    const AnimationOptions& options);
-    // Versioned binary cache (docs/CACHE.md); errors name the file.
+    // Versioned binary cache (docs/CACHE.md); errors name the file. Opens it for random access:
+    // each state(n) reads frame n's record and the births it needs, not the whole file.
     static SceneAnimation read_cache(const std::string& path);
-    void write_cache(const std::string& path) const;       // binary, atomic
+    // Binary, atomic; only for a simulated animation (the records are in memory).
+    void write_cache(const std::string& path) const;
     void write_cache_json(const std::string& path) const;  // for inspection, atomic
 
-    int frame_count() const { return static_cast<int>(m_frames.size()); }
+    int frame_count() const { return m_frames ? m_frames->frame_count() : 0; }
     // The scene's animation hash this animation was made from (stored in the cache header, so
     // render --cache refuses a cache of another scene); "" if unknown.
     const std::string& animation_hash() const { return m_animation_hash; }
@@ -36,21 +51,23 @@ public:
     double fps() const { return m_fps; }
     double rate_hz() const { return m_rate_hz; }
     const std::vector<sim::TreeInfo>& trees() const { return m_trees; }
-    const sim::FrameState& state(int frame) const;  // frame in [0, frame_count)
+    // Frame in [0, frame_count), live leaves rebuilt from their births (sim/frame_record.h).
+    sim::FrameState state(int frame) const;
     // FrameGeometry::trees[i] = the scene's trees[i]; leaves carry `tree`. Material indices are 0
     // (the renderer maps TreeSpec bark/leaf material names).
     scene::FrameGeometry frame_geometry(int frame) const;
 
     // For tools and tests.
     SceneAnimation(double fps, double rate_hz, std::vector<sim::TreeInfo> trees,
-                   std::vector<sim::FrameState> frames);
+                   std::vector<sim::FrameRecord> records);
     SceneAnimation() = default;
 
 private:
     double m_fps = 25.0, m_rate_hz = 200.0;
     std::string m_animation_hash;
     std::vector<sim::TreeInfo> m_trees;
-    std::vector<sim::FrameState> m_frames;
+    std::shared_ptr<const sim::FrameSource> m_frames;
+    std::shared_ptr<const sim::MemoryFrames> m_records;  // simulated: what write_cache writes
 };
 
 }  // namespace iamatree::pipeline

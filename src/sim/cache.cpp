@@ -1,4 +1,4 @@
-// Cache I/O (docs/CACHE.md).
+// Cache I/O, version 3 (docs/CACHE.md).
 #include "sim/cache.h"
 
 #include <bit>
@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/hash.h"
+#include "core/input_file.h"
 
 namespace iamatree::sim {
 
@@ -19,6 +20,10 @@ namespace {
 
 constexpr char kMagic[8] = {'I', 'A', 'T', 'C', 'A', 'C', 'H', 'E'};
 constexpr char kTrailer[8] = {'I', 'A', 'T', 'E', 'N', 'D', '\0', '\0'};
+constexpr std::uint64_t kTrailerBytes = 32;  // magic, header size, index offset, checksum
+constexpr std::uint64_t kIndexEntryBytes = 40;
+constexpr std::uint64_t kMaxString = 4096;
+constexpr std::uint32_t kMaxTrees = 1000;
 
 class Writer {
 public:
@@ -31,6 +36,8 @@ public:
     void vec(const Vec3& v) { put(v.x), put(v.y), put(v.z); }
     void vecf(const Vec3f& v) { put(v.x), put(v.y), put(v.z); }
     void str(const std::string& s) {
+        if (s.size() > kMaxString)
+            throw_internal_error("cache string longer than 4096 bytes: " + s.substr(0, 40));
         put(static_cast<std::uint32_t>(s.size()));
         m_out.append(s);
     }
@@ -41,9 +48,11 @@ private:
     std::string m_out;
 };
 
+// Parses one block read from the file; `base` is its offset in the file, for messages.
 class Reader {
 public:
-    Reader(const std::string& bytes, std::string name) : m_b(bytes), m_name(std::move(name)) {}
+    Reader(const std::string& bytes, const std::string& name, std::uint64_t base)
+        : m_b(bytes), m_name(name), m_base(base) {}
     template <class T>
     T get() {
         need(sizeof(T));
@@ -62,28 +71,25 @@ public:
     }
     std::string str() {
         const auto n = get<std::uint32_t>();
-        if (n > 4096) fail("string of " + std::to_string(n) + " bytes (corrupt cache)");
+        if (n > kMaxString) fail("string of " + std::to_string(n) + " bytes (corrupt cache)");
         need(n);
         std::string s = m_b.substr(m_pos, n);
         m_pos += n;
         return s;
     }
-    void need(std::size_t n) const {
+    void need(std::uint64_t n) const {
         if (m_pos + n > m_b.size())
-            fail("truncated cache (needs " + std::to_string(n) + " more bytes at offset " +
-                 std::to_string(m_pos) + ", file has " + std::to_string(m_b.size()) + ")");
+            fail("corrupt cache (a record needs " + std::to_string(n) + " more bytes at byte " +
+                 std::to_string(m_base + m_pos) + ")");
     }
     std::size_t pos() const { return m_pos; }
-    void seek(std::size_t p) {
-        if (p > m_b.size())
-            fail("frame offset " + std::to_string(p) + " beyond the end of the file");
-        m_pos = p;
-    }
+    bool at_end() const { return m_pos == m_b.size(); }
     [[noreturn]] void fail(const std::string& msg) const { throw_input_error(m_name, 0, msg); }
 
 private:
     const std::string& m_b;
-    std::string m_name;
+    const std::string& m_name;
+    std::uint64_t m_base;
     std::size_t m_pos = 0;
 };
 
@@ -93,83 +99,85 @@ void put_field(Writer& w, double v) { w.put(v); }
 void get_field(Reader& r, Vec3& v) { v = r.vec(); }
 void get_field(Reader& r, double& v) { v = r.get<double>(); }
 
-void put_controls(Writer& w, const ControlSnapshot& c) {
+void put_tree_state(Writer& w, const TreeState& t) {
+    const std::size_t start = w.out().size();
+    for (const Vec3& p : t.particles) w.vec(p);
+    for (const Vec3& v : t.velocities) w.vec(v);
+    for (const SplineState& s : t.splines) w.vec(s.p0), w.vec(s.m0), w.vec(s.p1), w.vec(s.m1);
     mapping::for_each_control_field(
-        [&](mapping::Parameter, auto member) { put_field(w, c.*member); });
+        [&](mapping::Parameter, auto member) { put_field(w, t.controls.*member); });
+    if (w.out().size() - start != kCacheTreeStateBytes)
+        throw_internal_error("a cached tree state is not kCacheTreeStateBytes long");
 }
 
-ControlSnapshot get_controls(Reader& r) {
-    ControlSnapshot c;
+TreeState get_tree_state(Reader& r) {
+    TreeState t;
+    for (Vec3& p : t.particles) p = r.vec();
+    for (Vec3& v : t.velocities) v = r.vec();
+    for (SplineState& s : t.splines) {
+        s.p0 = r.vec();
+        s.m0 = r.vec();
+        s.p1 = r.vec();
+        s.m1 = r.vec();
+    }
     mapping::for_each_control_field(
-        [&](mapping::Parameter, auto member) { get_field(r, c.*member); });
-    return c;
+        [&](mapping::Parameter, auto member) { get_field(r, t.controls.*member); });
+    return t;
 }
 
-void put_frame(Writer& w, const FrameState& f) {
+// Emitter and tree are bits of the id (sim/leaves.h leaf_id); age 0 at birth.
+void put_birth(Writer& w, const LeafBirth& b) {
+    const LeafState& l = b.born;
+    w.put(l.id);
+    w.vec(l.position);
+    w.vec(l.velocity);
+    for (double v : {l.lifetime_s, l.size, l.hue_control, l.value_control}) w.put(v);
+    w.vecf(l.albedo);
+    w.put(b.birth_step);
+    w.put(static_cast<std::uint32_t>(b.death_step - b.birth_step));
+}
+
+LeafBirth get_birth(Reader& r) {
+    LeafBirth b;
+    LeafState& l = b.born;
+    l.id = r.get<std::uint64_t>();
+    l.emitter = static_cast<int>((l.id >> 40) & 0xFF);
+    l.position = r.vec();
+    l.velocity = r.vec();
+    for (double* v : {&l.lifetime_s, &l.size, &l.hue_control, &l.value_control})
+        *v = r.get<double>();
+    l.albedo = r.vecf();
+    b.birth_step = r.get<std::int64_t>();
+    b.death_step = b.birth_step + r.get<std::uint32_t>();
+    return b;
+}
+
+// The TreeStates a record carries, in order: one per tree. (More samples per frame, e.g.
+// shutter open/close for motion blur, are appended here and read back in read_states.)
+void put_states(Writer& w, const FrameRecord& f) {
     w.put(static_cast<std::int32_t>(f.frame));
     w.put(f.time_s);
     w.put(f.step);
-    for (const TreeState& t : f.trees) {
-        for (const Vec3& p : t.particles) w.vec(p);
-        for (const Vec3& v : t.velocities) w.vec(v);
-        for (const SplineState& s : t.splines) w.vec(s.p0), w.vec(s.m0), w.vec(s.p1), w.vec(s.m1);
-        put_controls(w, t.controls);
-        w.put(static_cast<std::uint32_t>(t.leaves.size()));
-        for (const LeafState& l : t.leaves) {
-            w.put(l.id);
-            w.put(static_cast<std::int32_t>(l.emitter));
-            w.vec(l.position);
-            w.vec(l.velocity);
-            for (double v : {l.age_s, l.lifetime_s, l.size, l.hue_control, l.value_control})
-                w.put(v);
-            w.vecf(l.albedo);
-        }
+    w.put(f.first_live_frame);
+    w.put(static_cast<std::uint32_t>(f.trees.size()));
+    for (const TreeState& t : f.trees) put_tree_state(w, t);
+}
+
+void put_births(Writer& w, const FrameRecord& f) {
+    for (const auto& tree : f.births) {
+        w.put(static_cast<std::uint32_t>(tree.size()));
+        for (const LeafBirth& b : tree) put_birth(w, b);
     }
 }
 
-FrameState get_frame(Reader& r, std::size_t tree_count) {
-    FrameState f;
-    f.frame = r.get<std::int32_t>();
-    f.time_s = r.get<double>();
-    f.step = r.get<std::int64_t>();
-    f.trees.resize(tree_count);
-    for (TreeState& t : f.trees) {
-        for (Vec3& p : t.particles) p = r.vec();
-        for (Vec3& v : t.velocities) v = r.vec();
-        for (SplineState& s : t.splines) {
-            s.p0 = r.vec();
-            s.m0 = r.vec();
-            s.p1 = r.vec();
-            s.m1 = r.vec();
-        }
-        t.controls = get_controls(r);
-        const auto n = r.get<std::uint32_t>();
-        r.need(static_cast<std::size_t>(n) * 112);  // bytes per leaf record
-        t.leaves.resize(n);
-        for (LeafState& l : t.leaves) {
-            l.id = r.get<std::uint64_t>();
-            l.emitter = r.get<std::int32_t>();
-            l.position = r.vec();
-            l.velocity = r.vec();
-            for (double* v : {&l.age_s, &l.lifetime_s, &l.size, &l.hue_control, &l.value_control})
-                *v = r.get<double>();
-            l.albedo = r.vecf();
-        }
-    }
-    return f;
-}
-
-}  // namespace
-
-std::string encode_cache(const CacheData& d) {
-    Writer w;
+void put_header(Writer& w, const CacheHeader& d, std::size_t frames) {
     w.raw(kMagic, 8);
     w.put(kCacheVersion);
     w.put(d.fps);
     w.put(d.rate_hz);
     w.str(d.animation_hash);
     w.put(static_cast<std::uint32_t>(d.trees.size()));
-    w.put(static_cast<std::uint32_t>(d.frames.size()));
+    w.put(static_cast<std::uint32_t>(frames));
     for (const TreeInfo& t : d.trees) {
         w.str(t.name);
         w.str(t.bark_material);
@@ -181,50 +189,15 @@ std::string encode_cache(const CacheData& d) {
         for (double r : t.branch_radius_base) w.put(r);
         for (double r : t.branch_radius_tip) w.put(r);
     }
-    // Frame index: byte offset of each frame record (patched below), for random access.
-    const std::size_t index_pos = w.out().size();
-    for (std::size_t i = 0; i < d.frames.size(); ++i) w.put(std::uint64_t{0});
-    for (std::size_t i = 0; i < d.frames.size(); ++i) {
-        const std::uint64_t off = w.out().size();
-        std::memcpy(w.out().data() + index_pos + 8 * i, &off, 8);
-        if (d.frames[i].trees.size() != d.trees.size())
-            throw_internal_error("cache frame " + std::to_string(i) +
-                                 " has the wrong number of trees");
-        put_frame(w, d.frames[i]);
-    }
-    const std::uint64_t sum = fnv1a(w.out());
-    w.raw(kTrailer, 8);
-    w.put(sum);
-    return std::move(w.out());
 }
 
-CacheData decode_cache(const std::string& bytes, const std::string& name) {
-    Reader r(bytes, name);
-    r.need(8);
-    if (std::memcmp(bytes.data(), kMagic, 8) != 0) {
-        if (!bytes.empty() && bytes[0] == '{')
-            r.fail(
-                "this is a JSON cache (for inspection only); write a binary cache with "
-                "'iamatree simulate SCENE' (--format binary)");
-        r.fail("not an iamatree cache (expected the magic IATCACHE)");
-    }
-    r.seek(8);
-    const auto version = r.get<std::uint32_t>();
-    if (version != kCacheVersion)
-        r.fail("cache format version " + std::to_string(version) + " is not supported (expected " +
-               std::to_string(kCacheVersion) + "); re-run 'iamatree simulate'");
-    if (bytes.size() < 16 + 12 || std::memcmp(bytes.data() + bytes.size() - 16, kTrailer, 8) != 0)
-        r.fail("truncated cache (no end marker); re-run 'iamatree simulate'");
-    std::uint64_t sum;
-    std::memcpy(&sum, bytes.data() + bytes.size() - 8, 8);
-    if (sum != fnv1a(std::string_view(bytes).substr(0, bytes.size() - 16)))
-        r.fail("corrupt cache (checksum mismatch)");
-    CacheData d;
+// Header fields after the version; the frame count.
+std::uint32_t get_header(Reader& r, CacheHeader& d) {
     d.fps = r.get<double>();
     d.rate_hz = r.get<double>();
     d.animation_hash = r.str();
     const auto trees = r.get<std::uint32_t>(), frames = r.get<std::uint32_t>();
-    if (!(d.fps > 0 && d.rate_hz > 0) || trees > 1000) r.fail("corrupt cache header");
+    if (!(d.fps > 0 && d.rate_hz > 0) || trees > kMaxTrees) r.fail("corrupt cache header");
     for (std::uint32_t i = 0; i < trees; ++i) {
         TreeInfo t;
         t.name = r.str();
@@ -238,20 +211,239 @@ CacheData decode_cache(const std::string& bytes, const std::string& name) {
         for (double& v : t.branch_radius_tip) v = r.get<double>();
         d.trees.push_back(std::move(t));
     }
-    r.need(static_cast<std::size_t>(frames) * 8);
-    std::vector<std::uint64_t> offsets(frames);
-    for (auto& o : offsets) o = r.get<std::uint64_t>();
-    d.frames.reserve(frames);
-    for (std::uint32_t i = 0; i < frames; ++i) {
-        r.seek(static_cast<std::size_t>(offsets[i]));
-        d.frames.push_back(get_frame(r, trees));
-    }
-    return d;
+    return frames;
 }
 
-void write_cache_binary(const CacheData& data, const std::string& path) {
-    write_file_atomically(path, encode_cache(data));
+// Streams blocks to `out`, keeping the offset.
+struct Sink {
+    std::ostream& out;
+    const std::string& name;
+    std::uint64_t offset = 0;
+    void write(const std::string& bytes) {
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        check();
+        offset += bytes.size();
+    }
+    void check() const {
+        if (!out) throw_input_error(name, 0, "cannot write the cache (disk full?)");
+    }
+};
+
+std::string version_problem(std::uint32_t version) {
+    return "cache format version " + std::to_string(version) +
+           " is not supported (this build reads version " + std::to_string(kCacheVersion) +
+           ", which stores each leaf once at its birth); re-run 'iamatree simulate SCENE' to "
+           "write a new cache";
 }
+
+}  // namespace
+
+std::uint64_t cache_size_bound(std::uint64_t trees, std::uint64_t frames, std::uint64_t births) {
+    const std::uint64_t header =
+        8 + 4 + 16 + (4 + kMaxString) + 8 + trees * (3 * (4 + kMaxString) + 2 * 24 + 2 * 8 + 6 * 8);
+    return header + kTrailerBytes +
+           frames *
+               (kCacheFrameBytes + trees * (kCacheTreeStateBytes + kCacheTreeBirthCountBytes)) +
+           births * kCacheBirthBytes;
+}
+
+void write_cache(const CacheHeader& d, const std::vector<FrameRecord>& records, std::ostream& out,
+                 const std::string& name) {
+    Sink sink{out, name};
+    Writer head;
+    put_header(head, d, records.size());
+    const std::uint64_t header_size = head.out().size();
+    std::uint64_t sum = fnv1a(head.out());
+    sink.write(head.out());
+    Writer index;
+    for (const FrameRecord& f : records) {
+        if (f.trees.size() != d.trees.size() || f.births.size() != d.trees.size())
+            throw_internal_error("cache frame " + std::to_string(f.frame) +
+                                 " has the wrong number of trees");
+        Writer states, births;
+        put_states(states, f);
+        put_births(births, f);
+        index.put(sink.offset);
+        index.put(sink.offset + states.out().size());
+        index.put(sink.offset + states.out().size() + births.out().size());
+        index.put(fnv1a(states.out()));
+        index.put(fnv1a(births.out()));
+        sink.write(states.out());
+        sink.write(births.out());
+    }
+    const std::uint64_t index_offset = sink.offset;
+    sum = fnv1a(index.out(), sum);
+    sink.write(index.out());
+    Writer trailer;
+    trailer.raw(kTrailer, 8);
+    trailer.put(header_size);
+    trailer.put(index_offset);
+    trailer.put(sum);
+    sink.write(trailer.out());
+    out.flush();
+    sink.check();
+}
+
+void write_cache_binary(const CacheHeader& d, const std::vector<FrameRecord>& records,
+                        const std::string& path) {
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw_input_error(tmp.string(), 0, "cannot open for writing");
+        write_cache(d, records, out, path);
+        out.close();
+        if (!out) throw_input_error(path, 0, "cannot write the cache (disk full?)");
+    });
+}
+
+// ------------------------------------------------------------------------------------ reader
+
+struct CacheReader::File {
+    std::ifstream in;
+    std::uint64_t bytes_read = 0;
+};
+
+CacheReader::~CacheReader() = default;
+
+std::string CacheReader::read_range(std::uint64_t offset, std::uint64_t size) const {
+    if (offset > m_file_size || size > m_file_size - offset)
+        throw_input_error(m_path, 0,
+                          "corrupt cache (bytes " + std::to_string(offset) + "+" +
+                              std::to_string(size) + " beyond the end of the file, " +
+                              std::to_string(m_file_size) + " bytes)");
+    std::string bytes(static_cast<std::size_t>(size), '\0');
+    m_file->in.clear();
+    m_file->in.seekg(static_cast<std::streamoff>(offset));
+    m_file->in.read(bytes.data(), static_cast<std::streamsize>(size));
+    if (!m_file->in)
+        throw_input_error(m_path, 0,
+                          "cannot read bytes " + std::to_string(offset) + "+" +
+                              std::to_string(size) + " (file changed or truncated?)");
+    m_file->bytes_read += size;
+    return bytes;
+}
+
+std::uint64_t CacheReader::bytes_read() const {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_file->bytes_read;
+}
+
+std::shared_ptr<CacheReader> CacheReader::open(const std::string& path) {
+    require_regular_file(path);
+    std::shared_ptr<CacheReader> c(new CacheReader());
+    c->m_path = path;
+    c->m_file = std::make_unique<File>();
+    c->m_file->in.open(path, std::ios::binary);
+    if (!c->m_file->in) throw_input_error(path, 0, "cannot open the cache");
+    c->m_file->in.seekg(0, std::ios::end);
+    c->m_file_size = static_cast<std::uint64_t>(c->m_file->in.tellg());
+    auto fail = [&](const std::string& m) { throw_input_error(path, 0, m); };
+
+    const std::string start = c->read_range(0, std::min<std::uint64_t>(c->m_file_size, 12));
+    if (start.size() < 8 || std::memcmp(start.data(), kMagic, 8) != 0) {
+        if (!start.empty() && start[0] == '{')
+            fail(
+                "this is a JSON cache (for inspection only); write a binary cache with "
+                "'iamatree simulate SCENE' (--format binary)");
+        fail("not an iamatree cache (expected the magic IATCACHE)");
+    }
+    if (start.size() < 12) fail("truncated cache (12-byte header incomplete)");
+    std::uint32_t version;
+    std::memcpy(&version, start.data() + 8, 4);
+    if (version != kCacheVersion) fail(version_problem(version));
+
+    const std::string truncated = "truncated cache (no end marker); re-run 'iamatree simulate'";
+    if (c->m_file_size < 12 + kTrailerBytes) fail(truncated);
+    const std::string tail = c->read_range(c->m_file_size - kTrailerBytes, kTrailerBytes);
+    if (std::memcmp(tail.data(), kTrailer, 8) != 0) fail(truncated);
+    Reader t(tail, path, c->m_file_size - kTrailerBytes);
+    t.get<std::uint64_t>();
+    const auto header_size = t.get<std::uint64_t>(), index_offset = t.get<std::uint64_t>(),
+               sum = t.get<std::uint64_t>();
+    const std::uint64_t index_end = c->m_file_size - kTrailerBytes;
+    if (header_size < 12 || header_size > index_offset || index_offset > index_end)
+        fail("corrupt cache (header size or index offset out of range)");
+    const std::string head = c->read_range(0, header_size);
+    const std::string index = c->read_range(index_offset, index_end - index_offset);
+    if (fnv1a(index, fnv1a(head)) != sum) fail("corrupt cache (header or index checksum mismatch)");
+
+    Reader h(head, path, 0);
+    h.get<std::uint64_t>();
+    h.get<std::uint32_t>();
+    const std::uint32_t frames = get_header(h, c->m_header);
+    if (!h.at_end()) fail("corrupt cache (header size)");
+    if (index.size() != std::uint64_t{frames} * kIndexEntryBytes)
+        fail("corrupt cache (the index has " + std::to_string(index.size()) + " bytes for " +
+             std::to_string(frames) + " frames)");
+    Reader ir(index, path, index_offset);
+    std::uint64_t previous_end = header_size;
+    for (std::uint32_t i = 0; i < frames; ++i) {
+        IndexEntry e{};
+        e.states_offset = ir.get<std::uint64_t>();
+        e.births_offset = ir.get<std::uint64_t>();
+        e.births_end = ir.get<std::uint64_t>();
+        e.states_sum = ir.get<std::uint64_t>();
+        e.births_sum = ir.get<std::uint64_t>();
+        if (e.states_offset != previous_end || e.births_offset < e.states_offset ||
+            e.births_end < e.births_offset || e.births_end > index_offset)
+            fail("corrupt cache (frame " + std::to_string(i) + "'s offsets out of range)");
+        previous_end = e.births_end;
+        c->m_index.push_back(e);
+    }
+    return c;
+}
+
+FrameState CacheReader::state(int frame) const {
+    if (frame < 0 || frame >= frame_count())
+        throw_input_error(m_path, 0,
+                          "frame " + std::to_string(frame) + " is not in the cache (frames 0-" +
+                              std::to_string(frame_count() - 1) + ")");
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const std::size_t trees = m_header.trees.size();
+    auto checked = [&](std::uint64_t from, std::uint64_t to, std::uint64_t sum, int f,
+                       const char* what) {
+        std::string b = read_range(from, to - from);
+        if (fnv1a(b) != sum)
+            throw_input_error(m_path, 0,
+                              "corrupt cache (checksum mismatch in frame " + std::to_string(f) +
+                                  "'s " + what + ", bytes " + std::to_string(from) + "-" +
+                                  std::to_string(to) + ")");
+        return b;
+    };
+    const IndexEntry& e = m_index[static_cast<std::size_t>(frame)];
+    const std::string sb = checked(e.states_offset, e.births_offset, e.states_sum, frame, "states");
+    Reader r(sb, m_path, e.states_offset);
+    FrameState out;
+    out.frame = r.get<std::int32_t>();
+    out.time_s = r.get<double>();
+    out.step = r.get<std::int64_t>();
+    const auto first = r.get<std::uint32_t>();
+    const auto count = r.get<std::uint32_t>();
+    if (count != trees || first > static_cast<std::uint32_t>(frame) || out.frame != frame)
+        r.fail("corrupt cache (frame " + std::to_string(frame) + "'s record header)");
+    r.need(count * kCacheTreeStateBytes);
+    for (std::uint32_t i = 0; i < count; ++i) out.trees.push_back(get_tree_state(r));
+    if (!r.at_end()) r.fail("corrupt cache (frame " + std::to_string(frame) + "'s states size)");
+
+    const double dt = 1.0 / m_header.rate_hz;
+    for (std::uint32_t g = first; g <= static_cast<std::uint32_t>(frame); ++g) {
+        const IndexEntry& eg = m_index[g];
+        const std::string bb =
+            checked(eg.births_offset, eg.births_end, eg.births_sum, static_cast<int>(g), "births");
+        Reader br(bb, m_path, eg.births_offset);
+        std::vector<std::vector<LeafBirth>> births(trees);
+        for (auto& tree : births) {
+            const auto n = br.get<std::uint32_t>();
+            br.need(std::uint64_t{n} * kCacheBirthBytes);
+            tree.reserve(n);
+            for (std::uint32_t i = 0; i < n; ++i) tree.push_back(get_birth(br));
+        }
+        if (!br.at_end()) br.fail("corrupt cache (frame " + std::to_string(g) + "'s births size)");
+        add_live_leaves(births, dt, out);
+    }
+    return out;
+}
+
+// -------------------------------------------------------------------------------------- JSON
 
 namespace {
 nlohmann::json j3(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
@@ -260,7 +452,7 @@ nlohmann::json json_value(const Vec3& v) { return j3(v); }
 nlohmann::json json_value(double v) { return v; }
 }  // namespace
 
-void write_cache_json(const CacheData& d, const std::string& path) {
+void write_cache_json(const CacheHeader& d, const FrameSource& source, const std::string& path) {
     using nlohmann::json;
     json root;
     root["format"] = "iamatree-cache";
@@ -282,7 +474,8 @@ void write_cache_json(const CacheData& d, const std::string& path) {
     }
     root["trees"] = trees;
     json frames = json::array();
-    for (const FrameState& f : d.frames) {
+    for (int n = 0; n < source.frame_count(); ++n) {
+        const FrameState f = source.state(n);
         json jt = json::array();
         for (const TreeState& t : f.trees) {
             json parts = json::array(), vels = json::array(), splines = json::array(),
@@ -320,12 +513,15 @@ void write_cache_json(const CacheData& d, const std::string& path) {
     write_file_atomically(path, root.dump(1) + "\n");
 }
 
-CacheData read_cache(const std::string& path) { return decode_cache(read_file(path), path); }
+namespace {
+bool ok(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+bool all_finite(const LeafState& l) {
+    return ok(l.position) && ok(l.velocity) && std::isfinite(l.size) && std::isfinite(l.age_s);
+}
 
 bool all_finite(const FrameState& f) {
-    auto ok = [](const Vec3& v) {
-        return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-    };
     for (const TreeState& t : f.trees) {
         for (const Vec3& p : t.particles)
             if (!ok(p)) return false;
@@ -334,9 +530,7 @@ bool all_finite(const FrameState& f) {
         for (const SplineState& s : t.splines)
             if (!ok(s.p0) || !ok(s.m0) || !ok(s.p1) || !ok(s.m1)) return false;
         for (const LeafState& l : t.leaves)
-            if (!ok(l.position) || !ok(l.velocity) || !std::isfinite(l.size) ||
-                !std::isfinite(l.age_s))
-                return false;
+            if (!all_finite(l)) return false;
     }
     return true;
 }

@@ -56,9 +56,14 @@ std::int64_t LeafSystem::steps_to_live(const LeafState& b) const {
     return std::clamp<std::int64_t>(n_life, 1, static_cast<std::int64_t>(m_deaths.size()) - 1);
 }
 
-double LeafSystem::leaf_size(double age_s, double lifetime_s) const {
+LeafState leaf_at(const LeafBirth& b, std::int64_t step, double dt) {
+    LeafState l = b.born;
+    const double age = static_cast<double>(step - b.birth_step) * dt;
+    l.age_s = age;
+    l.position = b.born.position + b.born.velocity * age;  // x0 + v t: x += v dt, exactly
     // "The older the smaller": linear from size0 to (1 - kLeafShrink) size0 over the lifetime.
-    return m_params.size * (1.0 - kLeafShrink * std::min(age_s / lifetime_s, 1.0));
+    l.size = b.born.size * (1.0 - kLeafShrink * std::min(age / l.lifetime_s, 1.0));
+    return l;
 }
 
 void LeafSystem::emit(std::int64_t step, const mapping::ControlSample& c, double unit,
@@ -86,12 +91,17 @@ void LeafSystem::emit(std::int64_t step, const mapping::ControlSample& c, double
         }
     }
     m_peak = std::max(m_peak, m_live);
-    // Amortised compaction of the dead (order kept).
-    if (step % 64 == 0)
-        m_particles.erase(
-            std::remove_if(m_particles.begin(), m_particles.end(),
-                           [step](const Particle& p) { return p.death_step <= step; }),
-            m_particles.end());
+    // Amortised compaction of the dead (order kept); births not yet taken stay, dead or not.
+    if (step % 64 == 0) {
+        std::size_t kept = 0, kept_taken = 0;
+        for (std::size_t i = 0; i < m_particles.size(); ++i) {
+            if (i < m_untaken && m_particles[i].death_step <= step) continue;
+            if (i < m_untaken) ++kept_taken;
+            m_particles[kept++] = m_particles[i];
+        }
+        m_particles.resize(kept);
+        m_untaken = kept_taken;
+    }
 }
 
 std::vector<LeafState> LeafSystem::snapshot(std::int64_t step) const {
@@ -99,13 +109,15 @@ std::vector<LeafState> LeafSystem::snapshot(std::int64_t step) const {
     out.reserve(m_live);
     for (const Particle& p : m_particles) {
         if (p.death_step <= step || p.birth_step > step) continue;
-        LeafState l = p.born;
-        const double age = static_cast<double>(step - p.birth_step) * m_dt;
-        l.age_s = age;
-        l.position = p.born.position + p.born.velocity * age;  // x0 + v t: x += v dt, exactly
-        l.size = leaf_size(age, l.lifetime_s);
-        out.push_back(l);
+        out.push_back(leaf_at(p, step, m_dt));
     }
+    return out;
+}
+
+std::vector<LeafBirth> LeafSystem::take_births() {
+    std::vector<LeafBirth> out(m_particles.begin() + static_cast<std::ptrdiff_t>(m_untaken),
+                               m_particles.end());
+    m_untaken = m_particles.size();
     return out;
 }
 

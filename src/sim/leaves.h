@@ -31,6 +31,19 @@ struct LeafParams {
 };
 
 inline constexpr double kMaxLeafLifetimeS = 60.0;
+
+// A leaf once emitted needs nothing but its birth: it moves at constant velocity, so its state
+// at any later step is a closed form of this record. The cache stores births once (docs/CACHE.md
+// v3) and every reader rebuilds a frame's leaves with leaf_at, the function the simulation uses.
+struct LeafBirth {
+    LeafState born;  // at birth: age 0, position x0, size0, colour controls (albedo by pipeline/)
+    std::int64_t birth_step = 0;  // alive at the steps [birth_step, death_step)
+    std::int64_t death_step = 0;  // first step past the lifetime or at/under the ground
+};
+
+// The leaf `b` at `step` (birth_step <= step < death_step), dt = 1 / rate: age, x0 + v age and
+// the shrunk size; every other field as born.
+LeafState leaf_at(const LeafBirth& b, std::int64_t step, double dt);
 inline constexpr double kLeafShrink = 0.5;  // size at the end of the lifetime = (1 - 0.5) size0
 
 // Leaf id = (tree << 48) | (emitter << 40) | index.
@@ -52,6 +65,8 @@ public:
     // The leaves alive at `step` (>= the last emit step), in birth order, with position, age and
     // size at that step.
     std::vector<LeafState> snapshot(std::int64_t step) const;
+    // The leaves born since the last call, in birth order (what the cache stores).
+    std::vector<LeafBirth> take_births();
     std::size_t live() const { return m_live; }  // alive after the last emit
     std::uint64_t emitted(int emitter) const { return m_count[static_cast<std::size_t>(emitter)]; }
     std::size_t peak_live() const { return m_peak; }
@@ -61,13 +76,9 @@ public:
     LeafState make_leaf(int emitter, std::uint64_t index, const Vec3& tip,
                         const mapping::ControlSample& c, double velocity_unit_m_s) const;
     std::int64_t steps_to_live(const LeafState& born) const;
-    double leaf_size(double age_s, double lifetime_s) const;
 
 private:
-    struct Particle {
-        LeafState born;  // at birth (age 0, position x0)
-        std::int64_t birth_step = 0, death_step = 0;
-    };
+    using Particle = LeafBirth;
     LeafParams m_params;
     double m_dt = 1.0 / 200.0;
     std::uint64_t m_seed = 1;
@@ -75,6 +86,7 @@ private:
     std::array<double, kBranchCount> m_accumulator{};
     std::array<std::uint64_t, kBranchCount> m_count{};
     std::vector<Particle> m_particles;    // may still hold dead ones (compacted every 64 steps)
+    std::size_t m_untaken = 0;            // m_particles[m_untaken..] not yet take_births()
     std::vector<std::uint32_t> m_deaths;  // ring: number of leaves dying at each future step
     std::size_t m_live = 0, m_peak = 0;
 };

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "mapping/controls.h"
 #include "sim/frame_state.h"
@@ -40,8 +41,10 @@ public:
     const Lattice& lattice() const { return m_lattice; }
     const LeafSystem& leaves() const { return m_leaves; }
 
-    // The state now (world space), splines included.
-    TreeState state() const;
+    // The state now (world space), splines included; leaves only when `with_leaves` (a recorder
+    // of births, pipeline/SceneAnimation, takes them with take_births instead).
+    TreeState state(bool with_leaves = true) const;
+    std::vector<LeafBirth> take_births() { return m_leaves.take_births(); }
 
 private:
     StageInputs inputs_at(std::int64_t k, double frac) const;

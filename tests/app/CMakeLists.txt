@@ -58,3 +58,8 @@ iat_add_tests(app_performer
   SOURCES performer_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_performer_tests iamatree)
+# simulate -> render --cache (format 3): byte-identical frames, old/broken caches, the size limit.
+iat_add_tests(app_cache
+  SOURCES cache_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_cache_tests iamatree)

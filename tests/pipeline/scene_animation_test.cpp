@@ -12,6 +12,7 @@
 #include "motion/load_motion.h"
 #include "scene/scene.h"
 #include "sim/cache.h"
+#include "sim/frame_compare.h"
 #include "support/test_support.h"
 
 namespace iamatree::pipeline {
@@ -34,7 +35,8 @@ TreeStats stats(const SceneAnimation& a, int tree) {
     TreeStats s;
     double speed_n = 0;
     for (int f = 0; f < a.frame_count(); ++f) {
-        const sim::TreeState& t = a.state(f).trees[static_cast<std::size_t>(tree)];
+        const sim::FrameState frame = a.state(f);
+        const sim::TreeState& t = frame.trees[static_cast<std::size_t>(tree)];
         for (int b = 0; b < 3; ++b)
             s.expansion += glm::length(t.particles[static_cast<std::size_t>(sim::kTip0 + b)] -
                                        t.particles[sim::kApex]) /
@@ -98,16 +100,12 @@ TEST(SceneAnimation, DeterministicAndTheCacheRoundTrips) {
     const std::string sa((std::istreambuf_iterator<char>(fa)), {}),
         sb((std::istreambuf_iterator<char>(fb)), {});
     EXPECT_EQ(sa, sb);
-    // Reading frame N from the cache gives the simulated state.
+    // Reading frame N from the cache gives the simulated state, bit for bit, leaves included.
     const SceneAnimation r = SceneAnimation::read_cache((dir / "a.cache").string());
     ASSERT_EQ(r.frame_count(), a.frame_count());
     const int n = a.frame_count() / 2;
-    sim::CacheData one;
-    one.trees = a.trees();
-    one.frames = {a.state(n)};
-    sim::CacheData two = one;
-    two.frames = {r.state(n)};
-    EXPECT_EQ(sim::encode_cache(one), sim::encode_cache(two));
+    for (int f : {0, 1, n, a.frame_count() - 1}) sim::expect_identical(a.state(f), r.state(f));
+    EXPECT_GT(a.state(n).trees[0].leaves.size(), 10u);
     const auto g = r.frame_geometry(n);
     EXPECT_EQ(g.trees.size(), 2u);
     EXPECT_THROW(r.state(r.frame_count()), Error);

@@ -48,23 +48,30 @@ int field_count() {
     return n;
 }
 
-CacheData one_frame_cache(const ControlSample& controls) {
-    CacheData d;
+CacheHeader one_tree() {
+    CacheHeader d;
     d.trees = {TreeInfo{}};
-    FrameState f;
+    return d;
+}
+
+std::vector<FrameRecord> one_frame(const ControlSample& controls) {
+    FrameRecord f;
     TreeState t;
     t.controls = controls;
     f.trees = {t};
-    d.frames = {f};
-    return d;
+    f.births.resize(1);
+    return {f};
 }
 
 TEST(ControlFields, EveryFieldSurvivesTheBinaryCache) {
     const ControlSample in = distinct_sample(10.0);
-    const CacheData back = decode_cache(encode_cache(one_frame_cache(in)), "fields.cache");
-    ASSERT_EQ(back.frames.size(), 1u);
-    ASSERT_EQ(back.frames[0].trees.size(), 1u);
-    const ControlSample& out = back.frames[0].trees[0].controls;
+    const std::string path = (test::temp_dir() / "fields.cache").string();
+    write_cache_binary(one_tree(), one_frame(in), path);
+    const auto back = CacheReader::open(path);
+    ASSERT_EQ(back->frame_count(), 1);
+    const FrameState f = back->state(0);
+    ASSERT_EQ(f.trees.size(), 1u);
+    const ControlSample& out = f.trees[0].controls;
     const ControlSample neutral;
     mapping::for_each_control_field([&](Parameter p, auto member) {
         EXPECT_NE(in.*member, neutral.*member) << enum_name(p) << ": the fill must differ";
@@ -75,7 +82,7 @@ TEST(ControlFields, EveryFieldSurvivesTheBinaryCache) {
 TEST(ControlFields, JsonCacheHasOneKeyPerFieldNamedByTheTable) {
     const ControlSample in = distinct_sample(100.0);
     const std::string path = (test::temp_dir() / "fields.json").string();
-    write_cache_json(one_frame_cache(in), path);
+    write_cache_json(one_tree(), MemoryFrames(one_frame(in), 200.0), path);
     std::ifstream file(path);
     const nlohmann::json root = nlohmann::json::parse(file);
     const nlohmann::json& controls = root.at("frames").at(0).at("trees").at(0).at("controls");
