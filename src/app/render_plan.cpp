@@ -1,5 +1,6 @@
 #include "app/render_plan.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -136,8 +137,12 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
         check_cache_matches(*plan.animation, scene, o.cache);
     } else if (!scene.trees.empty()) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
-        plan.animation = pipeline::SceneAnimation::simulate(
-            scene.trees, checked_animation_options(scene, scene.render.fps, o.limits));
+        pipeline::AnimationOptions options =
+            checked_animation_options(scene, scene.render.fps, o.limits);
+        // Known frames: simulate up to the last one only (time and memory follow the frame).
+        if (!plan.frames.empty())
+            options.last_frame = *std::max_element(plan.frames.begin(), plan.frames.end());
+        plan.animation = pipeline::SceneAnimation::simulate(scene.trees, options);
     }
     if (!scene.performers.empty())
         plan.performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);

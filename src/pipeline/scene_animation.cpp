@@ -1,5 +1,6 @@
 #include "pipeline/scene_animation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -24,6 +25,7 @@ SceneAnimation::SceneAnimation(double fps, double rate_hz, std::vector<sim::Tree
       m_trees(std::move(trees)),
       m_records(std::make_shared<sim::MemoryFrames>(std::move(records), rate_hz)) {
     m_frames = m_records;
+    m_frame_count = m_records->frame_count();
 }
 
 namespace {
@@ -110,11 +112,13 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     for (const auto& s : sims)
         if (s.dt() != 1.0 / rate)
             throw_internal_error("a tree's time step differs from 1 / the analysis rate");
+    const int simulated =
+        options.last_frame ? std::clamp(*options.last_frame + 1, 1, frames) : frames;
     std::vector<sim::FrameRecord> records;
-    records.reserve(static_cast<std::size_t>(frames));
+    records.reserve(static_cast<std::size_t>(simulated));
     sim::LiveWindow window;
     std::uint64_t births = 0;
-    for (int f = 0; f < frames; ++f) {
+    for (int f = 0; f < simulated; ++f) {
         const std::int64_t target = step_of_frame(f, rate, options.fps);
         sim::FrameRecord rec;
         rec.frame = f;
@@ -151,10 +155,14 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     std::size_t peak = 0;
     for (const auto& s : sims) peak += s.leaves().peak_live();
     inform("simulated " + std::to_string(trees.size()) + " tree(s), " +
-           std::to_string(total_steps) + " steps at " + std::to_string(static_cast<int>(rate)) +
-           " Hz, " + std::to_string(frames) + " frames; peak live leaves " + std::to_string(peak) +
-           ", " + std::to_string(births) + " leaf births");
-    return SceneAnimation(options.fps, rate, std::move(infos), std::move(records));
+           std::to_string(sims.front().step_index()) + " steps at " +
+           std::to_string(static_cast<int>(rate)) + " Hz, " + std::to_string(simulated) +
+           (simulated < frames ? " of " + std::to_string(frames) : std::string()) +
+           " frames; peak live leaves " + std::to_string(peak) + ", " + std::to_string(births) +
+           " leaf births");
+    SceneAnimation a(options.fps, rate, std::move(infos), std::move(records));
+    a.m_frame_count = frames;
+    return a;
 }
 
 SceneAnimation SceneAnimation::read_cache(const std::string& path) {
@@ -164,6 +172,7 @@ SceneAnimation SceneAnimation::read_cache(const std::string& path) {
     a.m_rate_hz = reader->header().rate_hz;
     a.m_trees = reader->header().trees;
     a.m_animation_hash = reader->header().animation_hash;
+    a.m_frame_count = reader->frame_count();
     a.m_frames = std::move(reader);
     return a;
 }
@@ -181,13 +190,15 @@ sim::CacheHeader cache_header(double fps, double rate, const std::vector<sim::Tr
 }  // namespace
 
 void SceneAnimation::write_cache(const std::string& path) const {
-    if (!m_records) throw_internal_error("only a simulated animation can be written as a cache");
+    if (!m_records || m_records->frame_count() != m_frame_count)
+        throw_internal_error("only a wholly simulated animation can be written as a cache");
     sim::write_cache_binary(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash),
                             m_records->records(), path);
 }
 
 void SceneAnimation::write_cache_json(const std::string& path) const {
-    if (!m_frames) throw_internal_error("writing an empty animation");
+    if (!m_frames || m_frames->frame_count() != m_frame_count)
+        throw_internal_error("only a whole animation can be written as a cache");
     sim::write_cache_json(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash), *m_frames,
                           path);
 }
@@ -198,6 +209,8 @@ sim::FrameState SceneAnimation::state(int frame) const {
                                            " out of range (the animation has " +
                                            std::to_string(frame_count()) + " frames, 0.." +
                                            std::to_string(frame_count() - 1) + ")");
+    if (frame >= m_frames->frame_count())
+        throw_internal_error("frame " + std::to_string(frame) + " was not simulated (last_frame)");
     return m_frames->state(frame);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct AnimationOptions {
     double fps = 25.0;  // output frames per second
     // Called with the plan before simulating; throws to refuse (nothing is simulated).
     std::function<void(const AnimationPlan&)> before_simulating;
+    // A render of known frames stops after the last one it needs: its time and memory then
+    // depend on that frame, not on the animation's length. frame_count() stays the whole
+    // animation's; state(n) of a later frame is an internal error.
+    std::optional<int> last_frame;
 };
 
 class SceneAnimation {
@@ -43,7 +48,7 @@ public:
     void write_cache(const std::string& path) const;
     void write_cache_json(const std::string& path) const;  // for inspection, atomic
 
-    int frame_count() const { return m_frames ? m_frames->frame_count() : 0; }
+    int frame_count() const { return m_frame_count; }
     // The scene's animation hash this animation was made from (stored in the cache header, so
     // render --cache refuses a cache of another scene); "" if unknown.
     const std::string& animation_hash() const { return m_animation_hash; }
@@ -66,6 +71,7 @@ private:
     double m_fps = 25.0, m_rate_hz = 200.0;
     std::string m_animation_hash;
     std::vector<sim::TreeInfo> m_trees;
+    int m_frame_count = 0;  // the animation's (a render may simulate fewer: last_frame)
     std::shared_ptr<const sim::FrameSource> m_frames;
     std::shared_ptr<const sim::MemoryFrames> m_records;  // simulated: what write_cache writes
 };

@@ -109,6 +109,14 @@ TEST(SceneAnimation, DeterministicAndTheCacheRoundTrips) {
     const auto g = r.frame_geometry(n);
     EXPECT_EQ(g.trees.size(), 2u);
     EXPECT_THROW(r.state(r.frame_count()), Error);
+    // A render of frame 40 stops there: the same frame, the animation's length still known.
+    AnimationOptions upto;
+    upto.last_frame = 40;
+    const SceneAnimation c = SceneAnimation::simulate(trees, upto);
+    EXPECT_EQ(c.frame_count(), a.frame_count());
+    sim::expect_identical(c.state(40), a.state(40));
+    EXPECT_THROW(c.state(41), Error);
+    EXPECT_THROW(c.write_cache((dir / "c.cache").string()), Error);
 }
 
 TEST(SceneAnimation, AnExplodingMappingIsReportedNotCached) {
