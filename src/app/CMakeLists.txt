@@ -25,6 +25,7 @@ add_executable(iamatree
   descriptor_cli.cpp
   # render: plan, one frame, run statistics; progress; the default scene
   render_plan.cpp
+  figure_options.cpp
   cost_limits.cpp  # film and leaf estimates, checked before simulating
   render_frame.cpp
   render_stats.cpp

@@ -49,11 +49,7 @@ int run_check(const CheckOptions& o) {
     layout.pattern = o.pattern;
     if (frames.size() > 1 && !scene::has_frame_token(layout.pattern))
         layout.pattern = scene::with_frame_token(layout.pattern);
-    const std::string ext = std::filesystem::path(layout.pattern).extension().string();
-    if (ext != ".exr" && ext != ".png")
-        throw_input_error(o.pattern, 0,
-                          "unsupported pattern extension '" + ext + "' (expected .exr or .png)");
-    layout.png_only = ext == ".png";
+    layout.display_only = check_output_extension(layout.pattern);
 
     std::map<FrameState, std::vector<int>> by_state;
     nlohmann::json problems = nlohmann::json::array();

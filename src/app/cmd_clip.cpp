@@ -127,8 +127,11 @@ int run_clip(const ClipOptions& o) {
     std::optional<scene::Scene> scene;
     if (!o.scene.empty()) scene = scene::load_scene(o.scene);
     image::ViewTransform view;
-    if (scene) view = {scene->render.view, scene->render.exposure_ev};
-    if (o.view) view.kind = *o.view;
+    if (scene) view = scene::view_transform(scene->render);
+    if (o.view) {  // --view names a built-in curve, replacing an OCIO view of the scene
+        view.kind = *o.view;
+        view.ocio.reset();
+    }
     if (o.exposure_ev) view.exposure_ev = *o.exposure_ev;
 
     const std::vector<int> frames = scene::parse_frame_range(o.frames, "--frames");

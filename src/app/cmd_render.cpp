@@ -30,7 +30,7 @@ int run_render(const RenderOptions& o) {
     FrameRenderer renderer(plan.scene);  // render.renderer: path tracer or raster
     const FrameContext context{plan,
                                renderer,
-                               {plan.scene.render.view, plan.scene.render.exposure_ev},
+                               plan.view,
                                resolve_progress_mode(o.progress),
                                o.progress_interval_s,
                                std::string("iamatree ") + kVersion,
@@ -70,6 +70,24 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option("--spp", o->spp, "Samples per pixel (overrides render.spp)")
         ->check(CLI::Range(1, 1 << 20));
     sub->add_option("--res", o->res, "Resolution WIDTHxHEIGHT (overrides render.width/height)");
+    sub->add_option("--size", o->size,
+                    "Print size WIDTHxHEIGHT in in, cm or mm (e.g. 3.5inx2in), with --dpi; instead "
+                    "of --res");
+    sub->add_option("--dpi", o->dpi,
+                    "Resolution metadata in pixels per inch (PNG pHYs, TIFF, EXR xDensity); "
+                    "overrides render.dpi")
+        ->check(CLI::Range(1.0, 100000.0));
+    sub->add_option("--depth", o->depth,
+                    "Bits per channel of the PNG/TIFF: 8 or 16 (render.bit_depth)")
+        ->check(CLI::IsMember({8, 16}));
+    sub->add_option(
+        "--crop", o->crop,
+        "Crop window x0,x1,y0,y1 as fractions (pbrt's --cropwindow): only those pixels, "
+        "as a smaller image (render.crop)");
+    add_choice_option(
+        *sub, "--film", o->film,
+        "opaque (default) or transparent (alpha, sky and ground invisible, the ground "
+        "a shadow catcher; render.film)");
     sub->add_option("-t,--threads,--nthreads", o->threads,
                     "Threads (0 = all; default: SLURM_CPUS_PER_TASK, else the cgroup quota / "
                     "affinity mask, else all cores)")
@@ -79,7 +97,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
                   "Same noise pattern on every frame (perception stimuli)");
     sub->add_option(
         "-o,--output", o->output,
-        "Output pattern: out/a.####.exr, out/a.$F4.exr, out/a.%04d.exr; '//' = scene's directory");
+        "Output pattern: out/a.####.exr (+ PNG beside), .png, .tif/.tiff; out/a.$F4.exr, "
+        "out/a.%04d.exr; '//' = scene's directory");
     sub->add_option("-D,--define", o->defines,
                     "Override a scene value: -D render.spp=16 -D tree[0].seed=3")
         ->allow_extra_args(false);

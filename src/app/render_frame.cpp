@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "app/frame_status.h"
+#include "image/display_image_writer.h"
 #include "image/exr_writer.h"
 #include "image/image_header.h"
-#include "image/png_writer.h"
 
 namespace iamatree::app {
 
@@ -45,7 +45,14 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
         image::write_exr(film, out.exr, meta);
         std::printf("Saved: '%s'\n", out.exr.c_str());
     }
-    image::write_png(film, out.png, c.view, c.software, scene.hash);
+    image::DisplayImageOptions display;
+    display.view = c.view;
+    display.bit_depth = scene.render.bit_depth;
+    display.alpha = scene.render.film == scene::FilmMode::Transparent;
+    display.dpi = scene.render.dpi;
+    display.software = c.software;
+    display.content_hash = scene.hash;
+    image::write_display_image(film, out.png, display);
     std::printf("Saved: '%s'\n", out.png.c_str());
     r.write_s = seconds_since(t_write);
     r.frame_s = seconds_since(t_frame);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app/figure_options.h"
 #include "app/render_chunk.h"
 #include "app/render_common.h"
 #include "app/worker_threads.h"
@@ -27,15 +28,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 namespace {
 
-// The output pattern names an EXR (with a PNG beside it) or a PNG only, in a folder we can
-// write: found out now, not after the simulation.
-void check_output_pattern(const scene::Scene& scene) {
-    const std::string ext = lower(fs::path(scene.output).extension().string());
-    if (ext != ".exr" && ext != ".png")
-        throw_input_error(scene.output, 0,
-                          "unsupported output format '" + ext +
-                              "' (expected .exr, which writes a PNG beside it, or .png)");
-    check_writable_directory(scene.output);
+// Transparent film and crop windows are the path tracer's (the raster renderer draws whole,
+// opaque frames).
+void check_renderer_supports(const scene::Scene& scene) {
+    const scene::RenderSettings& r = scene.render;
+    if (r.renderer != scene::RendererKind::Raster) return;
+    if (r.film != scene::FilmMode::Opaque)
+        throw_input_error(scene.file, 0,
+                          "render.film = \"transparent\" needs the path renderer (the raster "
+                          "renderer has no shadow catcher)");
+    if (!r.crop.whole())
+        throw_input_error(scene.file, 0, "render.crop / --crop needs the path renderer");
 }
 
 // A cache made from another scene (other trees, motions, mapping, fps or software) is refused,
@@ -64,9 +67,18 @@ void check_cache_matches(const pipeline::SceneAnimation& a, const scene::Scene& 
 
 }  // namespace
 
+bool check_output_extension(const std::string& pattern) {
+    const std::string ext = lower(fs::path(pattern).extension().string());
+    if (ext == ".exr") return false;
+    if (ext == ".png" || ext == ".tif" || ext == ".tiff") return true;
+    throw_input_error(pattern, 0,
+                      "unsupported output format '" + ext +
+                          "' (expected .exr, which writes a PNG beside it, or .png, .tif, .tiff)");
+}
+
 FrameOutputs RenderPlan::outputs(int frame) const {
     const std::string main = scene::expand_output_pattern(pattern, frame);
-    if (png_only) return {"", main};
+    if (display_only) return {"", main};
     return {main, scene::replace_extension(main, ".png")};
 }
 
@@ -82,6 +94,19 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
     if (o.gl_device) d.push_back("render.gl_device=" + quoted(*o.gl_device));
     if (o.gl_backend) d.push_back("render.gl_backend=" + quoted(*o.gl_backend));
     if (!o.output.empty()) d.push_back("output=" + toml_quote(o.output));
+    if (o.film) d.push_back("render.film=" + quoted(*o.film));
+    if (o.depth) d.push_back("render.bit_depth=" + std::to_string(*o.depth));
+    if (o.dpi) d.push_back("render.dpi=" + toml_number(*o.dpi));
+    if (!o.crop.empty()) d.push_back("render.crop=" + crop_define(o.crop));
+    if (!o.size.empty()) {
+        if (!o.res.empty())
+            throw_input_error("", 0, "--size and --res both set the resolution: give one");
+        if (!o.dpi)
+            throw_input_error("", 0, "--size '" + o.size + "' needs --dpi (pixels = size × dpi)");
+        const PixelSize px = parse_print_size(o.size, *o.dpi);
+        d.push_back("render.width=" + std::to_string(px.width));
+        d.push_back("render.height=" + std::to_string(px.height));
+    }
     if (!o.res.empty()) {
         unsigned w = 0, h = 0;
         char tail = 0;
@@ -110,8 +135,12 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     plan.scene.hash = versioned_hash(plan.scene.hash);
     const scene::Scene& scene = plan.scene;
     plan.load_s = seconds_since(t_start);
-    // Checked before any long work: the output's format and folder.
-    check_output_pattern(scene);
+    // Checked before any long work: the output's format and folder, what the renderer can do,
+    // the view transform (an OCIO config and view).
+    plan.display_only = check_output_extension(scene.output);
+    check_writable_directory(scene.output);
+    check_renderer_supports(scene);
+    plan.view = scene::view_transform(scene.render);
 
     // Frames: the scene's (or --frames) range; none given -> the middle of the performance.
     // A farm task renders its chunk of the list (app/render_chunk.h), known before simulating.
@@ -122,7 +151,6 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     if (!scene.render.frames.empty())
         plan.frames = chunk_of(scene::parse_frame_range(scene.render.frames, "frames"));
     plan.pattern = scene.output;
-    plan.png_only = fs::path(plan.pattern).extension() == ".png";
     if (!simulate && !plan.frames.empty()) return plan;
     check_film_limit(scene, o.limits);
     if (o.cache.empty()) check_leaf_limit(scene, o.limits);

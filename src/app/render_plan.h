@@ -11,6 +11,7 @@
 
 #include "app/cost_limits.h"
 #include "app/progress.h"
+#include "image/view_transform.h"
 #include "pipeline/performer_animation.h"
 #include "pipeline/scene_animation.h"
 #include "scene/scene.h"
@@ -20,6 +21,11 @@ namespace iamatree::app {
 struct RenderOptions {
     std::string scene;
     std::string frames, res, output, stats_json, cache;
+    // Figure output (docs/CLI.md): --size W[unit]xH[unit] (needs --dpi), --crop x0,x1,y0,y1.
+    std::string size, crop;
+    std::optional<int> depth;
+    std::optional<double> dpi;
+    std::optional<scene::FilmMode> film;
     ProgressMode progress = ProgressMode::Auto;
     std::optional<int> spp, threads, chunk_size, chunk_index;
     std::optional<std::uint64_t> seed;
@@ -32,16 +38,22 @@ struct RenderOptions {
     CostLimits limits;  // checked before simulating (app/cost_limits.h)
 };
 
-// The files one frame writes: the EXR ("" for a PNG-only pattern) and the PNG.
+// The files one frame writes: the EXR ("" for a PNG or TIFF pattern) and the display image
+// (`png`: the PNG beside the EXR, or the pattern's own .png/.tif/.tiff).
 struct FrameOutputs {
     std::string exr, png;
 };
 
+// The pattern's extension is one render writes (.exr, .png, .tif, .tiff); else an input error
+// listing them. Returns true when the pattern names a display image only (no EXR).
+bool check_output_extension(const std::string& pattern);
+
 struct RenderPlan {
     scene::Scene scene;
     std::vector<int> frames;
-    std::string pattern;    // output pattern (a frame token added when there are several frames)
-    bool png_only = false;  // the pattern ends in .png: no EXR
+    std::string pattern;  // output pattern (a frame token added when there are several frames)
+    bool display_only = false;  // the pattern is a .png/.tif/.tiff: no EXR
+    image::ViewTransform view;  // render.view resolved (an OCIO config loaded) before simulating
     std::optional<pipeline::SceneAnimation> animation;  // none: a scene without trees
     // none: a scene without [[performer]]; read from the motions even with --cache.
     std::optional<pipeline::PerformerAnimation> performers;

@@ -54,6 +54,20 @@ void write_exr(const Film& film, const std::filesystem::path& path, const ExrMet
     spec.attribute("software", md.software);
     spec.attribute("embreeConfig", md.embree_config);
     spec.attribute("colorSpace", "lin_rec709_scene");
+    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8),
+                   kRec709Chromaticities);
+    if (md.dpi > 0.0) {
+        spec.attribute("XResolution", static_cast<float>(md.dpi));
+        spec.attribute("YResolution", static_cast<float>(md.dpi));
+        spec.attribute("ResolutionUnit", "in");
+    }
+    // A crop window: the pixels are the data window, the full frame the display window.
+    spec.x = film.origin_x;
+    spec.y = film.origin_y;
+    spec.full_x = 0;
+    spec.full_y = 0;
+    spec.full_width = film.full_width;
+    spec.full_height = film.full_height;
     for (const auto& [key, value] : md.extra) spec.attribute(key, value);
     // No wall clock in the file, so equal renders are equal files (docs/RENDERING.md): OIIO
     // stamps DateTime itself unless it is set; "" writes none. SOURCE_DATE_EPOCH (the

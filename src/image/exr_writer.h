@@ -1,9 +1,12 @@
 #pragma once
 // Multi-channel OpenEXR output of a Film (layout in docs/RENDERING.md):
-//   R,G,B,A                  half   beauty (scene-linear Rec.709), A = coverage
+//   R,G,B,A                  half   beauty (scene-linear Rec.709), A = coverage (opaque film) or
+//                                   alpha with premultiplied colour (transparent film)
 //   albedo.R/G/B, N.X/Y/Z    half   first-hit reflectance and world normal
 //   Z, sampleCount           float  view-axis depth [m], accepted samples per pixel
-// ZIP compression; written to a temporary name and renamed (core/atomic_file.h).
+// Tagged with the Rec.709/sRGB `chromaticities` (D65 white); a cropped film (Film::cropped) gets
+// its data window inside the full image's display window. ZIP compression; written to a temporary
+// name and renamed (core/atomic_file.h).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -26,10 +29,15 @@ struct ExrMetadata {
     std::string software;  // "iamatree <version> <git sha>"
     std::string
         embree_config;  // rtcNewDevice config string, pins the ISA (written as embreeConfig)
+    double dpi = 0.0;   // > 0: the xDensity attribute (pixels per inch)
     std::vector<std::pair<std::string, std::string>> extra;  // more string attributes
 };
 
 void write_exr(const Film& film, const std::filesystem::path& path, const ExrMetadata& metadata);
+
+// Rec.709 / sRGB primaries and D65 white as CIE xy: R, G, B, white (the EXR chromaticities).
+inline constexpr float kRec709Chromaticities[8] = {0.64f, 0.33f, 0.30f,   0.60f,
+                                                   0.15f, 0.06f, 0.3127f, 0.3290f};
 
 // The channel names write_exr produces, in order.
 std::vector<std::string> exr_channel_names();

@@ -24,7 +24,9 @@ void write_oiio_atomically(const std::filesystem::path& path, const std::string&
     // Encoded in memory (OIIO's IOProxy), then written by core/atomic_file: every write(2) is
     // checked and fsynced there. OIIO 2.4 reports success even when the final flush of a file
     // it writes itself fails on a full disk, so its own file writing is never trusted.
-    if (out->supports("ioproxy")) {
+    // OIIO 2.4's TIFF writer claims IOProxy support but loses the directory it writes last into
+    // an in-memory proxy (the file has no ImageLength): TIFF takes the read-back path below.
+    if (out->supports("ioproxy") && format != "tiff") {
         std::vector<unsigned char> bytes;
         OIIO::Filesystem::IOVecOutput memory(bytes);
         if (!out->set_ioproxy(&memory))
@@ -37,8 +39,8 @@ void write_oiio_atomically(const std::filesystem::path& path, const std::string&
             path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
         return;
     }
-    // Writers without IOProxy support (TIFF, JPEG): the file OIIO wrote is decoded back in full
-    // before the rename, so a torn file never reaches the final path.
+    // Writers without (working) IOProxy support (TIFF, JPEG): the file OIIO wrote is decoded back
+    // in full before the rename, so a torn file never reaches the final path.
     write_atomically(
         path,
         [&](const std::filesystem::path& tmp) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "image/ocio_view.h"
 
 namespace iamatree::image {
 
@@ -14,7 +15,7 @@ float srgb_oetf(float v) {
 }
 
 namespace {
-float aces_fit(float x) {  // Narkowicz 2015
+float aces_narkowicz(float x) {  // Narkowicz 2015, with his 0.6 exposure pre-scale
     x = std::max(0.0f, x * 0.6f);
     return std::clamp(x * (2.51f * x + 0.03f) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
 }
@@ -26,18 +27,22 @@ Vec3f ViewTransform::apply(const Vec3f& linear) const {
     for (int c = 0; c < 3; ++c) {
         float v = linear[c] * scale;
         if (!std::isfinite(v)) v = 0.0f;
-        out[c] = srgb_oetf(kind == ViewKind::Filmic ? aces_fit(v) : v);
+        out[c] = v;
     }
+    if (ocio) return ocio->apply(out);
+    for (int c = 0; c < 3; ++c)
+        out[c] = srgb_oetf(kind == ViewKind::AcesNarkowicz ? aces_narkowicz(out[c]) : out[c]);
     return out;
 }
 
 std::string ViewTransform::describe() const {
-    char buf[96];
-    std::snprintf(
-        buf, sizeof buf, "%s, exposure %+.2f EV",
-        kind == ViewKind::Filmic ? "filmic (Narkowicz ACES fit) + sRGB OETF" : "sRGB OETF",
-        exposure_ev);
-    return buf;
+    const std::string name = ocio ? ocio->describe()
+                             : kind == ViewKind::AcesNarkowicz
+                                 ? "aces-narkowicz (Narkowicz 2015 ACES fit) + sRGB OETF"
+                                 : "sRGB OETF";
+    char buf[48];
+    std::snprintf(buf, sizeof buf, ", exposure %+.2f EV", exposure_ev);
+    return name + buf;
 }
 
 }  // namespace iamatree::image

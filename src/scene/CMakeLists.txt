@@ -27,6 +27,7 @@ iat_add_module(scene
     frame_range.cpp
     output_pattern.cpp
     tessellate.cpp      # meshes of FrameGeometry (export, tests)
+    render_settings.cpp  # crop window pixels, the view transform of render.view
     camera_projection.cpp  # world -> camera -> NDC, shared by both renderers
     part_materials.cpp  # built-in bark/leaf/ground fallback, shared by both renderers
     ${_iat_embedded_cpp}

@@ -105,6 +105,30 @@ inline constexpr EnumName<GlDevice> kGlDeviceNames[] = {{GlDevice::Llvmpipe, "ll
                                                         {GlDevice::Any, "any"}};
 constexpr std::span<const EnumName<GlDevice>> enum_names(GlDevice) { return kGlDeviceNames; }
 
+// What the camera sees of the sky and the ground (docs/RENDERING.md, "Transparent film"):
+// opaque = everything; transparent = alpha from primary visibility, the sky and the ground
+// invisible to the camera (still lighting the scene, in reflections and shadows), the ground a
+// shadow catcher (black, alpha = how much of its light the scene's objects block).
+enum class FilmMode { Opaque, Transparent };
+inline constexpr EnumName<FilmMode> kFilmModeNames[] = {{FilmMode::Opaque, "opaque"},
+                                                        {FilmMode::Transparent, "transparent"}};
+constexpr std::span<const EnumName<FilmMode>> enum_names(FilmMode) { return kFilmModeNames; }
+
+// A crop window as fractions of the image (pbrt's --cropwindow): x0 < x1, y0 < y1 in [0, 1],
+// y from the top. The whole image by default.
+struct CropWindow {
+    double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+    bool whole() const { return x0 == 0.0 && x1 == 1.0 && y0 == 0.0 && y1 == 1.0; }
+};
+// The pixels a crop window covers in a width × height image: [x0, x1) × [y0, y1), each edge at
+// ceil(fraction · size) as pbrt does, never empty.
+struct PixelWindow {
+    int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+};
+PixelWindow crop_pixels(const CropWindow& crop, int width, int height);
+
 struct RenderSettings {
     int width = 1280, height = 720;
     int spp = 64;       // samples per pixel
@@ -112,10 +136,17 @@ struct RenderSettings {
     image::FilterKind filter = image::FilterKind::BlackmanHarris;
     double filter_radius_px = 1.5;
     std::uint64_t seed = 0;
-    bool lock_seed = false;                          // same noise pattern every frame
-    int threads = 0;                                 // 0 = all available
-    double exposure_ev = 0.0;                        // applied in the PNG view transform only
-    image::ViewKind view = image::ViewKind::Filmic;  // PNG view transform
+    bool lock_seed = false;    // same noise pattern every frame
+    int threads = 0;           // 0 = all available
+    double exposure_ev = 0.0;  // applied in the PNG view transform only
+    image::ViewKind view = image::ViewKind::AcesNarkowicz;  // PNG/TIFF view transform
+    // render.view = "ocio:VIEW": this OpenColorIO view replaces `view` (image/ocio_view.h), from
+    // render.ocio_config (absolute; "" = the OCIO environment variable).
+    std::string ocio_view, ocio_config;
+    FilmMode film = FilmMode::Opaque;
+    int bit_depth = 8;   // of the PNG/TIFF: 8 or 16 bits per channel
+    double dpi = 0.0;    // resolution metadata of every image file; 0 = none
+    CropWindow crop;     // render only this part of the image (a smaller image)
     std::string frames;  // RANGE (scene/frame_range.h); "" = the scene's default frame
     double fps = 25.0;   // output frame rate
     // Which renderer draws the frames (docs/RENDERING.md); the raster renderer's GL backend,
@@ -126,6 +157,10 @@ struct RenderSettings {
     int msaa = 4;
     int shadow_map = 2048;
 };
+
+// The display transform of the PNG/TIFF: render.view with render.exposure_ev; "ocio:VIEW" loads
+// the OpenColorIO config (an input error when it or the view is missing, listing the views).
+image::ViewTransform view_transform(const RenderSettings& r);
 
 struct Scene {
     std::string file;            // absolute path of the scene file

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/input_file.h"
+#include "core/log.h"
 #include "scene/frame_range.h"
 #include "scene/material_library.h"
 
@@ -192,7 +193,41 @@ Ground parse_ground(const TomlTable& t) {
     return g;
 }
 
-RenderSettings parse_render_settings(const TomlTable& t) {
+// render.view: a built-in curve's name, or "ocio:VIEW" (+ render.ocio_config, relative to the
+// scene). The old name "filmic" still works, with a warning.
+void parse_view(const TomlTable& t, const std::string& scene_dir, RenderSettings& r) {
+    const std::string config = t.string("ocio_config", "");
+    if (!config.empty()) {
+        fs::path p(config);
+        if (p.is_relative()) p = fs::path(scene_dir) / p;
+        r.ocio_config = p.lexically_normal().string();
+    }
+    const std::string view = t.string("view", std::string(enum_name(r.view)));
+    if (view.rfind("ocio:", 0) == 0) {
+        r.ocio_view = view.substr(5);
+        if (r.ocio_view.empty()) t.fail("view", "\"ocio:\" needs a view name, e.g. \"ocio:AgX\"");
+        return;
+    }
+    r.view = t.choice("view", r.view);
+    if (view == image::kDeprecatedViewName)
+        warn(t.file() + ":" + std::to_string(t.line_of("view")) + ": render.view \"" + view +
+             "\" is deprecated: the curve is Narkowicz's ACES fit, now named \"" +
+             std::string(enum_name(r.view)) + "\" (docs/COLOR.md)");
+}
+
+CropWindow parse_crop(const TomlTable& t, CropWindow c) {
+    if (!t.has("crop")) return c;
+    const std::vector<double> v = t.number_array("crop");
+    if (v.size() != 4) t.fail("crop", "expected [x0, x1, y0, y1] (fractions of the image)");
+    c = {v[0], v[1], v[2], v[3]};
+    const auto in01 = [](double a) { return a >= 0.0 && a <= 1.0; };
+    if (!in01(c.x0) || !in01(c.x1) || !in01(c.y0) || !in01(c.y1) || !(c.x0 < c.x1) ||
+        !(c.y0 < c.y1))
+        t.fail("crop", "expected 0 <= x0 < x1 <= 1 and 0 <= y0 < y1 <= 1");
+    return c;
+}
+
+RenderSettings parse_render_settings(const TomlTable& t, const std::string& scene_dir) {
     RenderSettings r;
     r.width = static_cast<int>(t.integer("width", r.width, 1, 16384));
     r.height = static_cast<int>(t.integer("height", r.height, 1, 16384));
@@ -204,7 +239,12 @@ RenderSettings parse_render_settings(const TomlTable& t) {
     r.lock_seed = t.boolean("lock_seed", r.lock_seed);
     r.threads = static_cast<int>(t.integer("threads", r.threads, 0, 4096));
     r.exposure_ev = t.number("exposure_ev", r.exposure_ev, -20.0, 20.0);
-    r.view = t.choice("view", r.view);
+    parse_view(t, scene_dir, r);
+    r.film = t.choice("film", r.film);
+    r.bit_depth = static_cast<int>(t.integer("bit_depth", r.bit_depth, 8, 16));
+    if (r.bit_depth != 8 && r.bit_depth != 16) t.fail("bit_depth", "must be 8 or 16");
+    r.dpi = t.number("dpi", r.dpi, 0.0, 1e5);
+    r.crop = parse_crop(t, r.crop);
     t.accept("frames");  // listed among the known keys in messages even when absent
     if (t.has("frames")) {
         const toml::node* n = t.raw().get("frames");
@@ -331,7 +371,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
     if (auto t = root.table("sun")) scene.sun = parse_sun(*t);
     if (auto t = root.table("sky")) scene.sky = parse_sky(*t, scene.dir);
     if (auto t = root.table("ground")) scene.ground = parse_ground(*t);
-    if (auto t = root.table("render")) scene.render = parse_render_settings(*t);
+    if (auto t = root.table("render")) scene.render = parse_render_settings(*t, scene.dir);
     const std::string stem = fs::path(scene.file).stem().string();
     scene.output = resolve_output_path(root.string("output", "output/" + stem + ".exr"), scene.dir);
 

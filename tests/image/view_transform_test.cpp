@@ -20,7 +20,7 @@ TEST(ViewTransform, SrgbOetfMatchesTheStandard) {
 TEST(ViewTransform, ExposureAndFilmicRollOff) {
     const ViewTransform srgb{ViewKind::Srgb, 1.0};
     EXPECT_NEAR(srgb.apply(Vec3f(0.09f)).g, srgb_oetf(0.18f), 1e-6f);
-    const ViewTransform filmic{ViewKind::Filmic, 0.0};
+    const ViewTransform filmic{ViewKind::AcesNarkowicz, 0.0};
     // Monotonic, below 1 for bright values (no hard clip), mid-grey in a sensible range.
     float prev = -1.0f;
     for (float v : {0.0f, 0.05f, 0.18f, 0.5f, 1.0f, 2.0f, 8.0f}) {

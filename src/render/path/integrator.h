@@ -20,6 +20,8 @@ class Sky;
 struct PathResult {
     Vec3f radiance{0.0f};
     bool hit = false;  // the camera ray hit geometry (coverage / alpha)
+    float catcher_alpha =
+        0.0f;  // transparent film, no hit: the shadow catcher's (shadow_catcher.h)
     Vec3f albedo{0.0f}, normal{0.0f};
     float depth = 0.0f;  // along the view axis; only when hit
     std::uint32_t rays = 0;

@@ -5,6 +5,7 @@
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -15,6 +16,7 @@
 #include "render/path/frame_scene.h"
 #include "render/path/integrator.h"
 #include "render/path/sampler.h"
+#include "render/path/shadow_catcher.h"
 
 namespace iamatree::render {
 namespace {
@@ -29,10 +31,16 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     Vec3f albedo(0.0f), normal(0.0f);
     double depth_sum = 0.0;
     int accepted = 0, hits = 0;
+    float alpha = 0.0f;  // Σ coverage: 1 per object hit, the shadow catcher's value on the ground
     // Camera rays in packets of up to 8 samples of this pixel (coherent: one Embree packet
     // traversal), then each path on its own. Packets are formed by sample index, never by thread.
     constexpr int kPacket = FrameScene::kPacket;
-    const std::uint64_t pixel_key = Sampler::pixel_key(s.seed, s.frame_key, index);
+    const int fx = x + s.x0, fy = y + s.y0;  // in the full image (crop window)
+    const std::size_t full_index =
+        static_cast<std::size_t>(fy) *
+            static_cast<std::size_t>(s.full_width ? s.full_width : s.width) +
+        static_cast<std::size_t>(fx);
+    const std::uint64_t pixel_key = Sampler::pixel_key(s.seed, s.frame_key, full_index);
     const SobolSeeds seeds(pixel_key);
     Sampler samplers[kPacket];
     CameraRay rays[kPacket];
@@ -48,14 +56,18 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             const float dx = filter.sample(u.x), dy = filter.sample(u.y);
             const Vec2f lens = sampler.next2();
             rays[j] = camera.generate(
-                {static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
+                {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy}, lens);
             org[j] = rays[j].origin;
             dir[j] = rays[j].direction;
         }
         integrator.scene().intersect_packet(org, dir, count, first, found);
         for (int j = 0; j < count; ++j) {
-            const PathResult res =
-                integrator.trace(rays[j], first[j], found[j], samplers[j], camera.forward());
+            PathResult res;
+            if (s.catcher && ShadowCatcher::takes(first[j], found[j]))
+                res.catcher_alpha =
+                    s.catcher->alpha(rays[j], first[j], found[j], samplers[j], res.rays);
+            else
+                res = integrator.trace(rays[j], first[j], found[j], samplers[j], camera.forward());
             stats.rays += res.rays;
             if (!finite3(res.radiance)) {
                 ++stats.nonfinite;
@@ -63,6 +75,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             }
             sum += glm::dvec3(res.radiance);
             ++accepted;
+            alpha += res.hit ? 1.0f : res.catcher_alpha;
             if (res.hit) {
                 ++hits;
                 albedo += res.albedo;
@@ -75,7 +88,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         const glm::dvec3 c = sum / static_cast<double>(accepted);
         film.beauty[index] =
             Vec4f(static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
-                  static_cast<float>(hits) / static_cast<float>(accepted));
+                  std::clamp(alpha / static_cast<float>(accepted), 0.0f, 1.0f));
     }
     if (hits > 0) {
         film.albedo[index] = albedo / static_cast<float>(hits);

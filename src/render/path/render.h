@@ -11,11 +11,17 @@ namespace iamatree::render {
 
 class Camera;
 class Integrator;
+class ShadowCatcher;
 
 inline constexpr int kTileSize = 16;
 
 struct TileSettings {
-    int width = 0, height = 0, spp = 1;
+    int width = 0, height = 0, spp = 1;  // of the film (the crop window's size when cropped)
+    // The film's place in the full image (render.crop): its pixel (x, y) is the full image's
+    // (x + x0, y + y0), whose camera ray and random streams it gets, so a crop has exactly the
+    // full render's pixels. full_width 0 = the film is the full image.
+    int x0 = 0, y0 = 0, full_width = 0;
+    const ShadowCatcher* catcher = nullptr;  // transparent film; nullptr = opaque
     std::uint64_t seed = 0, frame_key = 0;
     image::Filter filter;
     int threads = 0;  // 0 = all available

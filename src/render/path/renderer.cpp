@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "image/filter.h"
@@ -12,6 +13,7 @@
 #include "render/path/lights.h"
 #include "render/path/materials.h"
 #include "render/path/render.h"
+#include "render/path/shadow_catcher.h"
 
 namespace iamatree::render {
 
@@ -70,7 +72,9 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     stats.bvh_build_ms = bt.build_ms;
     stats.static_rebuilt = bt.static_rebuilt;
 
-    film.reset(r.width, r.height);
+    const scene::PixelWindow crop = scene::crop_pixels(r.crop, r.width, r.height);
+    film.reset(crop.width(), crop.height());
+    film.set_window(crop.x0, crop.y0, r.width, r.height);
     IntegratorSettings is;
     is.max_depth = r.max_depth;
     is.light_sampling = im.options.light_sampling;
@@ -78,9 +82,16 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     is.sky_nee = im.options.sky_sampling == SkySampling::Nee ||
                  (im.options.sky_sampling == SkySampling::Auto && im.sky.is_environment());
     const Integrator integrator(im.frame_scene, im.sun, im.sky, im.materials.params, is);
+    // Transparent film: camera samples that see the sky or the ground go to the shadow catcher.
+    std::optional<ShadowCatcher> catcher;
+    if (r.film == scene::FilmMode::Transparent) catcher.emplace(im.frame_scene, im.sun, im.sky);
     TileSettings ts;
-    ts.width = r.width;
-    ts.height = r.height;
+    ts.width = crop.width();
+    ts.height = crop.height();
+    ts.x0 = crop.x0;
+    ts.y0 = crop.y0;
+    ts.full_width = r.width;
+    ts.catcher = catcher ? &*catcher : nullptr;
     ts.spp = r.spp;
     ts.seed = r.seed;
     ts.frame_key = r.lock_seed ? 0u : static_cast<std::uint64_t>(static_cast<std::int64_t>(frame));
@@ -107,8 +118,11 @@ image::ExrMetadata PathRenderer::metadata(int frame, const RenderStats& stats) c
     md.seed = r.seed;
     md.frame = frame;
     md.embree_config = m_impl->device.config();
+    md.dpi = r.dpi;
     md.extra.emplace_back("renderer", "path");
     md.extra.emplace_back("filter", std::string(enum_name(r.filter)));
+    if (r.film != scene::FilmMode::Opaque)
+        md.extra.emplace_back("film", std::string(enum_name(r.film)));
     if (!m_impl->scene.hash.empty()) md.extra.emplace_back("contentHash", m_impl->scene.hash);
     return md;
 }
