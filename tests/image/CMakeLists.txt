@@ -1,7 +1,7 @@
 # Tests for src/image/ (one file per unit). OIIO is used to read the written files back.
 iat_add_tests(image
   SOURCES exr_writer_test.cpp filter_test.cpp view_transform_test.cpp metrics_test.cpp
-          rgb_image_io_test.cpp
+          rgb_image_io_test.cpp figure_output_test.cpp ocio_view_test.cpp
   DEPS iamatree::image OpenImageIO::OpenImageIO)
 
 # SSIM against the npm package ssim.js: a fixture installs it into the build tree (or says why it

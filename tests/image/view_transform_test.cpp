@@ -30,8 +30,16 @@ TEST(ViewTransform, ExposureAndFilmicRollOff) {
     }
     EXPECT_LT(filmic.apply(Vec3f(2.0f)).r, 0.99f);
     EXPECT_NEAR(filmic.apply(Vec3f(0.18f)).r, 0.46f, 0.08f);
+    // Narkowicz's formula itself at x = 0.6 (v = 1): 0.6(1.506 + 0.03) / (0.6(1.458 + 0.59) +
+    // 0.14) = 0.6957, then the sRGB OETF.
+    EXPECT_NEAR(filmic.apply(Vec3f(1.0f)).r, srgb_oetf(0.92160f / 1.3688f), 1e-5f);
     EXPECT_EQ(filmic.apply(Vec3f(NAN)).r, 0.0f);
     EXPECT_EQ(enum_from_name<ViewKind>("srgb"), ViewKind::Srgb);
+    // The curve is Narkowicz's ACES fit; its old private name "filmic" is a deprecated alias.
+    EXPECT_EQ(enum_from_name<ViewKind>("aces-narkowicz"), ViewKind::AcesNarkowicz);
+    EXPECT_EQ(enum_from_name<ViewKind>("filmic"), ViewKind::AcesNarkowicz);
+    EXPECT_EQ(enum_name(ViewKind::AcesNarkowicz), "aces-narkowicz");
+    EXPECT_EQ(enum_choices<ViewKind>(), (std::vector<std::string>{"aces-narkowicz", "srgb"}));
     EXPECT_THROW(parse_enum<ViewKind>("agx", "view transform"), Error);
 }
 
