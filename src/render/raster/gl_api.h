@@ -67,6 +67,7 @@ namespace iamatree::render::gl {
     X(void, DeleteBuffers, (GLsizei, const GLuint*))                                       \
     X(void, BindBuffer, (GLenum, GLuint))                                                  \
     X(void, BufferData, (GLenum, GLsizeiptr, const void*, GLenum))                         \
+    X(void, BufferSubData, (GLenum, GLintptr, GLsizeiptr, const void*))                    \
     X(void, VertexAttribPointer, (GLuint, GLint, GLenum, GLboolean, GLsizei, const void*)) \
     X(void, VertexAttribIPointer, (GLuint, GLint, GLenum, GLsizei, const void*))           \
     X(void, EnableVertexAttribArray, (GLuint))                                             \

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <initializer_list>
 #include <limits>
 #include <string>
 
@@ -15,11 +16,11 @@
 namespace iamatree::render::raster {
 namespace {
 
-// Colour targets: beauty, normal, albedo, view depth (+ a depth buffer).
-constexpr GLenum kColorFormats[] = {GL_RGBA16F, GL_RGBA16F, GL_RGBA16F, GL_R32F};
-constexpr int kTargets = 4;
-constexpr GLenum kDrawBuffers[kTargets] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1,
-                                           GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
+// Colour targets. The beauty is multisampled in half floats and resolved into full floats;
+// the AOVs have one sample per pixel. Full-float targets are read back by a plain copy
+// (glReadPixels GL_FLOAT from a half-float target converts texel by texel: ~40 ms a frame).
+constexpr GLenum kBeautyFormat = GL_RGBA16F, kReadbackFormat = GL_RGBA32F;
+constexpr GLenum kDrawBuffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
 
 GLuint compile(const gl::Api& gl, GLenum kind, const std::string& source, const char* name) {
     const GLuint s = gl.CreateShader(kind);
@@ -75,22 +76,28 @@ void check_fbo(const gl::Api& gl, const char* what) {
                              "; try --gl-device llvmpipe or render.msaa = 1)");
 }
 
-// Render targets of `samples` samples (0 = single-sampled storage) attached to `fbo`.
-void make_targets(const gl::Api& gl, GLuint fbo, int width, int height, int samples,
-                  std::vector<unsigned>& rb) {
-    rb.assign(kTargets + 1, 0);
-    gl.GenRenderbuffers(kTargets + 1, rb.data());
+// A framebuffer of `formats.size()` colour renderbuffers (+ a depth buffer if `depth`) with
+// `samples` samples (0 = single-sampled storage); the renderbuffers are appended to `rb`.
+GLuint make_framebuffer(const gl::Api& gl, int width, int height, int samples,
+                        std::initializer_list<GLenum> formats, bool depth,
+                        std::vector<unsigned>& rb, const char* what) {
+    GLuint fbo = 0;
+    gl.GenFramebuffers(1, &fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    for (int i = 0; i <= kTargets; ++i) {
-        const GLenum format = i < kTargets ? kColorFormats[i] : GL_DEPTH_COMPONENT32F;
-        gl.BindRenderbuffer(GL_RENDERBUFFER, rb[static_cast<std::size_t>(i)]);
+    auto attach = [&](GLenum format, GLenum attachment) {
+        GLuint b = 0;
+        gl.GenRenderbuffers(1, &b);
+        rb.push_back(b);
+        gl.BindRenderbuffer(GL_RENDERBUFFER, b);
         gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
-        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER,
-                                   i < kTargets ? kDrawBuffers[i] : GL_DEPTH_ATTACHMENT,
-                                   GL_RENDERBUFFER, rb[static_cast<std::size_t>(i)]);
-    }
-    gl.DrawBuffers(kTargets, kDrawBuffers);
-    check_fbo(gl, samples > 0 ? "msaa" : "resolve");
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, b);
+    };
+    GLsizei n = 0;
+    for (GLenum format : formats) attach(format, kDrawBuffers[n++]);
+    if (depth) attach(GL_DEPTH_COMPONENT32F, GL_DEPTH_ATTACHMENT);
+    gl.DrawBuffers(n, kDrawBuffers);
+    check_fbo(gl, what);
+    return fbo;
 }
 
 }  // namespace
@@ -104,17 +111,31 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
                                            " is more than this GL device allows (" +
                                            std::to_string(max_samples) + ")");
     m_sky = program(gl, sky_vertex_shader(), sky_fragment_shader(), "sky");
-    m_mesh = program(gl, mesh_vertex_shader(), mesh_fragment_shader(), "mesh");
-    m_leaf = program(gl, leaf_vertex_shader(), leaf_fragment_shader(), "leaf");
-    m_mesh_shadow = program(gl, mesh_vertex_shader(), shadow_fragment_shader(false), "shadow");
-    m_leaf_shadow = program(gl, leaf_vertex_shader(), shadow_fragment_shader(true), "leaf shadow");
-
-    gl.GenFramebuffers(1, &m_resolve_fbo);
-    make_targets(gl, m_resolve_fbo, settings.width, settings.height, 0, m_resolve_rb);
-    if (settings.msaa > 1) {
-        gl.GenFramebuffers(1, &m_msaa_fbo);
-        make_targets(gl, m_msaa_fbo, settings.width, settings.height, settings.msaa, m_msaa_rb);
+    const Surface surfaces[2] = {Surface::Mesh, Surface::Leaf};
+    for (int k = 0; k < 2; ++k) {
+        const std::string vs = surface_vertex_shader(surfaces[k]);
+        const char* name = k == 0 ? "mesh" : "leaf";
+        m_beauty_programs[k] =
+            program(gl, vs, surface_fragment_shader(surfaces[k], Pass::Beauty), name);
+        m_aov_programs[k] = program(gl, vs, surface_fragment_shader(surfaces[k], Pass::Aovs), name);
     }
+    m_mesh_shadow = program(gl, surface_vertex_shader(Surface::Mesh),
+                            shadow_fragment_shader(Surface::Mesh), "shadow");
+    m_leaf_shadow = program(gl, surface_vertex_shader(Surface::Leaf),
+                            shadow_fragment_shader(Surface::Leaf), "leaf shadow");
+
+    const int w = settings.width, h = settings.height;
+    if (settings.msaa > 1) {
+        m_beauty_fbo = make_framebuffer(gl, w, h, settings.msaa, {kBeautyFormat}, true,
+                                        m_renderbuffers, "msaa");
+        m_resolve_fbo =
+            make_framebuffer(gl, w, h, 0, {kReadbackFormat}, false, m_renderbuffers, "resolve");
+    } else {
+        m_beauty_fbo = m_resolve_fbo =
+            make_framebuffer(gl, w, h, 0, {kReadbackFormat}, true, m_renderbuffers, "beauty");
+    }
+    m_aov_fbo = make_framebuffer(gl, w, h, 0, {kReadbackFormat, kReadbackFormat}, true,
+                                 m_renderbuffers, "aov");
     if (settings.shadow_map > 0) {
         gl.GenTextures(1, &m_shadow_tex);
         gl.BindTexture(GL_TEXTURE_2D, m_shadow_tex);
@@ -183,16 +204,22 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
 
 GlFrame::~GlFrame() {
     const gl::Api& gl = m_gl;
-    const unsigned programs[] = {m_sky, m_mesh, m_leaf, m_mesh_shadow, m_leaf_shadow};
+    const unsigned programs[] = {m_sky,
+                                 m_beauty_programs[0],
+                                 m_beauty_programs[1],
+                                 m_aov_programs[0],
+                                 m_aov_programs[1],
+                                 m_mesh_shadow,
+                                 m_leaf_shadow};
     for (unsigned p : programs)
         if (p) gl.DeleteProgram(p);
-    const unsigned fbos[] = {m_msaa_fbo, m_resolve_fbo, m_shadow_fbo};
+    const unsigned fbos[] = {m_beauty_fbo, m_resolve_fbo != m_beauty_fbo ? m_resolve_fbo : 0,
+                             m_aov_fbo, m_shadow_fbo};
     for (unsigned f : fbos)
         if (f) gl.DeleteFramebuffers(1, &f);
-    if (!m_msaa_rb.empty())
-        gl.DeleteRenderbuffers(static_cast<GLsizei>(m_msaa_rb.size()), m_msaa_rb.data());
-    if (!m_resolve_rb.empty())
-        gl.DeleteRenderbuffers(static_cast<GLsizei>(m_resolve_rb.size()), m_resolve_rb.data());
+    if (!m_renderbuffers.empty())
+        gl.DeleteRenderbuffers(static_cast<GLsizei>(m_renderbuffers.size()),
+                               m_renderbuffers.data());
     if (m_shadow_tex) gl.DeleteTextures(1, &m_shadow_tex);
     if (!m_mask_tex.empty())
         gl.DeleteTextures(static_cast<GLsizei>(m_mask_tex.size()), m_mask_tex.data());
@@ -289,41 +316,44 @@ bool GlFrame::draw_shadow_map(const RasterMesh& mesh, const RasterLeaves& leaves
     return true;
 }
 
-FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const RasterMesh& mesh,
-                         const RasterLeaves& leaves, image::Film& film) {
+// Each buffer grows to the largest frame seen (plus a quarter) and is refilled in place with
+// glBufferSubData: no reallocation once the animation has reached its largest frame.
+void GlFrame::upload(const RasterMesh& mesh, const RasterLeaves& leaves) {
+    const gl::Api& gl = m_gl;
+    const struct {
+        GLenum target;
+        unsigned buffer;
+        const void* data;
+        std::size_t bytes;
+    } uploads[3] = {
+        {GL_ARRAY_BUFFER, m_mesh_vbo, mesh.vertices.data(),
+         mesh.vertices.size() * sizeof(MeshVertex)},
+        {GL_ELEMENT_ARRAY_BUFFER, m_mesh_ibo, mesh.indices.data(),
+         mesh.indices.size() * sizeof(std::uint32_t)},
+        {GL_ARRAY_BUFFER, m_leaf_vbo, leaves.instances.data(),
+         leaves.instances.size() * sizeof(LeafInstance)},
+    };
+    gl.BindVertexArray(0);  // the element buffer binding belongs to the bound VAO
+    for (int i = 0; i < 3; ++i) {
+        const auto& u = uploads[i];
+        gl.BindBuffer(u.target, u.buffer);
+        if (u.bytes > m_vbo_bytes[i]) {
+            m_vbo_bytes[i] = u.bytes + u.bytes / 4;
+            gl.BufferData(u.target, static_cast<GLsizeiptr>(m_vbo_bytes[i]), nullptr,
+                          GL_DYNAMIC_DRAW);
+        }
+        if (u.bytes > 0) gl.BufferSubData(u.target, 0, static_cast<GLsizeiptr>(u.bytes), u.data);
+    }
+}
+
+void GlFrame::draw_sky(const scene::Scene& scene, const Lights& lights) {
     const gl::Api& gl = m_gl;
     const int w = m_settings.width, h = m_settings.height;
-    gl.BindBuffer(GL_ARRAY_BUFFER, m_mesh_vbo);
-    gl.BufferData(GL_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(MeshVertex)),
-                  mesh.vertices.data(), GL_STREAM_DRAW);
-    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_mesh_ibo);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                  mesh.indices.data(), GL_STREAM_DRAW);
-    gl.BindBuffer(GL_ARRAY_BUFFER, m_leaf_vbo);
-    gl.BufferData(GL_ARRAY_BUFFER,
-                  static_cast<GLsizeiptr>(leaves.instances.size() * sizeof(LeafInstance)),
-                  leaves.instances.data(), GL_STREAM_DRAW);
-
-    gl.ActiveTexture(GL_TEXTURE1);  // never sample the shadow map while drawing into it
-    gl.BindTexture(GL_TEXTURE_2D, 0);
-    Mat4f to_light(1.0f);
-    const bool shadows = draw_shadow_map(mesh, leaves, lights, to_light);
-
-    gl.BindFramebuffer(GL_FRAMEBUFFER, m_msaa_fbo ? m_msaa_fbo : m_resolve_fbo);
-    gl.Viewport(0, 0, w, h);
-    gl.DepthMask(GL_TRUE);
-    const float one = 1.0f;
-    gl.ClearBufferfv(GL_DEPTH, 0, &one);
-    gl.ActiveTexture(GL_TEXTURE1);
-    gl.BindTexture(GL_TEXTURE_2D, shadows ? m_shadow_tex : 0);
-
-    // Sky: the background radiance per pixel direction, coverage 0.
+    // Drawn after the surfaces, at the far plane, so only the samples nothing covers are shaded.
     const scene::CameraFrame cam = scene::camera_frame(scene.camera);
     const float tan_half = static_cast<float>(std::tan(glm::radians(scene.camera.fov_deg) * 0.5));
     const float aspect = static_cast<float>(w) / static_cast<float>(h);
-    gl.Disable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LEQUAL);
     gl.DepthMask(GL_FALSE);
     gl.UseProgram(m_sky);
     uniform(gl, m_sky, "u_forward", Vec3f(cam.forward));
@@ -336,25 +366,64 @@ FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const 
     uniform(gl, m_sky, "u_constant", lights.constant);
     gl.BindVertexArray(m_empty_vao);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
+}
 
+void GlFrame::draw_surfaces(const unsigned (&programs)[2], const scene::Scene& scene,
+                            const Lights& lights, const Mat4f* to_light, const RasterMesh& mesh,
+                            const RasterLeaves& leaves) {
+    const gl::Api& gl = m_gl;
+    const int w = m_settings.width, h = m_settings.height;
     const Mat4f to_ndc = scene::world_to_ndc(scene.camera, w, h);
     const Mat4f to_camera = scene::world_to_camera(scene.camera);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
+    for (int k = 0; k < 2; ++k) {
+        const unsigned p = programs[k];
+        gl.UseProgram(p);
+        set_lighting(p, scene, lights, to_light);
+        uniform(gl, p, "u_world_to_clip", to_ndc);
+        uniform(gl, p, "u_world_to_camera", to_camera);
+        if (k == 0) {
+            gl.BindVertexArray(m_mesh_vao);
+            gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()),
+                            GL_UNSIGNED_INT, nullptr);
+        } else {
+            draw_leaves(p, leaves);
+        }
+    }
+}
+
+FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const RasterMesh& mesh,
+                         const RasterLeaves& leaves, image::Film& film) {
+    const gl::Api& gl = m_gl;
+    upload(mesh, leaves);
+
+    gl.ActiveTexture(GL_TEXTURE1);  // never sample the shadow map while drawing into it
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    Mat4f to_light(1.0f);
+    const bool shadows = draw_shadow_map(mesh, leaves, lights, to_light);
     const Mat4f* light = shadows ? &to_light : nullptr;
-    gl.UseProgram(m_mesh);
-    set_lighting(m_mesh, scene, lights, light);
-    uniform(gl, m_mesh, "u_world_to_clip", to_ndc);
-    uniform(gl, m_mesh, "u_world_to_camera", to_camera);
-    gl.BindVertexArray(m_mesh_vao);
-    gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
-                    nullptr);
-    gl.UseProgram(m_leaf);
-    set_lighting(m_leaf, scene, lights, light);
-    uniform(gl, m_leaf, "u_world_to_clip", to_ndc);
-    uniform(gl, m_leaf, "u_world_to_camera", to_camera);
-    draw_leaves(m_leaf, leaves);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, shadows ? m_shadow_tex : 0);
+    gl.Viewport(0, 0, m_settings.width, m_settings.height);
+    const float one = 1.0f;
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+
+    // Beauty, multisampled: surfaces, then the sky behind them.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m_beauty_fbo);
+    gl.DepthMask(GL_TRUE);
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);
+    draw_surfaces(m_beauty_programs, scene, lights, light, mesh, leaves);
+    draw_sky(scene, lights);
+
+    // AOVs, one sample at each pixel centre (0 where nothing is hit).
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m_aov_fbo);
+    gl.DepthMask(GL_TRUE);
+    gl.ClearBufferfv(GL_COLOR, 0, zero);
+    gl.ClearBufferfv(GL_COLOR, 1, zero);
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);
+    draw_surfaces(m_aov_programs, scene, lights, light, mesh, leaves);
     gl.BindVertexArray(0);
     gl::check_error(gl, "raster draw");
 
@@ -370,58 +439,48 @@ FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const 
 void GlFrame::read_back(image::Film& film) {
     const gl::Api& gl = m_gl;
     const int w = m_settings.width, h = m_settings.height;
-    if (m_msaa_fbo) {  // resolve each target: the average of its samples
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_msaa_fbo);
+    if (m_resolve_fbo != m_beauty_fbo) {  // resolve: the average of each pixel's samples
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_beauty_fbo);
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolve_fbo);
-        for (int i = 0; i < kTargets; ++i) {
-            GLenum only[kTargets] = {GL_NONE, GL_NONE, GL_NONE, GL_NONE};
-            only[i] = kDrawBuffers[i];
-            gl.ReadBuffer(kDrawBuffers[i]);
-            gl.DrawBuffers(kTargets, only);
-            gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        }
-        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolve_fbo);
-        gl.DrawBuffers(kTargets, kDrawBuffers);
+        gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_resolve_fbo);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    m_rgba.resize(n * 4 * 3);
-    m_depth.resize(n);
-    for (int i = 0; i < 3; ++i) {
-        gl.ReadBuffer(kDrawBuffers[i]);
-        gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT,
-                      m_rgba.data() + n * 4 * static_cast<std::size_t>(i));
-    }
-    gl.ReadBuffer(kDrawBuffers[3]);
-    gl.ReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, m_depth.data());
+    auto read = [&](GLuint fbo, GLenum attachment, std::vector<float>& out) {
+        out.resize(n * 4);
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+        gl.ReadBuffer(attachment);
+        gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, out.data());
+    };
+    read(m_resolve_fbo, GL_COLOR_ATTACHMENT0, m_beauty);
+    read(m_aov_fbo, GL_COLOR_ATTACHMENT0, m_normal_depth);
+    read(m_aov_fbo, GL_COLOR_ATTACHMENT1, m_albedo);
     gl::check_error(gl, "raster readback");
 
-    film.reset(w, h);
+    // Every channel of every pixel is written below, so a film of the right size is not cleared.
+    if (film.width != w || film.height != h || film.pixel_count() != n) film.reset(w, h);
     const float inf = std::numeric_limits<float>::infinity();
     const float samples = static_cast<float>(std::max(1, m_settings.msaa));
     for (int y = 0; y < h; ++y) {
         const std::size_t src_row =
             static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w);
         for (int x = 0; x < w; ++x) {
-            const std::size_t s = src_row + static_cast<std::size_t>(x);
+            const std::size_t s = (src_row + static_cast<std::size_t>(x)) * 4;
             const std::size_t d = film.index(x, y);
-            const float* beauty = &m_rgba[s * 4];
-            const float* normal = &m_rgba[(n + s) * 4];
-            const float* albedo = &m_rgba[(2 * n + s) * 4];
-            const float coverage = beauty[3];
-            film.beauty[d] = Vec4f(beauty[0], beauty[1], beauty[2], coverage);
+            const float coverage = m_beauty[s + 3];
+            film.beauty[d] = Vec4f(m_beauty[s], m_beauty[s + 1], m_beauty[s + 2], coverage);
             film.sample_count[d] = samples;
-            if (coverage <= 0.0f) {
+            // AOVs only where the pixel centre hit a surface and some sample is covered, so
+            // the sky (coverage 0) has Z = +inf and no normal, as in the path tracer.
+            if (coverage <= 0.0f || m_albedo[s + 3] <= 0.0f) {
                 film.depth[d] = inf;
+                film.normal[d] = Vec3f(0.0f);
+                film.albedo[d] = Vec3f(0.0f);
                 continue;
             }
-            // Targets hold sums over covered samples / all samples: per covered sample here.
-            film.depth[d] = m_depth[s] / coverage;
-            film.albedo[d] = Vec3f(albedo[0], albedo[1], albedo[2]) / coverage;
-            const Vec3f nn(normal[0], normal[1], normal[2]);
-            const float len = glm::length(nn);
-            film.normal[d] = len > 0.0f ? nn / len : Vec3f(0.0f);
+            film.depth[d] = m_normal_depth[s + 3];
+            film.normal[d] = Vec3f(m_normal_depth[s], m_normal_depth[s + 1], m_normal_depth[s + 2]);
+            film.albedo[d] = Vec3f(m_albedo[s], m_albedo[s + 1], m_albedo[s + 2]);
         }
     }
 }

@@ -53,11 +53,6 @@ vec3 shade(vec3 p, vec3 n, vec3 albedo, int m) {
     }
     return ambient + u_sun_irradiance * sun_visibility(p) * direct;
 }
-
-layout(location = 0) out vec4 o_beauty;
-layout(location = 1) out vec4 o_normal;
-layout(location = 2) out vec4 o_albedo;
-layout(location = 3) out float o_depth;
 )glsl";
 
 // Outline test in the path tracer's quad coordinates (render/path/frame_scene.{h,cpp}): mask
@@ -78,15 +73,79 @@ bool leaf_inside(vec2 uv) {
 }
 )glsl";
 
+// What each surface gives the fragment's main: position, unit normal (either side), albedo,
+// material and view depth; leaves are cut out here.
+constexpr const char* kMeshSurface = R"glsl(
+in vec3 v_position;
+in vec3 v_normal;
+in float v_depth;
+flat in int v_material;
+void surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth) {
+    p = v_position;
+    n = normalize(v_normal);
+    albedo = u_albedo[v_material];
+    m = v_material;
+    depth = v_depth;
+}
+)glsl";
+
+// The outline test runs once per pixel (at the pixel centre's uv), so the inside of a quad is
+// cut out per pixel while the quad's own edges get MSAA. Per-sample testing (`sample in`)
+// antialiased the outline too but cost ~50 % more CPU per frame (docs/PERFORMANCE.md).
+constexpr const char* kLeafSurface = R"glsl(
+in vec3 v_position;
+in vec2 v_uv;
+in float v_depth;
+flat in vec3 v_normal;
+flat in vec3 v_albedo;
+flat in int v_material;
+void surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth) {
+    if (!leaf_inside(v_uv)) discard;
+    p = v_position;
+    n = v_normal;
+    albedo = v_albedo;
+    m = v_material;
+    depth = v_depth;
+}
+)glsl";
+
+// One main for both surfaces and both passes: the normal turned towards the camera, then the
+// lit colour (beauty) or the AOVs.
+constexpr const char* kBeautyMain = R"glsl(
+layout(location = 0) out vec4 o_beauty;
+void main() {
+    vec3 p, n, albedo;
+    int m;
+    float depth;
+    surface(p, n, albedo, m, depth);
+    if (dot(n, u_camera_position - p) < 0.0) n = -n;
+    o_beauty = vec4(shade(p, n, albedo, m), 1.0);
+}
+)glsl";
+
+constexpr const char* kAovMain = R"glsl(
+layout(location = 0) out vec4 o_normal_depth;
+layout(location = 1) out vec4 o_albedo;
+void main() {
+    vec3 p, n, albedo;
+    int m;
+    float depth;
+    surface(p, n, albedo, m, depth);
+    if (dot(n, u_camera_position - p) < 0.0) n = -n;
+    o_normal_depth = vec4(n, depth);
+    o_albedo = vec4(albedo, 1.0);
+}
+)glsl";
+
 }  // namespace
 
 std::string sky_vertex_shader() {
     return std::string(kVersion) + R"glsl(
 out vec2 v_ndc;
-void main() {  // one triangle covering the screen
+void main() {  // one triangle covering the screen, at the far plane (drawn where nothing is)
     vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
     v_ndc = p;
-    gl_Position = vec4(p, 0.0, 1.0);
+    gl_Position = vec4(p, 1.0, 1.0);
 }
 )glsl";
 }
@@ -98,23 +157,18 @@ uniform vec3 u_forward, u_right, u_up;  // right and up scaled by the half-exten
 uniform int u_sky_kind;                 // 0 constant, 1 gradient
 uniform vec3 u_zenith, u_horizon, u_ground, u_constant;
 layout(location = 0) out vec4 o_beauty;
-layout(location = 1) out vec4 o_normal;
-layout(location = 2) out vec4 o_albedo;
-layout(location = 3) out float o_depth;
 void main() {
     vec3 w = normalize(u_forward + v_ndc.x * u_right + v_ndc.y * u_up);
     vec3 L = u_constant;
     if (u_sky_kind == 1) L = w.z < 0.0 ? u_ground : u_horizon + (u_zenith - u_horizon) * w.z;
     o_beauty = vec4(L, 0.0);
-    o_normal = vec4(0.0);
-    o_albedo = vec4(0.0);
-    o_depth = 0.0;
 }
 )glsl";
 }
 
-std::string mesh_vertex_shader() {
-    return std::string(kVersion) + R"glsl(
+std::string surface_vertex_shader(Surface surface) {
+    if (surface == Surface::Mesh)
+        return std::string(kVersion) + R"glsl(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in int a_material;
@@ -132,27 +186,6 @@ void main() {
     gl_Position = u_world_to_clip * vec4(a_position, 1.0);
 }
 )glsl";
-}
-
-std::string mesh_fragment_shader() {
-    return std::string(kVersion) + kLighting + R"glsl(
-in vec3 v_position;
-in vec3 v_normal;
-in float v_depth;
-flat in int v_material;
-void main() {
-    vec3 n = normalize(v_normal);
-    if (dot(n, u_camera_position - v_position) < 0.0) n = -n;
-    vec3 albedo = u_albedo[v_material];
-    o_beauty = vec4(shade(v_position, n, albedo, v_material), 1.0);
-    o_normal = vec4(n, 0.0);
-    o_albedo = vec4(albedo, 0.0);
-    o_depth = v_depth;
-}
-)glsl";
-}
-
-std::string leaf_vertex_shader() {
     return std::string(kVersion) + R"glsl(
 layout(location = 0) in vec3 i_corner0;
 layout(location = 1) in vec3 i_edge_u;
@@ -181,31 +214,15 @@ void main() {  // triangle strip (0,0) (1,0) (0,1) (1,1)
 )glsl";
 }
 
-std::string leaf_fragment_shader() {
-    // The outline test runs once per pixel (at the pixel centre's uv), so the inside of a quad
-    // is cut out per pixel while the quad's own edges get MSAA. Per-sample testing (`sample in`)
-    // antialiased the outline too but cost ~50 % more CPU per frame (docs/PERFORMANCE.md).
-    return std::string(kVersion) + kLighting + kLeafOutline + R"glsl(
-in vec3 v_position;
-in vec2 v_uv;
-in float v_depth;
-flat in vec3 v_normal;
-flat in vec3 v_albedo;
-flat in int v_material;
-void main() {
-    if (!leaf_inside(v_uv)) discard;
-    vec3 n = v_normal;
-    if (dot(n, u_camera_position - v_position) < 0.0) n = -n;
-    o_beauty = vec4(shade(v_position, n, v_albedo, v_material), 1.0);
-    o_normal = vec4(n, 0.0);
-    o_albedo = vec4(v_albedo, 0.0);
-    o_depth = v_depth;
-}
-)glsl";
+std::string surface_fragment_shader(Surface surface, Pass pass) {
+    std::string s = std::string(kVersion) + kLighting;
+    if (surface == Surface::Leaf) s += kLeafOutline;
+    s += surface == Surface::Mesh ? kMeshSurface : kLeafSurface;
+    return s + (pass == Pass::Beauty ? kBeautyMain : kAovMain);
 }
 
-std::string shadow_fragment_shader(bool leaf) {
-    if (!leaf) return std::string(kVersion) + "void main() {}\n";
+std::string shadow_fragment_shader(Surface surface) {
+    if (surface == Surface::Mesh) return std::string(kVersion) + "void main() {}\n";
     return std::string(kVersion) + kLeafOutline + R"glsl(
 in vec2 v_uv;
 void main() {

@@ -1,17 +1,21 @@
 #pragma once
 // GLSL 4.30 core sources of the raster passes (lighting model: docs/RENDERING.md,
-// "Raster renderer"). Every colour pass writes four targets: 0 beauty RGBA (A = 1 on geometry,
-// 0 on the sky, so the MSAA resolve gives coverage), 1 world normal, 2 albedo, 3 view-axis depth.
+// "Raster renderer"). Two colour passes draw the same surfaces:
+// - beauty (multisampled): target 0 = lit RGBA, A = 1 on geometry and 0 on the sky, so the
+//   MSAA resolve gives coverage;
+// - AOVs (one sample per pixel, at its centre): target 0 = world normal facing the camera (RGB)
+//   and view-axis depth (A), target 1 = albedo (RGB) and A = 1 where a surface was hit.
 #include <string>
 
 namespace iamatree::render::raster {
 
+enum class Pass { Beauty, Aovs };
+enum class Surface { Mesh, Leaf };  // bark + ground + performers; instanced leaf billboards
+
 std::string sky_vertex_shader();
-std::string sky_fragment_shader();
-std::string mesh_vertex_shader();  // bark + ground; also the shadow pass with u_shadow_pass
-std::string mesh_fragment_shader();
-std::string leaf_vertex_shader();  // instanced billboards
-std::string leaf_fragment_shader();
-std::string shadow_fragment_shader(bool leaf);  // depth only; leaves alpha-tested
+std::string sky_fragment_shader();                   // beauty pass only: the AOVs are cleared to 0
+std::string surface_vertex_shader(Surface surface);  // also the shadow pass
+std::string surface_fragment_shader(Surface surface, Pass pass);
+std::string shadow_fragment_shader(Surface surface);  // depth only; leaves alpha-tested
 
 }  // namespace iamatree::render::raster
