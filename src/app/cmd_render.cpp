@@ -75,6 +75,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
                     "affinity mask, else all cores)")
         ->check(CLI::Range(0, 4096));
     sub->add_option("--seed", o->seed, "Random seed (overrides render.seed)");
+    sub->add_option("--shutter", o->shutter,
+                    "Motion blur: shutter open for this fraction of a frame, 0 = sharp "
+                    "(overrides camera.shutter)")
+        ->check(CLI::Range(0.0, 1.0));
     sub->add_flag("--lock-seed", o->lock_seed,
                   "Same noise pattern on every frame (perception stimuli)");
     sub->add_option(

@@ -77,6 +77,7 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
     if (o.threads) d.push_back("render.threads=" + std::to_string(*o.threads));
     if (o.seed) d.push_back("render.seed=" + std::to_string(*o.seed));
     if (o.lock_seed) d.push_back("render.lock_seed=true");
+    if (o.shutter) d.push_back("camera.shutter=" + std::to_string(*o.shutter));
     auto quoted = [](auto e) { return toml_quote(std::string(enum_name(e))); };
     if (o.renderer) d.push_back("render.renderer=" + quoted(*o.renderer));
     if (o.gl_device) d.push_back("render.gl_device=" + quoted(*o.gl_device));
@@ -130,12 +131,27 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     // Simulate once (or read a cache) — every frame of a chunk comes from the same animation,
     // so frames do not depend on where a farm splits the range.
     const auto t_sim = std::chrono::steady_clock::now();
+    // Motion blur needs the trees inside each frame's shutter, which the cache does not hold
+    // (yet): the path tracer re-simulates (same frames as the cache, plus the shutter states).
+    const double shutter =
+        scene.render.renderer == scene::RendererKind::Path ? scene.camera.shutter : 0.0;
+    const bool cache_lacks_shutter = !o.cache.empty() && shutter > 0.0 && !scene.trees.empty();
     if (!o.cache.empty()) {
         plan.animation = pipeline::SceneAnimation::read_cache(o.cache);
         check_cache_matches(*plan.animation, scene, o.cache);
-    } else if (!scene.trees.empty()) {
+    }
+    if (cache_lacks_shutter) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", shutter);
+        warn("--cache " + o.cache + ": the cache holds no motion-blur states (camera.shutter = " +
+             text + "); re-simulating the trees (-D camera.shutter=0 renders " +
+             "sharp frames from the cache)");
+        check_leaf_limit(scene, o.limits);
+    }
+    if ((o.cache.empty() || cache_lacks_shutter) && !scene.trees.empty()) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
-        plan.animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
+        plan.animation =
+            pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps, shutter});
     }
     if (!scene.performers.empty())
         plan.performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);

@@ -23,6 +23,7 @@ struct RenderOptions {
     ProgressMode progress = ProgressMode::Auto;
     std::optional<int> spp, threads, chunk_size, chunk_index;
     std::optional<std::uint64_t> seed;
+    std::optional<double> shutter;                // none = the scene's camera.shutter
     std::optional<scene::RendererKind> renderer;  // none = the scene's render.* value
     std::optional<scene::GlDevice> gl_device;
     std::optional<scene::GlBackend> gl_backend;

@@ -11,6 +11,7 @@
 #include "mapping/controls.h"
 #include "mapping/mapping.h"
 #include "motion/load_motion.h"
+#include "pipeline/shutter_states.h"
 #include "pipeline/tree_geometry.h"
 #include "pipeline/tree_setup.h"
 #include "sim/cache.h"
@@ -36,6 +37,8 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
         throw_input_error(SourceLoc{},
                           "fps must be in (0, 1000], got " + std::to_string(options.fps));
     if (trees.empty()) throw_input_error(SourceLoc{}, "the scene has no [[tree]]");
+    if (!(options.shutter >= 0.0 && options.shutter <= 1.0))
+        throw_input_error(SourceLoc{}, "camera.shutter must be in [0, 1] (a fraction of a frame)");
     const descriptors::AnalysisOptions analysis;
 
     // 1. Descriptors of every tree's motion.
@@ -90,24 +93,36 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
         1;
     std::vector<sim::FrameState> states;
     states.reserve(static_cast<std::size_t>(frames));
+    std::vector<ShutterSampler> shutter_samplers(sims.begin(), sims.end());
     for (int f = 0; f < frames; ++f) {
         const std::int64_t target = step_of_frame(f, rate, options.fps);
         sim::FrameState fs;
         fs.frame = f;
         fs.step = target;
         fs.time_s = static_cast<double>(target) / rate;
+        const std::vector<double> instants =
+            options.shutter > 0.0 ? shutter_instants(target, rate, options.fps, options.shutter)
+                                  : std::vector<double>{};
+        for (double s : instants) fs.shutter.push_back({s / rate, {}});
         for (std::size_t i = 0; i < sims.size(); ++i) {
             try {
+                // The shutter's instants up to the frame's step, the frame, then the rest (the
+                // simulation only steps forward).
+                std::size_t k = 0;
+                for (; k < instants.size() && instants[k] <= static_cast<double>(target); ++k)
+                    fs.shutter[k].trees.push_back(shutter_samplers[i].at(instants[k]));
                 while (sims[i].step_index() < target) sims[i].step();
+                fs.trees.push_back(sims[i].state());
+                for (; k < instants.size(); ++k)
+                    fs.shutter[k].trees.push_back(shutter_samplers[i].at(instants[k]));
             } catch (const Error& e) {
                 throw_input_error(SourceLoc{}, "output frame " + std::to_string(f) + ": " +
                                                    e.message() + " (scene line " +
                                                    std::to_string(trees[i].source_line) + ")");
             }
-            sim::TreeState ts = sims[i].state();
+            sim::TreeState& ts = fs.trees.back();
             for (sim::LeafState& l : ts.leaves)
                 l.albedo = Vec3f(color::leaf_albedo(palettes[i], l.hue_control, l.value_control));
-            fs.trees.push_back(std::move(ts));
         }
         if (!sim::all_finite(fs))
             throw_internal_error("frame " + std::to_string(f) +

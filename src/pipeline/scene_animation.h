@@ -15,6 +15,9 @@ namespace iamatree::pipeline {
 
 struct AnimationOptions {
     double fps = 25.0;  // output frames per second
+    // Motion blur: the shutter as a fraction of a frame (scene::Camera::shutter); > 0 records
+    // the trees at kShutterTimeSteps instants over each frame's shutter (FrameState::shutter).
+    double shutter = 0.0;
 };
 
 class SceneAnimation {

@@ -62,6 +62,16 @@ struct FrameGeometry {
     std::vector<TreeGeometry> trees;
     std::vector<LeafGeometry> leaves;  // all trees' leaves
     std::vector<PerformerGeometry> performers;
+
+    // Motion blur (docs/RENDERING.md "Motion blur"). The shutter is open over
+    // [shutter_open_s, shutter_close_s] (absolute seconds, around time_s); equal = a sharp frame.
+    // tree_steps: the trees at equally spaced instants of that interval (front = open,
+    // back = close; 2 or more, each with the same trees and branches as `trees`), or empty =
+    // the trees hold still. Leaves move linearly: position + velocity (t - time_s).
+    // Performers are sharp (at time_s).
+    double shutter_open_s = 0.0, shutter_close_s = 0.0;
+    std::vector<std::vector<TreeGeometry>> tree_steps;
+    bool motion_blurred() const { return shutter_close_s > shutter_open_s; }
 };
 
 }  // namespace iamatree::scene

@@ -17,6 +17,16 @@
 
 namespace iamatree::scene {
 
+// How the shutter weights time within its interval (docs/RENDERING.md "Motion blur"): box = all
+// instants equally (an ideal shutter), triangle = rising to the frame time and falling again
+// (density 4 min(u, 1 - u) over the interval: softer trails, half the blur's visual length).
+enum class ShutterCurve { Box, Triangle };
+inline constexpr EnumName<ShutterCurve> kShutterCurveNames[] = {
+    {ShutterCurve::Box, "box"}, {ShutterCurve::Triangle, "triangle"}};
+constexpr std::span<const EnumName<ShutterCurve>> enum_names(ShutterCurve) {
+    return kShutterCurveNames;
+}
+
 // Pinhole or thin-lens camera. `up` need not be orthogonal to the view direction.
 struct Camera {
     Vec3 position{0.0, -6.0, 1.2};
@@ -25,6 +35,10 @@ struct Camera {
     double fov_deg = 40.0;         // vertical field of view
     double aperture_radius = 0.0;  // thin lens radius [m]; 0 = pinhole
     double focus_distance = 0.0;   // [m]; 0 = distance from position to look_at
+    // Motion blur: the shutter is open for `shutter` of a frame (0.5 = a 180° shutter), centred
+    // on the frame's time (Blender's default); 0 = sharp frames.
+    double shutter = 0.5;
+    ShutterCurve shutter_curve = ShutterCurve::Box;
 };
 
 // A distant disc light.

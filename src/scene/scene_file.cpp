@@ -119,6 +119,8 @@ Camera parse_camera(const TomlTable& t) {
     c.fov_deg = t.number("fov_deg", c.fov_deg, 1.0, 170.0);
     c.aperture_radius = t.number("aperture_radius", c.aperture_radius, 0.0, 10.0);
     c.focus_distance = t.number("focus_distance", c.focus_distance, 0.0, 1e6);
+    c.shutter = t.number("shutter", c.shutter, 0.0, 1.0);
+    c.shutter_curve = t.choice("shutter_curve", c.shutter_curve);
     const Vec3 view = c.look_at - c.position;
     if (!(glm::length(view) > 1e-6)) t.fail("look_at", "must differ from position");
     if (glm::length(glm::cross(glm::normalize(view), c.up)) < 1e-6)
@@ -282,6 +284,11 @@ std::string content_hash(const toml::table& table, const Scene& scene) {
     std::uint64_t h =
         fnv1a(canonical(table, {"render.frames", "render.threads", "render.gl_backend", "output"}));
     h = hash_tree_inputs(h, scene);
+    // The shutter's default is not in the table: a blurred frame differs from a sharp one.
+    if (scene.camera.shutter > 0.0)
+        h = fnv1a("shutter " + std::to_string(scene.camera.shutter) + " " +
+                      std::string(enum_name(scene.camera.shutter_curve)),
+                  h);
     for (const Material& m : scene.materials) {
         h = hash_file(h, "material", m.file.rfind("<embedded>", 0) == 0 ? "" : m.file);
         h = hash_file(h, "opacity_mask", m.opacity_mask);

@@ -49,11 +49,22 @@ struct TreeState {
     std::vector<LeafState> leaves;  // live leaves, in birth order
 };
 
+// Motion blur: the trees at one instant inside a frame's shutter (pipeline/shutter_states.h),
+// blended linearly between the two simulation steps around it; no leaves (they move at constant
+// velocity, so the frame's own leaves carry their motion).
+struct ShutterState {
+    double time_s = 0.0;
+    std::vector<TreeState> trees;  // in scene order, leaves empty
+};
+
 struct FrameState {
     int frame = 0;
     double time_s = 0.0;
     std::int64_t step = 0;         // simulation step (at the analysis rate) this frame samples
     std::vector<TreeState> trees;  // in scene order
+    // Equally spaced instants from shutter open to close (2 or more), or empty = a sharp frame.
+    // Not stored in the cache (docs/CACHE.md): render --cache with a shutter re-simulates.
+    std::vector<ShutterState> shutter;
 };
 
 // Per-tree data that does not change over time (enough to build FrameGeometry from a cache alone).

@@ -82,7 +82,7 @@ void TreeSim::check_stable() const {
     throw_input_error(SourceLoc{}, msg.str());
 }
 
-TreeState TreeSim::state() const {
+TreeState TreeSim::state(bool with_leaves) const {
     TreeState s;
     const mapping::ControlSample c = m_controls.at(m_step, 0.0);
     s.controls = c;
@@ -103,7 +103,7 @@ TreeState TreeSim::state() const {
         sp.p1 = s.particles[static_cast<std::size_t>(kTip0 + b)];  // branch tip from the MSS
         sp.m1 = Vec3(0.0, 0.0, c.m1_z);                            // m1.z <- -scaled ShapeD
     }
-    s.leaves = m_leaves.snapshot(m_step);
+    if (with_leaves) s.leaves = m_leaves.snapshot(m_step);
     return s;
 }
 

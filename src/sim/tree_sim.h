@@ -40,8 +40,9 @@ public:
     const Lattice& lattice() const { return m_lattice; }
     const LeafSystem& leaves() const { return m_leaves; }
 
-    // The state now (world space), splines included.
-    TreeState state() const;
+    // The state now (world space), splines included; the live leaves unless with_leaves is
+    // false (motion-blur instants need only the branches).
+    TreeState state(bool with_leaves = true) const;
 
 private:
     StageInputs inputs_at(std::int64_t k, double frac) const;

@@ -8,6 +8,7 @@ namespace iamatree::render {
 
 struct CameraRay {
     Vec3f origin, direction;  // direction unit length
+    float time = 0.0f;        // in the shutter interval, 0 = open .. 1 = close (motion blur)
 };
 
 class Camera {

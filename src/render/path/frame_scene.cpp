@@ -148,6 +148,13 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry,
         h = hash_words(
             {h, static_cast<std::uint64_t>(i < materials.bark.size() ? materials.bark[i] : 0)});
     }
+    h = hash_words({h, geometry.tree_steps.size()});  // motion blur: every instant's branches
+    for (const auto& step : geometry.tree_steps)
+        for (const auto& tree : step)
+            for (const auto& b : tree.branches) {
+                const float* bf = &b.p0.x;
+                for (int k = 0; k < 14; ++k) h = hash_words({h, float_bits(bf[k])});
+            }
     m_ground_height = gh;
     m_ground_half = gs > 0.0f ? gs : 0.0f;
     m_ground_material = materials.ground;
@@ -179,6 +186,7 @@ void FrameScene::build_static(const scene::FrameGeometry& geometry,
     std::vector<Vec4f> cps;
     std::vector<unsigned> seg_index;
     m_segment_material.clear();
+    bool first_step = true;  // segments and materials are recorded once (same for every step)
     auto add_curve = [&](auto point, auto tangent, float r0, float r1, int segments, int material) {
         const unsigned base = static_cast<unsigned>(cps.size());
         for (int s = 0; s < segments; ++s) {
@@ -192,26 +200,52 @@ void FrameScene::build_static(const scene::FrameGeometry& geometry,
             cps.emplace_back(b1, r(ta + d / 3.0f));
             cps.emplace_back(b2, r(ta + 2.0f * d / 3.0f));
             cps.emplace_back(pb, r(tb));
+            if (!first_step) continue;
             seg_index.push_back(base + 3u * static_cast<unsigned>(s));
             m_segment_material.push_back(material);
         }
     };
-    for (std::size_t i = 0; i < geometry.trees.size(); ++i) {
-        const auto& tree = geometry.trees[i];
-        const int mat = i < materials.bark.size() ? materials.bark[i] : 0;
-        const auto& tr = tree.trunk;
-        add_curve([&](float t) { return tr.p0 + (tr.p1 - tr.p0) * t; },
-                  [&](float) { return tr.p1 - tr.p0; }, tr.r0, tr.r1, 1, mat);
-        for (const auto& b : tree.branches)
-            add_curve([&](float t) { return scene::hermite_point(b.p0, b.m0, b.p1, b.m1, t); },
-                      [&](float t) { return scene::hermite_tangent(b.p0, b.m0, b.p1, b.m1, t); },
-                      b.r0, b.r1, kBranchSegments, mat);
+    auto add_trees = [&](const std::vector<scene::TreeGeometry>& trees) {
+        for (std::size_t i = 0; i < trees.size(); ++i) {
+            const auto& tree = trees[i];
+            const int mat = i < materials.bark.size() ? materials.bark[i] : 0;
+            const auto& tr = tree.trunk;
+            add_curve([&](float t) { return tr.p0 + (tr.p1 - tr.p0) * t; },
+                      [&](float) { return tr.p1 - tr.p0; }, tr.r0, tr.r1, 1, mat);
+            for (const auto& b : tree.branches)
+                add_curve(
+                    [&](float t) { return scene::hermite_point(b.p0, b.m0, b.p1, b.m1, t); },
+                    [&](float t) { return scene::hermite_tangent(b.p0, b.m0, b.p1, b.m1, t); },
+                    b.r0, b.r1, kBranchSegments, mat);
+        }
+    };
+    // Motion blur: the control points of each instant, one vertex buffer (time step) each.
+    const bool moving = geometry.motion_blurred() && geometry.tree_steps.size() >= 2;
+    std::vector<std::vector<Vec4f>> step_cps;
+    if (moving) {
+        for (const auto& trees : geometry.tree_steps) {
+            if (trees.size() != geometry.trees.size())
+                throw_internal_error("motion blur: a shutter instant has another tree count");
+            cps.clear();
+            add_trees(trees);
+            first_step = false;
+            step_cps.push_back(std::move(cps));
+            if (step_cps.back().size() != step_cps.front().size())
+                throw_internal_error("motion blur: a shutter instant has other branches");
+        }
+    } else {
+        add_trees(geometry.trees);
+        step_cps.push_back(std::move(cps));
     }
     if (!seg_index.empty()) {
         RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE);
-        auto* v = static_cast<Vec4f*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(Vec4f), cps.size()));
-        std::copy(cps.begin(), cps.end(), v);
+        if (moving) rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(step_cps.size()));
+        for (std::size_t k = 0; k < step_cps.size(); ++k) {
+            auto* v = static_cast<Vec4f*>(
+                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, static_cast<unsigned>(k),
+                                        RTC_FORMAT_FLOAT4, sizeof(Vec4f), step_cps[k].size()));
+            std::copy(step_cps[k].begin(), step_cps[k].end(), v);
+        }
         auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), seg_index.size()));
         std::copy(seg_index.begin(), seg_index.end(), idx);
@@ -231,51 +265,81 @@ void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene:
         m_leaf_attached = false;
         return;
     }
-    if (!m_leaf_geom) {
-        m_leaf_geom = rtcNewGeometry(m_device.handle(), RTC_GEOMETRY_TYPE_QUAD);
-        rtcSetGeometryBuildQuality(m_leaf_geom, m_leaf_quality);
-        rtcSetGeometryIntersectFilterFunction(m_leaf_geom, &leaf_filter);
-        rtcSetGeometryOccludedFilterFunction(m_leaf_geom, &leaf_filter);
-        rtcSetGeometryUserData(m_leaf_geom, &m_filter_data);
-    }
-    if (n > m_leaf_capacity) {  // grow only; the buffers are ours and shared with Embree
+    // Motion blur: the quads at shutter open and close, each leaf moved by its (constant)
+    // velocity; Embree moves the quad linearly between the two.
+    const bool moving = geometry.motion_blurred();
+    ensure_leaf_geometry(moving ? 2u : 1u);
+    if (n > m_leaf_capacity || (moving && m_leaf_vertices_close.size() < m_leaf_vertices.size())) {
+        // grow only; the buffers are ours and shared with Embree
         m_leaf_capacity = std::max<std::size_t>(n, m_leaf_capacity * 3 / 2);
         m_leaf_vertices.assign(12 * m_leaf_capacity + 4,
                                0.0f);  // +4: Embree reads 16 bytes past the last vertex
+        if (moving) m_leaf_vertices_close.assign(m_leaf_vertices.size(), 0.0f);
         m_leaf_indices.resize(4 * m_leaf_capacity);
         for (std::size_t i = 0; i < m_leaf_indices.size(); ++i)
             m_leaf_indices[i] = static_cast<unsigned>(i);
         m_leaf_records.resize(m_leaf_capacity);
     }
-    float* v = m_leaf_vertices.data();
+    const float dt_open = static_cast<float>(geometry.shutter_open_s - geometry.time_s);
+    const float dt_close = static_cast<float>(geometry.shutter_close_s - geometry.time_s);
     for (std::size_t i = 0; i < n; ++i) {
         const auto& leaf = geometry.leaves[i];
-        // Facing the eye, rotated about the view axis by angle = dot(camera up, velocity) [rad]
-        // (the paper's rule) — the same quad the exporters write (scene/tessellate.h).
-        const scene::LeafQuad quad = scene::leaf_quad(leaf, camera);
         const std::size_t t = static_cast<std::size_t>(leaf.tree);
         const int mask = t < materials.leaf_mask.size() ? materials.leaf_mask[t] : -1;
         m_leaf_records[i] = {leaf.albedo, t < materials.leaf.size() ? materials.leaf[t] : 0, mask,
                              t < materials.leaf_opacity.size() ? materials.leaf_opacity[t] : 1.0f};
-        // Cropped to the outline's uv bounds: corner(u, v) = c0 + (c1 - c0) u + (c3 - c0) v.
         const UvRect& r = m_crops[static_cast<std::size_t>(mask + 1)];
-        const Vec3f c0 = quad.corners[0], eu = quad.corners[1] - c0, ev = quad.corners[3] - c0;
-        const Vec3f cropped[4] = {c0 + eu * r.u0 + ev * r.v0, c0 + eu * r.u1 + ev * r.v0,
-                                  c0 + eu * r.u1 + ev * r.v1, c0 + eu * r.u0 + ev * r.v1};
-        for (int k = 0; k < 4; ++k) {
-            v[12 * i + 3 * k] = cropped[k].x;
-            v[12 * i + 3 * k + 1] = cropped[k].y;
-            v[12 * i + 3 * k + 2] = cropped[k].z;
+        // Facing the eye, rotated about the view axis by angle = dot(camera up, velocity) [rad]
+        // (the paper's rule) — the same quad the exporters write (scene/tessellate.h) —
+        // cropped to the outline's uv bounds: corner(u, v) = c0 + (c1 - c0) u + (c3 - c0) v.
+        auto write_quad = [&](const scene::LeafGeometry& at, float* v) {
+            const scene::LeafQuad quad = scene::leaf_quad(at, camera);
+            const Vec3f c0 = quad.corners[0], eu = quad.corners[1] - c0, ev = quad.corners[3] - c0;
+            const Vec3f cropped[4] = {c0 + eu * r.u0 + ev * r.v0, c0 + eu * r.u1 + ev * r.v0,
+                                      c0 + eu * r.u1 + ev * r.v1, c0 + eu * r.u0 + ev * r.v1};
+            for (int k = 0; k < 4; ++k) {
+                v[12 * i + 3 * k] = cropped[k].x;
+                v[12 * i + 3 * k + 1] = cropped[k].y;
+                v[12 * i + 3 * k + 2] = cropped[k].z;
+            }
+        };
+        if (!moving) {
+            write_quad(leaf, m_leaf_vertices.data());
+            continue;
         }
+        scene::LeafGeometry at = leaf;
+        at.position = leaf.position + leaf.velocity * dt_open;
+        write_quad(at, m_leaf_vertices.data());
+        at.position = leaf.position + leaf.velocity * dt_close;
+        write_quad(at, m_leaf_vertices_close.data());
     }
     m_filter_data.leaves = m_leaf_records.data();
     rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                m_leaf_vertices.data(), 0, 3 * sizeof(float), 4 * n);
+    if (moving)
+        rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_VERTEX, 1, RTC_FORMAT_FLOAT3,
+                                   m_leaf_vertices_close.data(), 0, 3 * sizeof(float), 4 * n);
     rtcSetSharedGeometryBuffer(m_leaf_geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
                                m_leaf_indices.data(), 0, 4 * sizeof(unsigned), n);
     rtcCommitGeometry(m_leaf_geom);
     if (!m_leaf_attached) rtcAttachGeometryByID(m_scene, m_leaf_geom, kLeafGeometryId);
     m_leaf_attached = true;
+}
+
+void FrameScene::ensure_leaf_geometry(unsigned steps) {
+    if (m_leaf_geom && m_leaf_steps == steps) return;
+    if (m_leaf_geom) {  // the time step count changed (a still frame after a blurred one)
+        if (m_leaf_attached) rtcDetachGeometry(m_scene, kLeafGeometryId);
+        m_leaf_attached = false;
+        rtcReleaseGeometry(m_leaf_geom);
+    }
+    m_leaf_geom = rtcNewGeometry(m_device.handle(), RTC_GEOMETRY_TYPE_QUAD);
+    if (steps > 1) rtcSetGeometryTimeStepCount(m_leaf_geom, steps);
+    m_leaf_steps = steps;
+    rtcSetGeometryBuildQuality(m_leaf_geom, m_leaf_quality);
+    rtcSetGeometryIntersectFilterFunction(m_leaf_geom, &leaf_filter);
+    rtcSetGeometryOccludedFilterFunction(m_leaf_geom, &leaf_filter);
+    rtcSetGeometryUserData(m_leaf_geom, &m_filter_data);
 }
 
 void FrameScene::build_performers(const scene::FrameGeometry& geometry,
@@ -344,7 +408,8 @@ bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const V
     return std::isfinite(hit.ng.x);
 }
 
-bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const {
+bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit,
+                           float time) const {
     tfar = ground_first(org, dir, tfar, hit);
     const bool ground = hit.part == HitPart::Ground;
     if (!any_attached()) return ground;
@@ -359,7 +424,7 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
     rh.ray.dir_z = dir.z;
     rh.ray.tnear = 0.0f;
     rh.ray.tfar = tfar;
-    rh.ray.time = 0.0f;
+    rh.ray.time = time;
     rh.ray.mask = 0xFFFFFFFFu;
     rh.ray.id = 0;
     rh.ray.flags = 0;
@@ -372,7 +437,7 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
 }
 
 void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits,
-                                  bool* found) const {
+                                  bool* found, const float* time) const {
     alignas(32) int valid[kPacket];
     alignas(32) RTCRayHit8 rh;
     for (int i = 0; i < kPacket; ++i) {
@@ -390,7 +455,7 @@ void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count,
         rh.ray.dir_z[i] = d.z;
         rh.ray.tnear[i] = 0.0f;
         rh.ray.tfar[i] = tfar;
-        rh.ray.time[i] = 0.0f;
+        rh.ray.time[i] = active && time ? time[i] : 0.0f;
         rh.ray.mask[i] = 0xFFFFFFFFu;
         rh.ray.id[i] = static_cast<unsigned>(i);
         rh.ray.flags[i] = 0;
@@ -408,7 +473,7 @@ void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count,
                                   Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), hits[i]);
 }
 
-bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const {
+bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar, float time) const {
     float t_ground = 0.0f;
     if (ground_hit(org, dir, tfar, t_ground)) return true;
     if (!any_attached()) return false;
@@ -423,7 +488,7 @@ bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar) const 
     ray.dir_z = dir.z;
     ray.tnear = 0.0f;
     ray.tfar = tfar;
-    ray.time = 0.0f;
+    ray.time = time;
     ray.mask = 0xFFFFFFFFu;
     ray.id = 0;
     ray.flags = 0;

@@ -7,6 +7,9 @@
 //    the leaf outline cut out by an intersection/occlusion filter;
 //  - performers (stick figures): round linear curves and sphere points, re-created every frame
 //    (render/path/performer_shapes.h), hits reported as HitPart::Bark with their own material;
+//  - motion blur (FrameGeometry::motion_blurred): the curves get one vertex buffer per
+//    FrameGeometry::tree_steps instant, the leaf quads two (shutter open and close, moved by
+//    their velocity); rays carry their instant (RTCRay::time). Performers and ground are still;
 //  - the ground: an analytic square in z = height, tested before Embree and clipping its ray
 //    (as a quad in the BVH its huge box overlapped every other primitive).
 // Embree keeps the curves and the quads in separate BVHs inside the scene but rebuilds both on
@@ -85,13 +88,16 @@ public:
     BuildTimes update(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                       const PartMaterials& materials, float ground_height, float ground_size);
 
-    bool intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;
+    // time: the ray's instant in the shutter interval (0 = open, 1 = close; motion blur).
+    bool intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit,
+                   float time = 0.0f) const;
     // Up to kPacket coherent rays (a pixel's camera rays) as one Embree packet query: the same
     // hits as intersect() ray by ray, traversed together. found[i] as intersect()'s result.
     static constexpr int kPacket = 8;
-    void intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits,
-                          bool* found) const;
-    bool occluded(const Vec3f& org, const Vec3f& dir, float tfar) const;
+    // time: one instant per ray, or nullptr = all at 0.
+    void intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits, bool* found,
+                          const float* time = nullptr) const;
+    bool occluded(const Vec3f& org, const Vec3f& dir, float tfar, float time = 0.0f) const;
 
     struct LeafRecord {
         Vec3f albedo;
@@ -110,6 +116,8 @@ private:
     void build_static(const scene::FrameGeometry& geometry, const PartMaterials& materials);
     void build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera,
                       const PartMaterials& materials);
+    // The leaf quad geometry with `steps` time steps (1 = still, 2 = moving over the shutter).
+    void ensure_leaf_geometry(unsigned steps);
     void build_performers(const scene::FrameGeometry& geometry, const PartMaterials& materials);
     bool any_attached() const {
         return m_leaf_attached || m_curve_attached || m_bone_attached || m_joint_attached;
@@ -132,7 +140,8 @@ private:
     bool m_bone_attached = false, m_joint_attached = false;
     std::vector<int> m_bone_material, m_joint_material;  // performer primID -> material
     std::vector<LeafRecord> m_leaf_records;
-    std::vector<float> m_leaf_vertices;
+    unsigned m_leaf_steps = 0;                                  // time steps of m_leaf_geom
+    std::vector<float> m_leaf_vertices, m_leaf_vertices_close;  // close: motion blur only
     std::vector<unsigned> m_leaf_indices;
     std::vector<LeafMask> m_masks;
     std::vector<UvRect> m_crops;

@@ -39,14 +39,14 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
     const bool sky_nee = !m_sky.black() && (mode == LightSampling::NeeOnly ||
                                             (mode == LightSampling::Mis && m_settings.sky_nee));
     Vec3f beta(1.0f);
-    Vec3f org = camera_ray.origin, dir = camera_ray.direction;
+    Vec3f org = camera_ray.origin, dir = camera_ray.direction;  // every ray at camera_ray.time
     float prev_bsdf_pdf = 0.0f;
 
     for (int depth = 0;; ++depth) {
         Hit hit;
         ++out.rays;
-        const bool found =
-            depth == 0 ? (hit = first_hit, first_found) : m_scene.intersect(org, dir, kInf, hit);
+        const bool found = depth == 0 ? (hit = first_hit, first_found)
+                                      : m_scene.intersect(org, dir, kInf, hit, camera_ray.time);
         if (!found) {
             // Escaped: the sky and (inside the disc) the sun. Seen directly from the camera they
             // have no competing strategy; after a bounce, NEE sampled them too, so weight by MIS.
@@ -101,7 +101,8 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
                 const Vec3f f = bsdf.eval(wo, ls.wi);
                 if (f.r <= 0.0f && f.g <= 0.0f && f.b <= 0.0f) return;
                 ++out.rays;
-                if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf)) return;
+                if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf, camera_ray.time))
+                    return;
                 float w = 1.0f;
                 if (mode == LightSampling::Mis && !last)
                     w = power_heuristic(ls.pdf, bsdf.pdf(wo, ls.wi));
@@ -127,7 +128,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         if (last) {  // BSDF-only estimator: the final bounce may still escape to a light
             Hit h2;
             ++out.rays;
-            if (!m_scene.intersect(org, dir, kInf, h2))
+            if (!m_scene.intersect(org, dir, kInf, h2, camera_ray.time))
                 out.radiance += clamp_max(beta * (m_sky.radiance(dir) + m_sun.radiance(dir)),
                                           m_settings.indirect_clamp);
             break;

@@ -15,6 +15,7 @@
 #include "render/path/frame_scene.h"
 #include "render/path/integrator.h"
 #include "render/path/sampler.h"
+#include "render/path/shutter.h"
 
 namespace iamatree::render {
 namespace {
@@ -37,6 +38,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     Sampler samplers[kPacket];
     CameraRay rays[kPacket];
     Vec3f org[kPacket], dir[kPacket];
+    float time[kPacket];
     Hit first[kPacket];
     bool found[kPacket];
     for (int k0 = 0; k0 < s.spp; k0 += kPacket) {
@@ -49,10 +51,12 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             const Vec2f lens = sampler.next2();
             rays[j] = camera.generate(
                 {static_cast<float>(x) + 0.5f + dx, static_cast<float>(y) + 0.5f + dy}, lens);
+            if (s.motion_blur) rays[j].time = shutter_instant(s.shutter_curve, sampler.time());
             org[j] = rays[j].origin;
             dir[j] = rays[j].direction;
+            time[j] = rays[j].time;
         }
-        integrator.scene().intersect_packet(org, dir, count, first, found);
+        integrator.scene().intersect_packet(org, dir, count, first, found, time);
         for (int j = 0; j < count; ++j) {
             const PathResult res =
                 integrator.trace(rays[j], first[j], found[j], samplers[j], camera.forward());

@@ -6,6 +6,7 @@
 
 #include "image/film.h"
 #include "image/filter.h"
+#include "scene/scene.h"
 
 namespace iamatree::render {
 
@@ -19,6 +20,9 @@ struct TileSettings {
     std::uint64_t seed = 0, frame_key = 0;
     image::Filter filter;
     int threads = 0;  // 0 = all available
+    // Motion blur: each sample draws its shutter time (render/path/shutter.h); off = time 0.
+    bool motion_blur = false;
+    scene::ShutterCurve shutter_curve = scene::ShutterCurve::Box;
 };
 
 struct TileStats {

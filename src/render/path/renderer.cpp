@@ -86,6 +86,8 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     ts.frame_key = r.lock_seed ? 0u : static_cast<std::uint64_t>(static_cast<std::int64_t>(frame));
     ts.filter = im.filter;
     ts.threads = r.threads;
+    ts.motion_blur = geometry.motion_blurred();
+    ts.shutter_curve = im.scene.camera.shutter_curve;
 
     const auto t0 = std::chrono::steady_clock::now();
     const TileStats tiles = render_tiles(integrator, camera, ts, film, progress);

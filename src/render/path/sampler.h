@@ -17,8 +17,9 @@
 
 namespace iamatree::render {
 
-// Dimension layout (documented in docs/RENDERING.md). Each vertex's dimensions form 4 pairs:
-// sun NEE (2), sky NEE (2), BSDF direction (2), BSDF lobe + Russian roulette (2).
+// Dimension layout (documented in docs/RENDERING.md); the shutter time is apart (Sampler::time).
+// Each vertex's dimensions form 4 pairs: sun NEE (2), sky NEE (2), BSDF direction (2), BSDF lobe +
+// Russian roulette (2).
 inline constexpr std::uint32_t kCameraDims = 4;  // film xy, lens uv
 inline constexpr std::uint32_t kVertexDims = 8;
 inline constexpr std::uint32_t kSobolDims = kCameraDims + 2 * kVertexDims;
@@ -105,6 +106,24 @@ public:
           m_sample(sample),
           m_seeds(seeds),
           m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
+
+    // The sample's shutter time (motion blur), uniform in [0,1): a 1D Owen-scrambled, shuffled
+    // Sobol (van der Corput) point with its own seeds (those of pair kTimePair, which no path
+    // dimension uses), so a pixel's first 2^m samples stratify the shutter, and drawing it
+    // moves no other dimension: renders without motion blur never draw it and are unchanged.
+    float time() const {
+        if (m_sample > 0xFFFFFFFFu) {  // beyond the 32-bit sequence: a hash, as deep dimensions
+            const std::uint64_t h =
+                mix64(m_pixel_key + m_sample * 0x9e3779b97f4a7c15ULL + 0x7f4a7c159e3779b9ULL);
+            return static_cast<float>(h >> 40) * 0x1p-24f;
+        }
+        std::uint32_t seed_index, seed_x, seed_y;
+        SobolSeeds::seeds(m_pixel_key, kTimePair, seed_index, seed_x, seed_y);
+        const std::uint32_t i =
+            sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
+        return sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
+    }
+    static constexpr std::uint32_t kTimePair = 0x7FFFFFFFu;
 
     void set_dimension(std::uint32_t d) { m_dim = d; }
     // Uniform in [0,1) with 24 bits (exactly representable floats, never 1).
