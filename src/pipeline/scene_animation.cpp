@@ -12,6 +12,7 @@
 #include "mapping/controls.h"
 #include "mapping/mapping.h"
 #include "motion/load_motion.h"
+#include "pipeline/shutter_states.h"
 #include "pipeline/tree_geometry.h"
 #include "pipeline/tree_setup.h"
 #include "sim/cache.h"
@@ -43,6 +44,8 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
         throw_input_error(SourceLoc{},
                           "fps must be in (0, 1000], got " + std::to_string(options.fps));
     if (trees.empty()) throw_input_error(SourceLoc{}, "the scene has no [[tree]]");
+    if (!(options.shutter >= 0.0 && options.shutter <= 1.0))
+        throw_input_error(SourceLoc{}, "camera.shutter must be in [0, 1] (a fraction of a frame)");
     const descriptors::AnalysisOptions analysis;
 
     // 1. Descriptors of every tree's motion.
@@ -118,21 +121,35 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     records.reserve(static_cast<std::size_t>(simulated));
     sim::LiveWindow window;
     std::uint64_t births = 0;
+    std::vector<ShutterSampler> shutter_samplers(sims.begin(), sims.end());
     for (int f = 0; f < simulated; ++f) {
         const std::int64_t target = step_of_frame(f, rate, options.fps);
         sim::FrameRecord rec;
         rec.frame = f;
         rec.step = target;
         rec.time_s = static_cast<double>(target) / rate;
+        const std::vector<double> instants =
+            options.shutter > 0.0 ? shutter_instants(target, rate, options.fps, options.shutter)
+                                  : std::vector<double>{};
+        for (double s : instants) rec.shutter.push_back({s / rate, {}});
         for (std::size_t i = 0; i < sims.size(); ++i) {
             try {
+                // The shutter's instants up to the frame's step, the frame, then the rest (the
+                // simulation only steps forward).
+                std::size_t k = 0;
+                for (; k < instants.size() && instants[k] <= static_cast<double>(target); ++k)
+                    rec.shutter[k].trees.push_back(shutter_samplers[i].at(instants[k]));
                 while (sims[i].step_index() < target) sims[i].step();
+                rec.trees.push_back(sims[i].state(/*with_leaves=*/false));
+                // Births past the frame's step (a shutter closing later) are kept with this
+                // frame's; readers take a birth only from its birth_step on.
+                for (; k < instants.size(); ++k)
+                    rec.shutter[k].trees.push_back(shutter_samplers[i].at(instants[k]));
             } catch (const Error& e) {
                 throw_input_error(SourceLoc{}, "output frame " + std::to_string(f) + ": " +
                                                    e.message() + " (scene line " +
                                                    std::to_string(trees[i].source_line) + ")");
             }
-            rec.trees.push_back(sims[i].state(/*with_leaves=*/false));
             std::vector<sim::LeafBirth> born = sims[i].take_births();
             for (sim::LeafBirth& b : born) {
                 sim::LeafState& l = b.born;

@@ -33,6 +33,9 @@ struct AnimationOptions {
     // depend on that frame, not on the animation's length. frame_count() stays the whole
     // animation's; state(n) of a later frame is an internal error.
     std::optional<int> last_frame;
+    // Motion blur: the shutter as a fraction of a frame (scene::Camera::shutter); > 0 records
+    // the trees at kShutterTimeSteps instants over each frame's shutter (FrameState::shutter).
+    double shutter = 0.0;
 };
 
 class SceneAnimation {

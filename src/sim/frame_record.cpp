@@ -13,6 +13,7 @@ FrameState frame_without_leaves(const FrameRecord& r) {
     f.time_s = r.time_s;
     f.step = r.step;
     f.trees = r.trees;
+    f.shutter = r.shutter;
     return f;
 }
 

@@ -24,6 +24,9 @@ struct FrameRecord {
     std::vector<TreeState> trees;  // in scene order, leaves empty
     // Per tree, in birth order: the leaves born in (previous frame's step, step], albedo filled.
     std::vector<std::vector<LeafBirth>> births;
+    // Motion blur: the trees inside the shutter (FrameState::shutter); in memory only, the cache
+    // does not store them (render --cache with a shutter re-simulates).
+    std::vector<ShutterState> shutter;
 };
 
 // The record's frame, step and trees (no leaves).
