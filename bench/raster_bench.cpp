@@ -15,6 +15,7 @@
 
 #include "image/film.h"
 #include "pipeline/scene_animation.h"
+#include "pipeline/scene_camera.h"
 #include "process_cpu.h"
 #include "render/raster/renderer.h"
 #include "scene/scene.h"
@@ -36,6 +37,8 @@ const Figure1& figure1() {
             pipeline::SceneAnimation::simulate(out.scene.trees, {out.scene.render.fps});
         out.geometry = animation.frame_geometry(300);
         out.geometry.frame = 300;
+        out.geometry.camera =
+            pipeline::SceneCamera(out.scene, &animation, nullptr).at(300, out.geometry);
         return out;
     }();
     return f;

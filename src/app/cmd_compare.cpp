@@ -136,6 +136,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     sub->add_option("--spp", o->scene.spp, "Scene mode: samples per pixel for every condition")
         ->check(CLI::Range(1, 1 << 20));
     sub->add_option("--res", o->scene.res, "Scene mode: resolution WIDTHxHEIGHT");
+    sub->add_option("--camera", o->scene.camera, "Scene mode: camera shot of every condition");
     sub->callback([o, &exit_code] { exit_code = run_compare(*o); });
 }
 

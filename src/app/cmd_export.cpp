@@ -12,6 +12,7 @@
 #include "core/log.h"
 #include "export/exporters.h"
 #include "pipeline/scene_animation.h"
+#include "pipeline/scene_camera.h"
 #include "scene/frame_range.h"
 #include "scene/scene.h"
 #include "scene/tessellate.h"
@@ -23,6 +24,7 @@ namespace {
 
 struct ExportOptions {
     std::string scene, output = "output/export", cache;
+    std::string camera;  // --camera: a [camera.shots.NAME]
     exporter::ExportFormat format = exporter::ExportFormat::Obj;
     std::optional<int> frame;
     int sides = 12, segments = 16;
@@ -31,7 +33,9 @@ struct ExportOptions {
 
 int run_export(const ExportOptions& o) {
     const std::string scene_path = o.scene.empty() ? default_scene_path() : o.scene;
-    const scene::Scene scene = scene::load_scene(scene_path, o.defines);
+    std::vector<std::string> defines = o.defines;
+    if (!o.camera.empty()) defines.push_back("camera.shot=" + toml_quote(o.camera));
+    scene::Scene scene = scene::load_scene(scene_path, defines);
     std::optional<pipeline::SceneAnimation> animation;
     if (!o.cache.empty())
         animation = pipeline::SceneAnimation::read_cache(o.cache);
@@ -53,6 +57,16 @@ int run_export(const ExportOptions& o) {
     scene::FrameGeometry geometry;
     if (animation) geometry = animation->frame_geometry(frame);
     geometry.frame = frame;
+    // The frame's camera (keys, framing): the exporters write scene.camera. Performers are not
+    // exported, but a camera may frame them.
+    std::optional<pipeline::PerformerAnimation> performers;
+    if (!scene.performers.empty())
+        performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);
+    scene::FrameGeometry framed = geometry;
+    if (performers) performers->add_to(framed, frame);
+    scene.camera = pipeline::SceneCamera(scene, animation ? &*animation : nullptr,
+                                         performers ? &*performers : nullptr)
+                       .at(frame, framed);
 
     scene::TessellationOptions t;
     t.sides = o.sides;
@@ -89,6 +103,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
     sub->add_option("-o,--output", o->output, "Output directory (default output/export)");
     sub->add_option("-D,--define", o->defines, "Override a scene value: -D camera.fov_deg=30");
     sub->add_option("--cache", o->cache, "Use a simulation cache instead of simulating");
+    sub->add_option("--camera", o->camera, "Camera shot: a [camera.shots.NAME] of the scene");
     sub->add_option("--sides", o->sides, "Vertices around each tube ring (default 12)")
         ->check(CLI::Range(3, 256));
     sub->add_option("--segments", o->segments, "Rings along a branch minus one (default 16)")

@@ -80,6 +80,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option(
         "-o,--output", o->output,
         "Output pattern: out/a.####.exr, out/a.$F4.exr, out/a.%04d.exr; '//' = scene's directory");
+    sub->add_option("--camera", o->camera,
+                    "Camera shot: a [camera.shots.NAME] of the scene (sets camera.shot)");
     sub->add_option("-D,--define", o->defines,
                     "Override a scene value: -D render.spp=16 -D tree[0].seed=3")
         ->allow_extra_args(false);

@@ -43,6 +43,7 @@ void render_condition(const SceneCompareOptions& o, const Condition& c, const st
     if (spp) args.insert(args.end(), {"--spp", std::to_string(*spp)});
     if (c.seed) args.insert(args.end(), {"--seed", std::to_string(*c.seed)});
     if (!o.res.empty()) args.insert(args.end(), {"--res", o.res});
+    if (!o.camera.empty()) args.insert(args.end(), {"--camera", o.camera});
     inform("compare: rendering condition '" + c.label + "' (frames " + o.frames + ")");
     std::fflush(stdout);
     const ChildResult r = run_self(args, false);

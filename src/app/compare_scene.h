@@ -13,6 +13,7 @@ struct SceneCompareOptions {
     std::string metrics = "psnr,ssim,flip,rmse";
     std::optional<int> spp;
     std::string res;
+    std::string camera;  // --camera: passed to every condition's render
     double flip_ppd = 0.0;
 };
 

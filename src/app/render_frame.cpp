@@ -26,6 +26,7 @@ FrameResult render_frame(const FrameContext& c, int f, image::Film& film) {
     if (c.plan.animation) geometry = c.plan.animation->frame_geometry(f);
     if (c.plan.performers) c.plan.performers->add_to(geometry, f);
     geometry.frame = f;
+    if (c.plan.camera) geometry.camera = c.plan.camera->at(f, geometry);
     r.leaves = geometry.leaves.size();
 
     FrameProgress progress(c.progress, f, scene.render.spp, c.progress_interval_s);

@@ -82,6 +82,7 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
     if (o.gl_device) d.push_back("render.gl_device=" + quoted(*o.gl_device));
     if (o.gl_backend) d.push_back("render.gl_backend=" + quoted(*o.gl_backend));
     if (!o.output.empty()) d.push_back("output=" + toml_quote(o.output));
+    if (!o.camera.empty()) d.push_back("camera.shot=" + toml_quote(o.camera));
     if (!o.res.empty()) {
         unsigned w = 0, h = 0;
         char tail = 0;
@@ -154,6 +155,8 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
                                       std::to_string(frame_count - 1) + " at " +
                                       std::to_string(scene.render.fps) + " fps)");
     }
+    plan.camera.emplace(scene, plan.animation ? &*plan.animation : nullptr,
+                        plan.performers ? &*plan.performers : nullptr);
     if (plan.frames.size() > 1 && !scene::has_frame_token(plan.pattern))
         plan.pattern = scene::with_frame_token(plan.pattern);
     return plan;

@@ -13,6 +13,7 @@
 #include "app/progress.h"
 #include "pipeline/performer_animation.h"
 #include "pipeline/scene_animation.h"
+#include "pipeline/scene_camera.h"
 #include "scene/scene.h"
 
 namespace iamatree::app {
@@ -20,6 +21,7 @@ namespace iamatree::app {
 struct RenderOptions {
     std::string scene;
     std::string frames, res, output, stats_json, cache;
+    std::string camera;  // --camera: a [camera.shots.NAME] (camera.shot)
     ProgressMode progress = ProgressMode::Auto;
     std::optional<int> spp, threads, chunk_size, chunk_index;
     std::optional<std::uint64_t> seed;
@@ -45,6 +47,7 @@ struct RenderPlan {
     std::optional<pipeline::SceneAnimation> animation;  // none: a scene without trees
     // none: a scene without [[performer]]; read from the motions even with --cache.
     std::optional<pipeline::PerformerAnimation> performers;
+    std::optional<pipeline::SceneCamera> camera;  // each frame's camera (keys, framing)
     double load_s = 0.0, simulate_s = 0.0;
     std::optional<int> chunk_index;  // --chunk-size: which chunk of the frame list this task has
 

@@ -28,6 +28,8 @@ iat_add_module(scene
     output_pattern.cpp
     tessellate.cpp      # meshes of FrameGeometry (export, tests)
     camera_projection.cpp  # world -> camera -> NDC, shared by both renderers
+    camera_keys.cpp     # [[camera.key]] interpolation
+    camera_section.cpp  # [camera]: keys, framing, named shots
     part_materials.cpp  # built-in bark/leaf/ground fallback, shared by both renderers
     ${_iat_embedded_cpp}
   DEPS iamatree::image iamatree::color iamatree::core)

@@ -3,9 +3,11 @@
 // Built by pipeline/ from the simulation; renderers (path, raster) see only this plus the scene
 // description — never motion files, descriptors or the simulation.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/math.h"
+#include "scene/scene.h"
 
 namespace iamatree::scene {
 
@@ -62,6 +64,10 @@ struct FrameGeometry {
     std::vector<TreeGeometry> trees;
     std::vector<LeafGeometry> leaves;  // all trees' leaves
     std::vector<PerformerGeometry> performers;
+    // The camera this frame is seen through when the scene camera moves (keys or framing, set by
+    // pipeline/scene_camera.h); none = the scene's camera. Renderers use it for the frame's
+    // rays or matrices, leaf facing and EXR metadata alike.
+    std::optional<Camera> camera;
 };
 
 }  // namespace iamatree::scene

@@ -12,6 +12,7 @@
 #include "core/math.h"
 #include "image/filter.h"
 #include "image/view_transform.h"
+#include "scene/camera_move.h"
 #include "scene/performer_spec.h"
 #include "scene/tree_spec.h"
 
@@ -134,7 +135,8 @@ struct Scene {
     std::string animation_hash;  // what the simulation depends on (scene_file.h)
     std::vector<TreeSpec> trees;
     std::vector<PerformerSpec> performers;  // stick figures (the paper's "Character")
-    Camera camera;
+    Camera camera;           // the still camera; with camera keys, the camera at time 0
+    CameraMove camera_move;  // keys / framing / chosen shot (scene/camera_move.h)
     Sun sun;
     Sky sky;
     Ground ground;

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/hash.h"
 #include "core/input_file.h"
+#include "scene/camera_section.h"
 #include "scene/frame_range.h"
 #include "scene/material_library.h"
 
@@ -327,7 +328,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
         scene.trees.push_back(parse_tree_spec(tree, scene.dir));
     for (const auto& performer : root.table_array("performer"))
         scene.performers.push_back(parse_performer_spec(performer, scene.dir));
-    if (auto t = root.table("camera")) scene.camera = parse_camera(*t);
+    if (auto t = root.table("camera")) {
+        CameraSection c = parse_camera_section(*t, scene);
+        scene.camera = c.camera;
+        scene.camera_move = std::move(c.move);
+    }
     if (auto t = root.table("sun")) scene.sun = parse_sun(*t);
     if (auto t = root.table("sky")) scene.sky = parse_sky(*t, scene.dir);
     if (auto t = root.table("ground")) scene.ground = parse_ground(*t);

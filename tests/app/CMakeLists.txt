@@ -31,6 +31,11 @@ iat_add_tests(app_render
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_render_tests iamatree)
+# `render --camera NAME` and camera keys end to end (suite app_camera).
+iat_add_tests(app_camera
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/camera_cli_test.cpp
+  DEPS iamatree::core iamatree::image)
+add_dependencies(iat_app_camera_tests iamatree)
 # CLI tests of `iamatree compare` (image mode JSON and errors, scene mode on a tiny scene).
 iat_add_tests(app_compare
   SOURCES compare_cli_test.cpp

@@ -15,3 +15,7 @@ iat_add_tests(scene_rendering
 iat_add_tests(scene_performers
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/performer_spec_test.cpp
   DEPS iamatree::scene)
+# [camera] keys, framing and named shots (suite scene_camera).
+iat_add_tests(scene_camera
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/camera_move_test.cpp
+  DEPS iamatree::scene)

@@ -16,7 +16,8 @@
 namespace iamatree::render {
 
 struct PathRenderer::Impl {
-    scene::Scene scene;
+    scene::Scene scene;          // scene.camera: the camera of the frame being (or last) drawn
+    scene::Camera still_camera;  // the scene's own, for frames without FrameGeometry::camera
     RendererOptions options;
     Device device;
     MaterialTable materials;
@@ -27,6 +28,7 @@ struct PathRenderer::Impl {
 
     Impl(const scene::Scene& s, const RendererOptions& o)
         : scene(s),
+          still_camera(s.camera),
           options(o),
           device(o.embree_config),
           materials(build_material_table(s)),
@@ -62,6 +64,7 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     const auto& r = im.scene.render;
     for (const auto& leaf : geometry.leaves)
         if (leaf.tree < 0) throw_internal_error("leaf with a negative tree index");
+    im.scene.camera = geometry.camera.value_or(im.still_camera);  // a moving camera's frame
     const Camera camera(im.scene.camera, r.width, r.height);
     RenderStats stats;
     const FrameScene::BuildTimes bt = im.frame_scene.update(

@@ -44,7 +44,8 @@ RasterOptions raster_options(const scene::RenderSettings& s) {
 }
 
 struct RasterRenderer::Impl {
-    scene::Scene scene;
+    scene::Scene scene;          // scene.camera: the camera of the frame being (or last) drawn
+    scene::Camera still_camera;  // the scene's own, for frames without FrameGeometry::camera
     RasterOptions options;
     raster::RasterMaterials materials;
     raster::Lights lights;
@@ -53,6 +54,7 @@ struct RasterRenderer::Impl {
 
     Impl(const scene::Scene& s, const RasterOptions& o)
         : scene(s),
+          still_camera(s.camera),
           options(validated(o, s.file)),
           materials(raster::raster_materials(s)),
           lights(raster::raster_lights(s)),
@@ -74,6 +76,7 @@ const std::string& RasterRenderer::gl_version() const { return m_impl->context.v
 RasterStats RasterRenderer::render(const scene::FrameGeometry& geometry, int /*frame*/,
                                    image::Film& film) {
     Impl& im = *m_impl;
+    im.scene.camera = geometry.camera.value_or(im.still_camera);  // a moving camera's frame
     const auto t0 = std::chrono::steady_clock::now();
     im.context.make_current();
     const raster::RasterMesh mesh = raster::raster_mesh(im.scene, geometry, im.materials);
