@@ -109,6 +109,7 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
         d.push_back("render.width=" + std::to_string(px.width));
         d.push_back("render.height=" + std::to_string(px.height));
     }
+    if (!o.camera.empty()) d.push_back("camera.shot=" + toml_quote(o.camera));
     if (!o.res.empty()) {
         unsigned w = 0, h = 0;
         char tail = 0;
@@ -205,6 +206,8 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
                                       std::to_string(frame_count - 1) + " at " +
                                       std::to_string(scene.render.fps) + " fps)");
     }
+    plan.camera.emplace(scene, plan.animation ? &*plan.animation : nullptr,
+                        plan.performers ? &*plan.performers : nullptr);
     if (plan.frames.size() > 1 && !scene::has_frame_token(plan.pattern))
         plan.pattern = scene::with_frame_token(plan.pattern);
     return plan;

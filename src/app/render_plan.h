@@ -14,6 +14,7 @@
 #include "image/view_transform.h"
 #include "pipeline/performer_animation.h"
 #include "pipeline/scene_animation.h"
+#include "pipeline/scene_camera.h"
 #include "scene/scene.h"
 
 namespace iamatree::app {
@@ -26,6 +27,7 @@ struct RenderOptions {
     std::optional<int> depth;
     std::optional<double> dpi;
     std::optional<scene::FilmMode> film;
+    std::string camera;  // --camera: a [camera.shots.NAME] (camera.shot)
     ProgressMode progress = ProgressMode::Auto;
     std::optional<int> spp, threads, chunk_size, chunk_index;
     std::optional<std::uint64_t> seed;
@@ -58,6 +60,7 @@ struct RenderPlan {
     std::optional<pipeline::SceneAnimation> animation;  // none: a scene without trees
     // none: a scene without [[performer]]; read from the motions even with --cache.
     std::optional<pipeline::PerformerAnimation> performers;
+    std::optional<pipeline::SceneCamera> camera;  // each frame's camera (keys, framing)
     double load_s = 0.0, simulate_s = 0.0;
     std::optional<int> chunk_index;  // --chunk-size: which chunk of the frame list this task has
 

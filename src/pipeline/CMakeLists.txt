@@ -2,5 +2,6 @@
 iat_add_module(pipeline
   SOURCES scene_animation.cpp tree_setup.cpp tree_geometry.cpp performer_animation.cpp
           shutter_states.cpp
+          camera_framing.cpp scene_camera.cpp
   DEPS iamatree::sim iamatree::mapping iamatree::descriptors iamatree::motion iamatree::scene
        iamatree::color iamatree::core)
