@@ -41,3 +41,9 @@ target_link_libraries(image_rmse PRIVATE iamatree::image iat_warnings)
 set_target_properties(anchor_spp image_rmse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 # Image metrics of `iamatree compare` (docs/PERFORMANCE.md ## compare).
 iat_add_bench(bench_compare SOURCES compare_bench.cpp DEPS iamatree::image)
+# The traversal ceiling of the anchor frame: the renderer's Embree scene and camera rays, paths
+# with no shading (docs/PERFORMANCE.md, "Where the time goes").
+add_executable(traversal_ceiling traversal_ceiling.cpp)
+target_include_directories(traversal_ceiling PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(traversal_ceiling PRIVATE iamatree::render_path iamatree::scene embree TBB::tbb iat_warnings)
+set_target_properties(traversal_ceiling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -69,6 +69,14 @@ void add_render_command(CLI::App& app, int& exit_code) {
                     "Frames: 12, 1-100, 1-100x2, 1-100:2, 1..40, 1-10y3, 1,5,10-20");
     sub->add_option("--spp", o->spp, "Samples per pixel (overrides render.spp)")
         ->check(CLI::Range(1, 1 << 20));
+    sub->add_option("--noise-threshold", o->noise_threshold,
+                    "Adaptive sampling: stop a pixel once its relative error is below this "
+                    "(overrides render.noise_threshold; 0 = off, --spp is then the maximum)")
+        ->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--min-spp", o->min_spp,
+                    "Adaptive sampling: samples before a pixel may stop (overrides "
+                    "render.min_spp; 0 = auto, 16)")
+        ->check(CLI::Range(0, 1 << 20));
     sub->add_option("--res", o->res, "Resolution WIDTHxHEIGHT (overrides render.width/height)");
     sub->add_option("-t,--threads,--nthreads", o->threads,
                     "Threads (0 = all; default: SLURM_CPUS_PER_TASK, else the cgroup quota / "

@@ -13,6 +13,7 @@ struct FrameRenderer::Impl {
     std::optional<render::RasterRenderer> raster;
     render::RenderStats path_stats;
     render::RasterStats raster_stats;
+    bool adaptive = false;  // render.noise_threshold > 0: the summary shows the mean spp
 };
 
 FrameRenderer::FrameRenderer(const scene::Scene& scene) : m_impl(std::make_unique<Impl>()) {
@@ -20,6 +21,7 @@ FrameRenderer::FrameRenderer(const scene::Scene& scene) : m_impl(std::make_uniqu
         m_impl->raster.emplace(scene, render::raster_options(scene.render));
     else
         m_impl->path.emplace(scene);
+    m_impl->adaptive = scene.render.noise_threshold > 0.0;
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -50,8 +52,13 @@ FrameRenderer::Frame FrameRenderer::render(const scene::FrameGeometry& geometry,
                      {"static_rebuilt", rs.static_rebuilt},
                      {"rays", rs.rays},
                      {"mrays_per_s", rs.mrays_per_s},
-                     {"nonfinite_samples", rs.nonfinite_samples}};
+                     {"nonfinite_samples", rs.nonfinite_samples},
+                     {"mean_spp", rs.mean_spp}};
         out.summary = line;
+        if (m_impl->adaptive) {
+            std::snprintf(line, sizeof line, " | adaptive: mean %.1f spp", rs.mean_spp);
+            out.summary += line;
+        }
         if (rs.nonfinite_samples)
             out.summary +=
                 " | " + std::to_string(rs.nonfinite_samples) + " non-finite samples rejected";

@@ -74,6 +74,14 @@ std::vector<std::string> option_defines(const RenderOptions& o) {
     std::vector<std::string> d = o.defines;
     if (!o.frames.empty()) d.push_back("render.frames=" + toml_quote(o.frames));
     if (o.spp) d.push_back("render.spp=" + std::to_string(*o.spp));
+    if (o.min_spp) d.push_back("render.min_spp=" + std::to_string(*o.min_spp));
+    if (o.noise_threshold) {  // %.17g: the double as given, always a TOML float
+        char value[40];
+        std::snprintf(value, sizeof value, "%.17g", *o.noise_threshold);
+        std::string v = value;
+        if (v.find_first_of(".eEn") == std::string::npos) v += ".0";
+        d.push_back("render.noise_threshold=" + v);
+    }
     if (o.threads) d.push_back("render.threads=" + std::to_string(*o.threads));
     if (o.seed) d.push_back("render.seed=" + std::to_string(*o.seed));
     if (o.lock_seed) d.push_back("render.lock_seed=true");

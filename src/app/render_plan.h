@@ -21,7 +21,8 @@ struct RenderOptions {
     std::string scene;
     std::string frames, res, output, stats_json, cache;
     ProgressMode progress = ProgressMode::Auto;
-    std::optional<int> spp, threads, chunk_size, chunk_index;
+    std::optional<int> spp, min_spp, threads, chunk_size, chunk_index;
+    std::optional<double> noise_threshold;
     std::optional<std::uint64_t> seed;
     std::optional<scene::RendererKind> renderer;  // none = the scene's render.* value
     std::optional<scene::GlDevice> gl_device;

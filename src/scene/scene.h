@@ -109,6 +109,12 @@ struct RenderSettings {
     int width = 1280, height = 720;
     int spp = 64;       // samples per pixel
     int max_depth = 8;  // path vertices after the camera
+    // Adaptive sampling (docs/RENDERING.md): a pixel stops once the standard error of its mean
+    // luminance is at most noise_threshold × that mean, after at least min_spp samples (0 = auto:
+    // 16, capped at spp; rounded up to a multiple of 8); spp is then the maximum. 0 = off: every
+    // pixel takes spp samples.
+    double noise_threshold = 0.0;
+    int min_spp = 0;
     image::FilterKind filter = image::FilterKind::BlackmanHarris;
     double filter_radius_px = 1.5;
     std::uint64_t seed = 0;

@@ -198,6 +198,9 @@ RenderSettings parse_render_settings(const TomlTable& t) {
     r.height = static_cast<int>(t.integer("height", r.height, 1, 16384));
     r.spp = static_cast<int>(t.integer("spp", r.spp, 1, 1 << 20));
     r.max_depth = static_cast<int>(t.integer("max_depth", r.max_depth, 1, 1024));
+    r.noise_threshold = t.number("noise_threshold", r.noise_threshold, 0.0, 1.0);
+    r.min_spp = static_cast<int>(t.integer("min_spp", r.min_spp, 0, 1 << 20));
+    if (r.min_spp > r.spp) t.fail("min_spp", "must be <= render.spp (the maximum)");
     r.filter = t.choice("filter", r.filter);
     r.filter_radius_px = t.number("filter_radius_px", r.filter_radius_px, 0.5, 4.0);
     r.seed = static_cast<std::uint64_t>(t.integer("seed", 0, 0, INT64_MAX));

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include "render/path/adaptive_sampling.h"
 #include "render/path/camera.h"
 #include "render/path/filter_sampler.h"
 #include "render/path/frame_scene.h"
@@ -39,8 +40,17 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     Vec3f org[kPacket], dir[kPacket];
     Hit first[kPacket];
     bool found[kPacket];
-    for (int k0 = 0; k0 < s.spp; k0 += kPacket) {
-        const int count = std::min(kPacket, s.spp - k0);
+    // Adaptive sampling: checks at the end of the first packet that reaches min_spp, then after
+    // every packet. The packets stay those of the fixed-spp loop (Embree's packet traversal
+    // does not promise the same bits for a ray in another packet), so a pixel that never stops
+    // early is the fixed render's bit for bit. Without a threshold the only check point is spp.
+    const bool adaptive = s.noise_threshold > 0.0f;
+    int next_check =
+        adaptive ? std::min(s.spp, (s.min_spp + kPacket - 1) / kPacket * kPacket) : s.spp;
+    PixelConvergence convergence;
+    int k0 = 0;
+    while (k0 < s.spp) {
+        const int count = std::min(kPacket, next_check - k0);
         for (int j = 0; j < count; ++j) {
             Sampler& sampler = samplers[j];
             sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds);
@@ -63,6 +73,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             }
             sum += glm::dvec3(res.radiance);
             ++accepted;
+            if (adaptive) convergence.add(res.radiance);
             if (res.hit) {
                 ++hits;
                 albedo += res.albedo;
@@ -70,7 +81,13 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
                 depth_sum += res.depth;
             }
         }
+        k0 += count;
+        if (k0 == next_check) {
+            if (adaptive && convergence.converged(s.noise_threshold)) break;
+            next_check = std::min(s.spp, next_check + kPacket);
+        }
     }
+    stats.samples += static_cast<std::uint64_t>(k0);
     if (accepted > 0) {
         const glm::dvec3 c = sum / static_cast<double>(accepted);
         film.beauty[index] =
@@ -123,6 +140,7 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
     for (const TileStats& st : per_tile) {
         total.rays += st.rays;
         total.nonfinite += st.nonfinite;
+        total.samples += st.samples;
     }
     return total;
 }

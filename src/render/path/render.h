@@ -19,10 +19,16 @@ struct TileSettings {
     std::uint64_t seed = 0, frame_key = 0;
     image::Filter filter;
     int threads = 0;  // 0 = all available
+    // Adaptive sampling (render/path/adaptive_sampling.h): 0 = off, every pixel takes spp
+    // samples; else a pixel may stop at the end of any 8-sample camera packet from min_spp
+    // (1..spp) on, once its error is below the threshold.
+    float noise_threshold = 0.0f;
+    int min_spp = 0;
 };
 
 struct TileStats {
     std::uint64_t rays = 0, nonfinite = 0;
+    std::uint64_t samples = 0;  // camera samples traced (spp × pixels without adaptive sampling)
 };
 
 TileStats render_tiles(const Integrator& integrator, const Camera& camera,

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "image/filter.h"
+#include "render/path/adaptive_sampling.h"
 #include "render/path/camera.h"
 #include "render/path/device.h"
 #include "render/path/frame_scene.h"
@@ -39,6 +40,12 @@ struct PathRenderer::Impl {
                               "render resolution out of range (expected 1..16384)");
         if (r.spp <= 0) throw_input_error(SourceLoc{s.file}, "render.spp must be >= 1");
         if (r.max_depth <= 0) throw_input_error(SourceLoc{s.file}, "render.max_depth must be >= 1");
+        if (!(r.noise_threshold >= 0.0 && r.noise_threshold <= 1.0))
+            throw_input_error(SourceLoc{s.file},
+                              "render.noise_threshold out of range (expected 0..1, 0 = off)");
+        if (r.min_spp < 0 || r.min_spp > r.spp)
+            throw_input_error(SourceLoc{s.file},
+                              "render.min_spp out of range (expected 0..render.spp, 0 = auto)");
         filter.kind = r.filter;
         filter.radius = static_cast<float>(r.filter_radius_px);
         if (!(filter.radius >= 0.5f && filter.radius <= 4.0f))
@@ -86,12 +93,16 @@ RenderStats PathRenderer::render(const scene::FrameGeometry& geometry, int frame
     ts.frame_key = r.lock_seed ? 0u : static_cast<std::uint64_t>(static_cast<std::int64_t>(frame));
     ts.filter = im.filter;
     ts.threads = r.threads;
+    ts.noise_threshold = static_cast<float>(r.noise_threshold);
+    ts.min_spp = resolve_min_spp(r.min_spp, r.spp);
 
     const auto t0 = std::chrono::steady_clock::now();
     const TileStats tiles = render_tiles(integrator, camera, ts, film, progress);
     stats.render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats.rays = tiles.rays;
     stats.nonfinite_samples = tiles.nonfinite;
+    stats.samples = tiles.samples;
+    stats.mean_spp = static_cast<double>(tiles.samples) / (static_cast<double>(r.width) * r.height);
     stats.mrays_per_s =
         stats.render_s > 0.0 ? static_cast<double>(stats.rays) / stats.render_s * 1e-6 : 0.0;
     return stats;
@@ -109,6 +120,11 @@ image::ExrMetadata PathRenderer::metadata(int frame, const RenderStats& stats) c
     md.embree_config = m_impl->device.config();
     md.extra.emplace_back("renderer", "path");
     md.extra.emplace_back("filter", std::string(enum_name(r.filter)));
+    if (r.noise_threshold > 0.0) {  // spp above is then the maximum
+        md.extra.emplace_back("noiseThreshold", std::to_string(r.noise_threshold));
+        md.extra.emplace_back("minSpp", std::to_string(resolve_min_spp(r.min_spp, r.spp)));
+        md.extra.emplace_back("meanSpp", std::to_string(stats.mean_spp));
+    }
     if (!m_impl->scene.hash.empty()) md.extra.emplace_back("contentHash", m_impl->scene.hash);
     return md;
 }

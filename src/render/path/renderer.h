@@ -21,6 +21,8 @@ struct RenderStats {
     std::uint64_t rays = 0;       // closest-hit + shadow rays
     double mrays_per_s = 0.0;
     std::uint64_t nonfinite_samples = 0;  // samples rejected (NaN/inf radiance), never in the film
+    std::uint64_t samples = 0;  // camera samples traced (fewer than spp × pixels when adaptive)
+    double mean_spp = 0.0;      // samples / pixels
 };
 
 // How light sources are sampled; Mis is the default, the others exist for tests and studies.
