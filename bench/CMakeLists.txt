@@ -46,3 +46,9 @@ add_executable(cache_stats cache_stats.cpp)
 target_include_directories(cache_stats PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cache_stats PRIVATE iamatree::sim iat_warnings)
 set_target_properties(cache_stats PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+# The traversal ceiling of the anchor frame: the renderer's Embree scene and camera rays, paths
+# with no shading (docs/PERFORMANCE.md, "Where the time goes").
+add_executable(traversal_ceiling traversal_ceiling.cpp)
+target_include_directories(traversal_ceiling PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(traversal_ceiling PRIVATE iamatree::render_path iamatree::scene embree TBB::tbb iat_warnings)
+set_target_properties(traversal_ceiling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -29,7 +29,8 @@ struct RenderOptions {
     std::optional<scene::FilmMode> film;
     std::string camera;  // --camera: a [camera.shots.NAME] (camera.shot)
     ProgressMode progress = ProgressMode::Auto;
-    std::optional<int> spp, threads, chunk_size, chunk_index;
+    std::optional<int> spp, min_spp, threads, chunk_size, chunk_index;
+    std::optional<double> noise_threshold;
     std::optional<std::uint64_t> seed;
     std::optional<double> shutter;                // none = the scene's camera.shutter
     std::optional<scene::RendererKind> renderer;  // none = the scene's render.* value
