@@ -32,8 +32,8 @@ const Figure1& figure1() {
     static const Figure1 f = [] {
         Figure1 out;
         out.scene = scene::load_scene(IAT_SOURCE_ROOT "/scenes/figure1.toml");
-        const auto animation =
-            pipeline::SceneAnimation::simulate(out.scene.trees, {out.scene.render.fps});
+        const auto animation = pipeline::SceneAnimation::simulate(
+            out.scene.trees, {out.scene.render.fps, out.scene.calibration_sets});
         out.geometry = animation.frame_geometry(300);
         out.geometry.frame = 300;
         return out;

@@ -14,6 +14,8 @@
 #include "descriptors/descriptor_csv.h"
 #include "descriptors/plot.h"
 #include "descriptors/summary.h"
+#include "pipeline/motion_options.h"
+#include "scene/scene.h"
 
 namespace iamatree::app {
 namespace {
@@ -22,13 +24,47 @@ struct AnalyzeOptions {
     DescriptorCliOptions common;
     std::string out_dir = "output";
     std::string calibration;
+    std::string scene;  // --scene: the scene's trees, each with its own options
     bool plot = false;
 };
+
+// What to analyse: the motion files with the flags, or a scene's trees with their options (the
+// same table: scene/motion_option_table.h), each output named by the tree.
+struct Input {
+    std::string motion, stem;
+    pipeline::MotionOptions options;
+};
+
+std::vector<Input> inputs_of(const AnalyzeOptions& o) {
+    std::vector<Input> in;
+    if (o.scene.empty()) {
+        if (o.common.motions.empty())
+            throw_input_error("", 0, "no motion files given (or --scene SCENE for its trees)");
+        const std::vector<std::string> stems = unique_stems(o.common.motions);
+        for (std::size_t i = 0; i < stems.size(); ++i)
+            in.push_back({o.common.motions[i], stems[i], o.common});
+        return in;
+    }
+    if (!o.common.motions.empty())
+        throw_input_error("", 0, "give motion files or --scene, not both");
+    const scene::Scene s = scene::load_scene(o.scene);
+    if (s.trees.empty()) throw_input_error(s.file, 0, "no [[tree]] table to analyse");
+    for (const scene::TreeSpec& t : s.trees) {
+        for (const Input& seen : in)
+            if (seen.stem == t.name)
+                throw_input_error(s.file, t.source_line,
+                                  "two trees are named '" + t.name + "'; outputs would collide");
+        pipeline::MotionOptions options = pipeline::motion_options(t.options);
+        options.analysis.rate_hz = o.common.analysis.rate_hz;
+        in.push_back({t.motion, t.name, options});
+    }
+    return in;
+}
 
 int run_analyze(const AnalyzeOptions& o) {
     namespace fs = std::filesystem;
     using namespace descriptors;
-    const std::vector<std::string> stems = unique_stems(o.common.motions);
+    const std::vector<Input> inputs = inputs_of(o);
     // Fail before any work: a bad calibration or a missing gnuplot should not cost an analysis.
     std::optional<Calibration> cal;
     if (!o.calibration.empty()) cal = load_calibration(o.calibration);
@@ -36,20 +72,20 @@ int run_analyze(const AnalyzeOptions& o) {
         throw_input_error("", 0,
                           "--plot needs gnuplot on PATH (Debian package gnuplot-nox); not found");
     std::vector<PlotSeries> series;
-    for (std::size_t i = 0; i < o.common.motions.size(); ++i) {
-        const std::string& path = o.common.motions[i];
-        const DescriptorTable t = load_and_analyze(path, o.common);
-        if (cal) check_compatible(*cal, t, o.calibration);
-        const fs::path csv = fs::path(o.out_dir) / (stems[i] + ".descriptors.csv");
-        const fs::path summary = fs::path(o.out_dir) / (stems[i] + ".summary.json");
+    for (const Input& input : inputs) {
+        const std::string& path = input.motion;
+        const DescriptorTable t = pipeline::load_and_analyze(path, input.options);
+        if (cal) {
+            check_compatible(*cal, t, o.calibration);
+            pipeline::check_calibration_options(*cal, o.calibration, input.options, "", 0, path);
+        }
+        const fs::path csv = fs::path(o.out_dir) / (input.stem + ".descriptors.csv");
+        const fs::path summary = fs::path(o.out_dir) / (input.stem + ".summary.json");
         write_descriptor_csv(t, cal ? &*cal : nullptr, csv.string());
-        AnalysisOptions used = o.common.analysis;
-        used.lowpass = o.common.lowpass_hz > 0.0;
-        if (used.lowpass) used.lowpass_hz = o.common.lowpass_hz;
-        write_file_atomically(summary, summary_json(t, path, used));
+        write_file_atomically(summary, summary_json(t, path, input.options.analysis_used()));
         inform("wrote " + csv.string() + " (" + std::to_string(t.frame_count()) + " frames) and " +
                summary.string());
-        series.push_back({stems[i], csv.string()});
+        series.push_back({input.stem, csv.string()});
     }
     if (o.plot) {
         write_plots(series, o.out_dir);
@@ -65,7 +101,11 @@ void add_analyze_command(CLI::App& app, int& exit_code) {
     auto* sub = app.add_subcommand(
         "analyze",
         "Expressive descriptors of motions: per-frame CSV at 200 Hz, JSON summary, optional plots");
-    add_descriptor_cli_options(*sub, o->common);
+    add_descriptor_cli_options(*sub, o->common, /*motions_required=*/false);
+    sub->add_option("--scene", o->scene,
+                    "Analyse a scene's trees instead, each with its own load and analysis options "
+                    "(outputs named by the tree)")
+        ->check(CLI::ExistingFile);
     sub->add_option("-o,--output", o->out_dir, "Output directory (default output/)");
     sub->add_option(
            "--calibration", o->calibration,
@@ -73,7 +113,15 @@ void add_analyze_command(CLI::App& app, int& exit_code) {
         ->check(CLI::ExistingFile);
     sub->add_flag("--plot", o->plot,
                   "Also draw one figure per descriptor with every motion overlaid (gnuplot)");
-    sub->callback([&exit_code, o] { exit_code = run_analyze(*o); });
+    sub->callback([&exit_code, o, sub] {
+        if (const std::string flag = given_motion_option(*sub); !o->scene.empty() && !flag.empty())
+            throw_input_error("", 0,
+                              flag +
+                                  " with --scene: a scene's trees carry their own options "
+                                  "(the [[tree]] keys of docs/SCENES.md \"Loading and "
+                                  "analysis\"); set them there");
+        exit_code = run_analyze(*o);
+    });
 }
 
 }  // namespace iamatree::app

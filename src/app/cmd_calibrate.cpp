@@ -26,6 +26,7 @@ int run_calibrate(const CalibrateOptions& o) {
     for (const auto& t : tables) ptrs.push_back(&t);
     Calibration c = calibrate(ptrs, o.mode);
     c.motions = o.common.motions;
+    c.options = pipeline::motion_options_record(o.common);  // checked by scenes and analyze
     save_calibration(c, o.output);
     inform("wrote " + o.output + " (" + std::string(enum_name(c.mode)) + ", " +
            std::to_string(tables.size()) + " motions)");

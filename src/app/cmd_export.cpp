@@ -36,7 +36,8 @@ int run_export(const ExportOptions& o) {
     if (!o.cache.empty())
         animation = pipeline::SceneAnimation::read_cache(o.cache);
     else if (!scene.trees.empty())
-        animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
+        animation = pipeline::SceneAnimation::simulate(scene.trees,
+                                                       {scene.render.fps, scene.calibration_sets});
     const int frame_count = animation ? animation->frame_count() : 0;
     int frame = 0;
     if (o.frame)

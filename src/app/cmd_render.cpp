@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "app/cli_choice.h"
 #include "app/commands.h"
+#include "app/frame_claim.h"
 #include "app/frame_renderer.h"
 #include "app/progress.h"
 #include "app/render_frame.h"
@@ -40,7 +42,23 @@ int run_render(const RenderOptions& o) {
     image::Film film;
     for (int f : plan.frames) {
         const FrameOutputs out = plan.outputs(f);
-        if (o.skip_existing && frame_is_current(plan, out)) {
+        // --claim: only the worker holding the frame's claim renders it; it is released when
+        // this iteration ends (the frame has landed, or it was already current).
+        ClaimHolder holder;
+        const std::optional<FrameClaim> claim =
+            o.claim ? FrameClaim::acquire(out.exr.empty() ? out.png : out.exr,
+                                          o.claim_stale_after_s, &holder)
+                    : std::nullopt;
+        if (o.claim) {
+            if (!claim) {
+                std::printf("Claimed: frame %d by another worker (%s)\n", f,
+                            holder.describe().c_str());
+                std::fflush(stdout);
+                stats.add_skipped();
+                continue;
+            }
+        }
+        if ((o.skip_existing || o.claim) && frame_is_current(plan, out)) {
             std::printf("Skipped: '%s' (whole, and current for this scene)\n",
                         (out.exr.empty() ? out.png : out.exr).c_str());
             std::fflush(stdout);
@@ -85,6 +103,13 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->allow_extra_args(false);
     sub->add_flag("--skip-existing", o->skip_existing,
                   "Skip frames whose EXR exists with the same scene hash, spp and size");
+    sub->add_flag("--claim", o->claim,
+                  "Share the range with other workers: claim each frame with a <frame>.claim "
+                  "file first, skip frames a live worker holds or that are current");
+    sub->add_option("--claim-stale-after", o->claim_stale_after_s,
+                    "A claim older than this many seconds is taken over (default 86400; a claim "
+                    "of a dead process on this host is taken over at once)")
+        ->check(CLI::PositiveNumber);
     sub->add_option("--stats-json", o->stats_json,
                     "Write run and per-frame statistics as JSON; %A %a %j = Slurm array job id, "
                     "task id, job id");

@@ -45,6 +45,7 @@ int run_simulate(const SimulateOptions& o) {
     check_leaf_limit(scene, o.limits);
     pipeline::AnimationOptions options;
     options.fps = o.fps.value_or(scene.render.fps);
+    options.calibration_sets = scene.calibration_sets;
     pipeline::SceneAnimation anim = pipeline::SceneAnimation::simulate(scene.trees, options);
     // render --cache checks it (and the tree count and fps) against its scene.
     anim.set_animation_hash(versioned_hash(scene.animation_hash));

@@ -8,53 +8,68 @@
 
 namespace iamatree::app {
 
-void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o) {
+namespace {
+
+using scene::MotionOptionGroup;
+using scene::MotionOptionKind;
+
+// One registration per member type of the table, the kind choosing the check.
+template <class E>
+void add_row(CLI::App& sub, const std::string& flag, E& target, MotionOptionKind,
+             const std::string& help) {
+    add_choice_option(sub, flag, target, help);
+}
+void add_row(CLI::App& sub, const std::string& flag, std::string& target, MotionOptionKind kind,
+             const std::string& help) {
+    CLI::Option* o = sub.add_option(flag, target, help);
+    if (kind == MotionOptionKind::File) o->check(CLI::ExistingFile);
+}
+void add_row(CLI::App& sub, const std::string& flag, double& target, MotionOptionKind,
+             const std::string& help) {
+    sub.add_option(flag, target, help)->check(CLI::PositiveNumber);
+}
+
+// The table's rows on `sub`; only the Load rows unless `analysis`. `Options` has the members
+// the rows name (MotionOptions, or a view of a LoadOptions alone).
+template <class Options>
+void add_rows(CLI::App& sub, Options& o, bool analysis) {
+#define IAT_CLI_ROW(key, flag, group, member, kind, help)                \
+    if (analysis || MotionOptionGroup::group == MotionOptionGroup::Load) \
+        add_row(sub, flag, o.member, MotionOptionKind::kind, help);
+    IAT_MOTION_OPTIONS(IAT_CLI_ROW)
+#undef IAT_CLI_ROW
+}
+
+}  // namespace
+
+void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o, bool motions_required) {
     sub.add_option("motions", o.motions, "Motion files (.bvh, .c3d)")
-        ->required()
+        ->required(motions_required)
         ->check(CLI::ExistingFile);
     sub.add_option("--rate", o.analysis.rate_hz, "Analysis rate in Hz (default 200, the paper's)")
         ->check(CLI::Range(1.0, 10000.0));
-    add_choice_option(sub, "--weights", o.analysis.weights,
-                      "Joint weights: uniform or mass (de Leva segment masses)");
-    add_choice_option(sub, "--window", o.analysis.window, "Sliding windows (trailing or centred)");
-    sub.add_option(
-           "--lowpass", o.lowpass_hz,
-           "Zero-phase 4th-order Butterworth on positions at this cutoff (Hz); off by default")
-        ->check(CLI::PositiveNumber);
-    add_choice_option(sub, "--gaps", o.analysis.gaps, "NaN gaps: fail, or skip (NaN rows)");
-    add_choice_option(sub, "--com", o.analysis.com,
-                      "Centre of mass: body (de Leva, needs the body roles; default) or "
-                      "markers-mean (a partial model, chosen explicitly)");
-    sub.add_option("--max-duration", o.analysis.max_duration_s,
-                   "Refuse motions longer than this many seconds, before analysing (default 3600)")
-        ->check(CLI::PositiveNumber);
-    add_load_options(sub, o.load);
+    add_rows(sub, o, true);
+}
+
+std::string given_motion_option(const CLI::App& sub) {
+    for (const scene::MotionOptionRow& row : scene::kMotionOptionRows)
+        if (sub.count(std::string(row.flag)) > 0) return std::string(row.flag);
+    return "";
 }
 
 void add_load_options(CLI::App& sub, motion::LoadOptions& load) {
-    add_choice_option(sub, "--units", load.units,
-                      "Length unit of the file (default: from the file for C3D, inferred from "
-                      "the stature for BVH)");
-    add_choice_option(sub, "--up-axis", load.up_axis,
-                      "Up axis of the file (default: BVH y, C3D as stored)");
-    sub.add_option("--roles", load.roles_file,
-                   "BVH: TOML file overriding joint -> role (docs/MOTION.md)");
-    sub.add_option("--markerset", load.markerset, "C3D marker set name or TOML file");
+    // Only the Load rows are registered; the other members exist for the table's sake.
+    struct LoadView {
+        motion::LoadOptions& load;
+        descriptors::AnalysisOptions analysis;
+        double lowpass_hz = 0.0;
+    } view{load, {}, 0.0};
+    add_rows(sub, view, false);
 }
 
 descriptors::DescriptorTable load_and_analyze(const std::string& path,
                                               const DescriptorCliOptions& o) {
-    descriptors::AnalysisOptions a = o.analysis;
-    a.lowpass = o.lowpass_hz > 0.0;
-    if (a.lowpass) a.lowpass_hz = o.lowpass_hz;
-    const motion::Motion m = motion::load_motion(path, o.load);
-    try {
-        return descriptors::analyze_motion(m, a);
-    } catch (const Error& e) {
-        if (e.kind() == ErrorKind::Input && e.loc().file.empty())
-            throw_input_error(path, 0, e.message());
-        throw;
-    }
+    return pipeline::load_and_analyze(path, o);
 }
 
 std::vector<std::string> unique_stems(const std::vector<std::string>& paths) {

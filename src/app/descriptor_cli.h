@@ -1,29 +1,29 @@
 #pragma once
-// Options shared by `analyze` and `calibrate`: how motions are loaded (passed to load_motion) and
-// analysed (AnalysisOptions), registered once on each subcommand.
+// Options shared by `analyze` and `calibrate`: how motions are loaded and analysed — the rows of
+// IAT_MOTION_OPTIONS (scene/motion_option_table.h), the same table the scene file's [[tree]]
+// keys are read with — registered once on each subcommand.
 #include <CLI/CLI.hpp>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "descriptors/analysis.h"
 #include "descriptors/descriptor_table.h"
-#include "motion/load_motion.h"
+#include "pipeline/motion_options.h"
 
 namespace iamatree::app {
 
-struct DescriptorCliOptions {
+struct DescriptorCliOptions : pipeline::MotionOptions {
     std::vector<std::string> motions;
-    motion::LoadOptions load;
-    descriptors::AnalysisOptions analysis;
-    double lowpass_hz = 0.0;  // 0 = off
 };
 
-void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o);
-// How motions are loaded (--units, --up-axis, --roles, --markerset); `info` uses it too.
+// The motion files and every row of the table (--rate too, which scenes do not set).
+void add_descriptor_cli_options(CLI::App& sub, DescriptorCliOptions& o,
+                                bool motions_required = true);
+// The first of the table's flags given on `sub`'s command line, or "".
+std::string given_motion_option(const CLI::App& sub);
+// Only the Load rows (--units, --up-axis, --roles, --markerset); `info` uses it.
 void add_load_options(CLI::App& sub, motion::LoadOptions& load);
 
-// Loads and analyses one motion with the options (lowpass_hz > 0 switches the filter on).
+// Loads and analyses one motion with the options.
 descriptors::DescriptorTable load_and_analyze(const std::string& path,
                                               const DescriptorCliOptions& o);
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "app/render_chunk.h"
 #include "app/render_common.h"
@@ -12,6 +13,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/strings.h"
+#include "pipeline/frame_count.h"
 #include "scene/frame_range.h"
 #include "scene/output_pattern.h"
 
@@ -60,6 +62,25 @@ void check_cache_matches(const pipeline::SceneAnimation& a, const scene::Scene& 
                               ": a tree, motion, calibration, mapping, palette or the software "
                               "changed); re-run 'iamatree simulate " +
                               scene.file + "'");
+}
+
+std::string fps_text(double fps) {
+    std::ostringstream s;
+    s << fps;
+    return s.str();
+}
+
+// Every frame asked for is one of the animation's `frame_count` frames.
+void check_frames_inside(const std::vector<int>& frames, int frame_count,
+                         const scene::Scene& scene) {
+    for (int f : frames)
+        if (f < 0 || f >= frame_count)
+            throw_input_error(scene.file, 0,
+                              "frame " + std::to_string(f) + " of --frames/render.frames '" +
+                                  scene.render.frames + "' is outside the animation (" +
+                                  std::to_string(frame_count) + " frames, 0-" +
+                                  std::to_string(frame_count - 1) + " at " +
+                                  fps_text(scene.render.fps) + " fps)");
 }
 
 }  // namespace
@@ -126,6 +147,10 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     if (!simulate && !plan.frames.empty()) return plan;
     check_film_limit(scene, o.limits);
     if (o.cache.empty()) check_leaf_limit(scene, o.limits);
+    // Frames past the end fail now, from the motions' lengths, not after the simulation.
+    if (o.cache.empty() && !plan.frames.empty() &&
+        (!scene.trees.empty() || !scene.performers.empty()))
+        check_frames_inside(plan.frames, pipeline::predicted_frame_count(scene), scene);
 
     // Simulate once (or read a cache) — every frame of a chunk comes from the same animation,
     // so frames do not depend on where a farm splits the range.
@@ -135,7 +160,8 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
         check_cache_matches(*plan.animation, scene, o.cache);
     } else if (!scene.trees.empty()) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
-        plan.animation = pipeline::SceneAnimation::simulate(scene.trees, {scene.render.fps});
+        plan.animation = pipeline::SceneAnimation::simulate(
+            scene.trees, {scene.render.fps, scene.calibration_sets});
     }
     if (!scene.performers.empty())
         plan.performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);
@@ -145,15 +171,7 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
                             : plan.performers ? plan.performers->frame_count()
                                               : 0;
     if (plan.frames.empty()) plan.frames = chunk_of({frame_count > 0 ? frame_count / 2 : 0});
-    if (plan.animation || plan.performers) {
-        for (int f : plan.frames)
-            if (f < 0 || f >= frame_count)
-                throw_input_error(scene.file, 0,
-                                  "frame " + std::to_string(f) +
-                                      " is outside the animation (frames 0-" +
-                                      std::to_string(frame_count - 1) + " at " +
-                                      std::to_string(scene.render.fps) + " fps)");
-    }
+    if (plan.animation || plan.performers) check_frames_inside(plan.frames, frame_count, scene);
     if (plan.frames.size() > 1 && !scene::has_frame_token(plan.pattern))
         plan.pattern = scene::with_frame_token(plan.pattern);
     return plan;

@@ -27,6 +27,8 @@ struct RenderOptions {
     std::optional<scene::GlDevice> gl_device;
     std::optional<scene::GlBackend> gl_backend;
     bool lock_seed = false, skip_existing = false, list_frames = false;
+    bool claim = false;  // --claim: split the range with other workers (app/frame_claim.h)
+    double claim_stale_after_s = 86400.0;  // = kDefaultClaimStaleAfterS (frame_claim.h)
     double progress_interval_s = 10.0;
     std::vector<std::string> defines;
     CostLimits limits;  // checked before simulating (app/cost_limits.h)

@@ -56,6 +56,11 @@ void save_calibration(const Calibration& c, const std::string& path) {
     }
     j["descriptors"] = d;
     j["motions"] = c.motions;
+    if (!c.options.empty()) {
+        nlohmann::ordered_json o = nlohmann::ordered_json::object();
+        for (const auto& [key, value] : c.options) o[key] = value;
+        j["options"] = o;
+    }
     write_file_atomically(path, j.dump(2) + "\n");
 }
 
@@ -112,6 +117,13 @@ Calibration load_calibration(const std::string& path) {
     if (j.contains("motions") && j["motions"].is_array())
         for (const auto& s : j["motions"])
             if (s.is_string()) c.motions.push_back(s.get<std::string>());
+    if (j.contains("options")) {
+        if (!j["options"].is_object()) fail("\"options\" is not an object");
+        for (const auto& [key, value] : j["options"].items()) {
+            if (!value.is_string()) fail("option \"" + key + "\" is not a string");
+            c.options.emplace_back(key, value.get<std::string>());
+        }
+    }
     return c;
 }
 

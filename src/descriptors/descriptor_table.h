@@ -5,6 +5,7 @@
 #include <map>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/enum_names.h"
@@ -58,6 +59,9 @@ struct Calibration {
     CalibrationMode mode = CalibrationMode::Robust;
     std::map<std::string, Range> ranges;
     std::vector<std::string> motions;  // sources of the calibration set (informative)
+    // How those motions were loaded and analysed, (key, value) in the scene file's spelling
+    // (pipeline/motion_options.h); empty in files written before it was recorded.
+    std::vector<std::pair<std::string, std::string>> options;
     // clamp((x - lo) / (hi - lo), 0, 1); hi == lo gives 0.5. Throws if name is absent.
     double normalise(const std::string& name, double x) const;
 };

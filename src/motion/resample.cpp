@@ -88,6 +88,15 @@ bool finite(const Vec3& v) {
 
 }  // namespace
 
+int resampled_frame_count(const Motion& m, double rate_hz) {
+    if (m.frame_count <= 0) return 0;
+    const double last_t = (m.frame_count - 1) * snap_frame_time(1.0 / m.fps);
+    // Tolerance so that e.g. 137 frames at 1/30 s give exactly 4.5333.. * 200 + 1 samples.
+    const double jmax = std::floor(last_t * rate_hz + 1e-6);
+    if (jmax > 5e8) throw_input_error(m.source, 0, "resampled motion would be too long");
+    return static_cast<int>(jmax) + 1;
+}
+
 Motion resample(const Motion& m, double rate_hz) {
     if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
         throw_input_error(m.source, 0,
@@ -105,15 +114,8 @@ Motion resample(const Motion& m, double rate_hz) {
     out.stature_m = m.stature_m;
     out.fps = rate_hz;
     const double dt = snap_frame_time(1.0 / m.fps);
-    if (m.frame_count <= 0) {
-        out.frame_count = 0;
-        return out;
-    }
-    const double last_t = (m.frame_count - 1) * dt;
-    // Tolerance so that e.g. 137 frames at 1/30 s give exactly 4.5333.. * 200 + 1 samples.
-    const double jmax = std::floor(last_t * rate_hz + 1e-6);
-    if (jmax > 5e8) throw_input_error(m.source, 0, "resampled motion would be too long");
-    out.frame_count = static_cast<int>(jmax) + 1;
+    out.frame_count = resampled_frame_count(m, rate_hz);
+    if (out.frame_count == 0) return out;
     out.positions.assign(static_cast<std::size_t>(out.frame_count) * m.point_names.size(),
                          Vec3(kNaN));
     RunSpline scratch;

@@ -14,6 +14,8 @@ namespace iamatree::motion {
 // single frame is kept only where an output time falls on it. Roles, names and provenance are
 // copied; fps becomes rate_hz. Throws an input error for rate_hz <= 0 or m.fps <= 0.
 Motion resample(const Motion& m, double rate_hz = 200.0);
+// The frame count resample(m, rate_hz) gives, without resampling (cheap: checks before work).
+int resampled_frame_count(const Motion& m, double rate_hz = 200.0);
 
 // 1/n when |frame_time_s - 1/n| <= 1e-4 * (1/n) for n = round(1/frame_time_s); else unchanged.
 double snap_frame_time(double frame_time_s);

@@ -10,6 +10,7 @@
 #include "core/log.h"
 #include "motion/load_motion.h"
 #include "motion/resample.h"
+#include "pipeline/motion_options.h"
 
 namespace iamatree::pipeline {
 
@@ -62,24 +63,6 @@ std::vector<std::pair<int, int>> stick_figure_bones(const motion::Motion& m) {
 
 namespace {
 
-// A load option's value in motion's vocabulary; an unknown name is an error at the scene key.
-template <class E>
-std::optional<E> option(const scene::PerformerSpec& spec, const std::string& key,
-                        const std::string& value, int line) {
-    if (value.empty()) return std::nullopt;
-    if (auto e = enum_from_name<E>(value)) return e;
-    throw_input_error(spec.file, line,
-                      "[[performer]] " + key + ": unknown value '" + value +
-                          "' (expected one of: " + enum_choices_text<E>() + ")");
-}
-
-motion::LoadOptions load_options(const scene::PerformerSpec& spec) {
-    motion::LoadOptions o;
-    o.units = option<motion::LengthUnit>(spec, "units", spec.units, spec.units_line);
-    o.up_axis = option<motion::UpAxis>(spec, "up_axis", spec.up_axis, spec.up_axis_line);
-    return o;
-}
-
 // The root's ground projection at the first frame where it is known: the placement's anchor.
 Vec3 anchor_of(const motion::Motion& m) {
     int root = m.has(Role::Root) ? m.role(Role::Root) : m.role(Role::Pelvis);
@@ -102,7 +85,8 @@ PerformerAnimation PerformerAnimation::load(const std::vector<scene::PerformerSp
     for (const scene::PerformerSpec& spec : performers) {
         inform("performer '" + spec.name + "': loading " + spec.motion);
         Figure fig;
-        fig.motion = motion::resample(motion::load_motion(spec.motion, load_options(spec)), fps);
+        fig.motion = motion::resample(
+            motion::load_motion(spec.motion, motion_options(spec.options).load), fps);
         if (fig.motion.frame_count <= 0)
             throw_input_error(spec.motion, 0, "the motion has no frames");
         fig.bones = stick_figure_bones(fig.motion);

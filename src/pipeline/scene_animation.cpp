@@ -1,7 +1,6 @@
 #include "pipeline/scene_animation.h"
 
 #include <cmath>
-#include <memory>
 
 #include "color/leaf_palette.h"
 #include "core/error.h"
@@ -10,7 +9,9 @@
 #include "descriptors/calibration.h"
 #include "mapping/controls.h"
 #include "mapping/mapping.h"
-#include "motion/load_motion.h"
+#include "pipeline/calibration_sets.h"
+#include "pipeline/frame_count.h"
+#include "pipeline/motion_options.h"
 #include "pipeline/tree_geometry.h"
 #include "pipeline/tree_setup.h"
 #include "sim/cache.h"
@@ -36,25 +37,21 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
         throw_input_error(SourceLoc{},
                           "fps must be in (0, 1000], got " + std::to_string(options.fps));
     if (trees.empty()) throw_input_error(SourceLoc{}, "the scene has no [[tree]]");
-    const descriptors::AnalysisOptions analysis;
+    // Every tree's options first: a bad value is reported before any analysis.
+    std::vector<MotionOptions> motion_options_of;
+    for (const scene::TreeSpec& spec : trees)
+        motion_options_of.push_back(motion_options(spec.options));
 
     // 1. Descriptors of every tree's motion.
     std::vector<descriptors::DescriptorTable> tables;
     tables.reserve(trees.size());
-    for (const scene::TreeSpec& spec : trees) {
-        inform("tree '" + spec.name + "': analysing " + spec.motion);
-        const motion::Motion m = motion::load_motion(spec.motion, motion::LoadOptions{});
-        tables.push_back(descriptors::analyze_motion(m, analysis));
+    for (std::size_t i = 0; i < trees.size(); ++i) {
+        inform("tree '" + trees[i].name + "': analysing " + trees[i].motion);
+        tables.push_back(load_and_analyze(trees[i].motion, motion_options_of[i]));
     }
-    // 2. Calibration: "scene" = over all the scene's motions (the paper: the same scaling for all).
-    std::unique_ptr<descriptors::Calibration> scene_calibration;
-    for (const scene::TreeSpec& spec : trees)
-        if (spec.calibration.is_scene() && !scene_calibration) {
-            std::vector<const descriptors::DescriptorTable*> all;
-            for (const auto& t : tables) all.push_back(&t);
-            scene_calibration = std::make_unique<descriptors::Calibration>(
-                descriptors::calibrate(all, descriptors::CalibrationMode::Robust));
-        }
+    // 2. Calibrations: the scene's trees, a calibration set or a file.
+    const std::vector<descriptors::Calibration> calibrations =
+        tree_calibrations(trees, motion_options_of, tables, options.calibration_sets);
 
     // 3. Mapping -> controls -> simulations.
     std::vector<sim::TreeSim> sims;
@@ -63,13 +60,7 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     double rate = tables.front().rate_hz;
     for (std::size_t i = 0; i < trees.size(); ++i) {
         const scene::TreeSpec& spec = trees[i];
-        descriptors::Calibration cal;
-        if (spec.calibration.is_scene()) {
-            cal = *scene_calibration;
-        } else {
-            cal = descriptors::load_calibration(spec.calibration.file);
-            descriptors::check_compatible(cal, tables[i], spec.calibration.file);
-        }
+        const descriptors::Calibration& cal = calibrations[i];
         if (tables[i].rate_hz != rate)
             throw_internal_error("descriptor tables of one scene have different rates");
         const mapping::Mapping map =
@@ -85,9 +76,7 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     // ones hold their last controls.
     std::int64_t total_steps = 0;
     for (const auto& s : sims) total_steps = std::max(total_steps, s.natural_steps());
-    const int frames =
-        static_cast<int>(std::floor(static_cast<double>(total_steps) * options.fps / rate + 1e-9)) +
-        1;
+    const int frames = output_frame_count(total_steps, rate, options.fps);
     std::vector<sim::FrameState> states;
     states.reserve(static_cast<std::size_t>(frames));
     for (int f = 0; f < frames; ++f) {

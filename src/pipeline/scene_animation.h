@@ -1,12 +1,13 @@
 #pragma once
-// A scene's trees, animated: for every tree load_motion -> descriptors::analyze_motion ->
-// calibration ("scene": descriptors::calibrate over all the scene's trees, the paper's rule; or a
-// calibration file + check_compatible) -> mapping -> sim::TreeSim, sampled at the output fps.
+// A scene's trees, animated: for every tree load_motion -> descriptors::analyze_motion (with the
+// tree's load and analysis options, motion_options.h) -> calibration (calibration_sets.h:
+// "scene", "set:NAME" or a file) -> mapping -> sim::TreeSim, sampled at the output fps.
 // Deterministic (no threads), and the cache round-trips it exactly, so a render node can build
 // any frame's FrameGeometry from the cache without re-simulating.
 #include <string>
 #include <vector>
 
+#include "scene/calibration_set.h"
 #include "scene/frame_geometry.h"
 #include "scene/tree_spec.h"
 #include "sim/frame_state.h"
@@ -15,6 +16,8 @@ namespace iamatree::pipeline {
 
 struct AnimationOptions {
     double fps = 25.0;  // output frames per second
+    // The scene's [[calibration_set]]s, for trees with calibration = "set:NAME".
+    std::vector<scene::CalibrationSetSpec> calibration_sets;
 };
 
 class SceneAnimation {

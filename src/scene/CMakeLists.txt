@@ -22,6 +22,8 @@ iat_add_module(scene
     scene_file.cpp      # the one scene-file reader
     tree_spec.cpp       # [[tree]] tables
     performer_spec.cpp  # [[performer]] tables
+    motion_options.cpp  # load/analysis options of those tables (motion_option_table.h)
+    calibration_set.cpp # [[calibration_set]] tables
     performer_mesh.cpp  # stick-figure bones and joints as triangles (raster, export)
     material_library.cpp
     frame_range.cpp

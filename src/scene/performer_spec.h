@@ -8,16 +8,16 @@
 
 #include "core/math.h"
 #include "core/toml_reader.h"
+#include "scene/motion_options.h"
 
 namespace iamatree::scene {
 
 struct PerformerSpec {
     std::string name;
     std::string motion;  // BVH or C3D, absolute after loading
-    // Load options as `analyze` takes them ("" = the file's or the format's own); checked
-    // against motion's vocabularies by the pipeline, which names units_line / up_axis_line.
-    std::string units, up_axis;
-    int units_line = 0, up_axis_line = 0;
+    // Load options as `analyze` takes them (units, up_axis, roles, markerset; absent = the
+    // file's or the format's own); names checked by the pipeline at their scene lines.
+    MotionOptionValues options;
     Vec3 position{0.0};    // where the root's ground projection at frame 0 goes
     double yaw_deg = 0.0;  // rotation about +Z, applied about that point
     double scale = 1.0;    // uniform, about that point

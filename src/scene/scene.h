@@ -12,6 +12,7 @@
 #include "core/math.h"
 #include "image/filter.h"
 #include "image/view_transform.h"
+#include "scene/calibration_set.h"
 #include "scene/performer_spec.h"
 #include "scene/tree_spec.h"
 
@@ -133,7 +134,8 @@ struct Scene {
     std::string hash;            // content hash (scene_file.h content_hash), 16 hex digits
     std::string animation_hash;  // what the simulation depends on (scene_file.h)
     std::vector<TreeSpec> trees;
-    std::vector<PerformerSpec> performers;  // stick figures (the paper's "Character")
+    std::vector<PerformerSpec> performers;             // stick figures (the paper's "Character")
+    std::vector<CalibrationSetSpec> calibration_sets;  // named by `calibration = "set:NAME"`
     Camera camera;
     Sun sun;
     Sky sky;

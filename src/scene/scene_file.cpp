@@ -264,14 +264,50 @@ std::string canonical(toml::table table, std::initializer_list<std::string_view>
     return os.str();
 }
 
+std::uint64_t hash_option_files(std::uint64_t h, const MotionOptionValues& options) {
+    for (const std::string& f : options.files()) h = hash_file(h, "motion option", f);
+    return h;
+}
+
 std::uint64_t hash_tree_inputs(std::uint64_t h, const Scene& scene) {
     for (const TreeSpec& t : scene.trees) {
         h = hash_file(h, "motion", t.motion);
         h = hash_file(h, "calibration", t.calibration.file);
         h = hash_file(h, "mapping", t.mapping);
         h = hash_file(h, "palette", t.palette);
+        h = hash_option_files(h, t.options);
+    }
+    for (const CalibrationSetSpec& c : scene.calibration_sets) {
+        for (const std::string& m : c.motions) h = hash_file(h, "calibration set motion", m);
+        h = hash_option_files(h, c.options);
     }
     return h;
+}
+
+// Every set a tree names exists, and no two sets share a name.
+void check_calibration_sets(const Scene& scene) {
+    for (std::size_t i = 0; i < scene.calibration_sets.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (scene.calibration_sets[i].name == scene.calibration_sets[j].name)
+                throw_input_error(scene.file, scene.calibration_sets[i].source_line,
+                                  "[[calibration_set]] '" + scene.calibration_sets[i].name +
+                                      "' is defined twice (also at line " +
+                                      std::to_string(scene.calibration_sets[j].source_line) + ")");
+    for (const TreeSpec& t : scene.trees) {
+        if (t.calibration.kind != CalibrationSource::Kind::Set) continue;
+        std::string names;
+        bool found = false;
+        for (const CalibrationSetSpec& c : scene.calibration_sets) {
+            found = found || c.name == t.calibration.set;
+            names += (names.empty() ? "" : ", ") + c.name;
+        }
+        if (!found)
+            throw_input_error(
+                scene.file, t.calibration.line,
+                "calibration = \"set:" + t.calibration.set +
+                    "\": the scene has no [[calibration_set]] of that name (" +
+                    (names.empty() ? std::string("it has none") : "it has: " + names) + ")");
+    }
 }
 
 }  // namespace
@@ -287,7 +323,10 @@ std::string content_hash(const toml::table& table, const Scene& scene) {
         h = hash_file(h, "opacity_mask", m.opacity_mask);
     }
     h = hash_file(h, "environment", scene.sky.environment);
-    for (const PerformerSpec& p : scene.performers) h = hash_file(h, "performer", p.motion);
+    for (const PerformerSpec& p : scene.performers) {
+        h = hash_file(h, "performer", p.motion);
+        h = hash_option_files(h, p.options);
+    }
     return hex16(h);
 }
 
@@ -295,6 +334,8 @@ std::string animation_hash(const toml::table& table, const Scene& scene) {
     // The simulation reads the trees and the frame rate only.
     toml::table part;
     if (const toml::node* trees = table.get("tree")) part.insert("tree", *trees);
+    if (const toml::node* sets = table.get("calibration_set"))
+        part.insert("calibration_set", *sets);
     std::uint64_t h = fnv1a(canonical(part, {}) + "\nfps " + std::to_string(scene.render.fps));
     return hex16(hash_tree_inputs(h, scene));
 }
@@ -327,6 +368,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
         scene.trees.push_back(parse_tree_spec(tree, scene.dir));
     for (const auto& performer : root.table_array("performer"))
         scene.performers.push_back(parse_performer_spec(performer, scene.dir));
+    for (const auto& set : root.table_array("calibration_set"))
+        scene.calibration_sets.push_back(parse_calibration_set(set, scene.dir));
+    check_calibration_sets(scene);
     if (auto t = root.table("camera")) scene.camera = parse_camera(*t);
     if (auto t = root.table("sun")) scene.sun = parse_sun(*t);
     if (auto t = root.table("sky")) scene.sky = parse_sky(*t, scene.dir);

@@ -30,6 +30,7 @@ inline constexpr SceneSection kSceneSections[] = {
     {"ground", "[ground]"},
     {"render", "[render]: settings of the renderer and of the animation's frame rate"},
     {"material", "[[material]]: inline materials"},
+    {"calibration_set", "[[calibration_set]]: captures a tree's descriptors are scaled against"},
 };
 
 // Applies one "-D key=value": `key` is a dotted path whose parts may carry an index into an
@@ -49,11 +50,12 @@ RenderSettings parse_render_settings(const TomlTable& t);
 // -D overrides in canonical TOML form, without render.frames, render.threads, render.gl_backend and
 // output (they change which frames are made, where and how fast, not their pixels), plus the bytes
 // of every file it pulls in: motions (trees' and performers'), calibrations, mappings, palettes,
-// material files, opacity masks and the environment map. The app folds in the software version
+// material files, opacity masks, the environment map, roles and marker-set files and the
+// motions of calibration sets. The app folds in the software version
 // (render_plan.cpp).
 std::string content_hash(const toml::table& table_after_defines, const Scene& scene);
 // The part the simulation depends on (Scene::animation_hash, in the cache header): the
-// [[tree]] tables, render.fps and the trees' files.
+// [[tree]] and [[calibration_set]] tables, render.fps and the files they pull in.
 std::string animation_hash(const toml::table& table_after_defines, const Scene& scene);
 
 // "//x" -> scene_dir/x (Blender), relative -> current directory, absolute unchanged.

@@ -5,30 +5,12 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/input_file.h"
 
 namespace fs = std::filesystem;
 
 namespace iamatree::scene {
 
 namespace {
-
-std::string resolve(const std::string& path, const std::string& scene_dir) {
-    fs::path p(path);
-    if (p.is_relative()) p = fs::path(scene_dir) / p;
-    return p.lexically_normal().string();
-}
-
-// A file the tree refers to: resolved against the scene's directory and checked to exist.
-std::string existing_file(const TomlTable& t, const std::string& key, const std::string& value,
-                          const std::string& scene_dir) {
-    const std::string p = resolve(value, scene_dir);
-    std::error_code ec;
-    if (const std::string why = irregular_file_problem(p); !why.empty())
-        t.fail(key, p + ": " + why);
-    if (!fs::is_regular_file(p, ec)) t.fail(key, "file not found: " + p);
-    return p;
-}
 
 // The default crown: three branches 120 degrees apart, rising at the same angle.
 std::vector<BranchSpec> default_branches() {
@@ -62,17 +44,25 @@ TreeSpec parse_tree_spec(const TomlTable& t, const std::string& scene_dir) {
     TreeSpec s;
     s.source_line = t.line();
     const std::string motion = t.required_string("motion");
-    s.motion = existing_file(t, "motion", motion, scene_dir);
+    s.motion = existing_scene_file(t, "motion", motion, scene_dir);
     s.name = t.string("name", fs::path(motion).stem().string());
     if (s.name.empty()) t.fail("name", "must not be empty");
     const std::string cal = t.string("calibration", "scene");
-    if (cal != "scene")
-        s.calibration = {CalibrationSource::Kind::File,
-                         existing_file(t, "calibration", cal, scene_dir)};
+    s.calibration.line = t.line_of("calibration");
+    if (cal.rfind("set:", 0) == 0) {
+        s.calibration.kind = CalibrationSource::Kind::Set;
+        s.calibration.set = cal.substr(4);
+        if (s.calibration.set.empty())
+            t.fail("calibration", "\"set:\" needs the name of a [[calibration_set]] (set:NAME)");
+    } else if (cal != "scene") {
+        s.calibration.kind = CalibrationSource::Kind::File;
+        s.calibration.file = existing_scene_file(t, "calibration", cal, scene_dir);
+    }
+    s.options = read_motion_option_values(t, scene_dir);
     const std::string mapping = t.string("mapping", "");
-    s.mapping = mapping.empty() ? "" : existing_file(t, "mapping", mapping, scene_dir);
+    s.mapping = mapping.empty() ? "" : existing_scene_file(t, "mapping", mapping, scene_dir);
     const std::string palette = t.string("palette", "");
-    s.palette = palette.empty() ? "" : existing_file(t, "palette", palette, scene_dir);
+    s.palette = palette.empty() ? "" : existing_scene_file(t, "palette", palette, scene_dir);
     s.position = t.vec3("position", s.position);
     s.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, INT64_MAX));
     s.bark_material = t.string("bark_material", s.bark_material);

@@ -8,6 +8,7 @@
 
 #include "core/math.h"
 #include "core/toml_reader.h"
+#include "scene/motion_options.h"
 
 namespace iamatree::scene {
 
@@ -24,14 +25,17 @@ struct LeafSpec {
     double lifetime_s = 0.0;     // 0 = until the leaf reaches the ground
 };
 
-// Where a tree's descriptor scaling comes from (`calibration = "scene"` or a file).
+// Where a tree's descriptor scaling comes from (`calibration = "scene"`, "set:NAME" or a file).
 struct CalibrationSource {
     enum class Kind {
-        Scene,  // over all the scene's motions with calibration "scene" (the paper's rule)
+        Scene,  // over all the scene's trees' motions (the paper's rule)
         File,   // a `iamatree calibrate` JSON
+        Set,    // a [[calibration_set]] of the scene (calibration_set.h)
     };
     Kind kind = Kind::Scene;
     std::string file;  // Kind::File: absolute path
+    std::string set;   // Kind::Set: the set's name
+    int line = 0;      // line of the `calibration` key, for messages
     bool is_scene() const { return kind == Kind::Scene; }
 };
 
@@ -39,9 +43,10 @@ struct TreeSpec {
     std::string name;
     std::string motion;  // motion file (BVH/C3D), absolute after loading
     CalibrationSource calibration;
-    std::string mapping;  // mapping TOML (Table 1 by default)
-    std::string palette;  // leaf palette TOML (materials/leaves.toml by default)
-    Vec3 position{0.0};   // trunk base on the ground
+    MotionOptionValues options;  // how the motion is loaded and analysed (motion_options.h)
+    std::string mapping;         // mapping TOML (Table 1 by default)
+    std::string palette;         // leaf palette TOML (materials/leaves.toml by default)
+    Vec3 position{0.0};          // trunk base on the ground
     double trunk_height = 1.0;
     double trunk_radius_base = 0.07, trunk_radius_top = 0.045;
     std::vector<BranchSpec> branches;  // exactly three

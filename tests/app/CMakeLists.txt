@@ -11,7 +11,7 @@ add_dependencies(iat_app_motion_tests iamatree)
 target_compile_definitions(iat_app_motion_tests PRIVATE IAT_BVH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/bvh")
 # CLI tests of `analyze` and `calibrate` (run the real binary).
 iat_add_tests(app_descriptors
-  SOURCES descriptors_cli_test.cpp
+  SOURCES descriptors_cli_test.cpp scene_options_cli_test.cpp
   DEPS iamatree::core nlohmann_json::nlohmann_json)
 add_dependencies(iat_app_descriptors_tests iamatree)
 # `iamatree simulate` end to end (suite app_sim).
@@ -44,7 +44,7 @@ add_dependencies(iat_app_farm_tests iamatree)
 # `iamatree check` and render --skip-existing: torn, stale and missing frames, byte-identical
 # files, outputs checked before the work, a full disk.
 iat_add_tests(app_check
-  SOURCES check_cli_test.cpp
+  SOURCES check_cli_test.cpp claim_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_check_tests iamatree)
 # Inputs that are not regular files (FIFO, device, directory) and inputs over a cost limit

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -85,6 +86,34 @@ TEST(SimulateCli, DemoScene) {
         {"simulate", demo.string(), "-o", (dir / "demo.cache").string(), "--fps", "5"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_GT(std::filesystem::file_size(dir / "demo.cache"), 1000u);
+}
+
+// A full disk: a 16 KiB tmpfs (needs root and mount; skipped where not allowed). The cache does
+// not fit: exit 2 with the system's reason, no cache at the final path, no temporary left.
+TEST(SimulateCli, FullDiskIsExit2AndLeavesNoCache) {
+    namespace fs = std::filesystem;
+    const auto dir = test::temp_dir();
+    fs::copy_file(test::source_dir() / "motions" / "sad.bvh", dir / "m.bvh");
+    test::write_text(dir / "s.toml", "[[tree]]\nmotion = \"m.bvh\"\n");
+    const fs::path small = dir / "small";
+    fs::create_directories(small);
+    if (std::system(
+            ("mount -t tmpfs -o size=16k tmpfs '" + small.string() + "' 2>/dev/null").c_str()) != 0)
+        GTEST_SKIP() << "cannot mount a small tmpfs here (needs root and mount permission)";
+    std::size_t left[2] = {0, 0};
+    test::CliResult r[2];
+    for (int json = 0; json < 2; ++json) {
+        r[json] = test::run_cli({"simulate", (dir / "s.toml").string(), "--format",
+                                 json ? "json" : "binary", "-o", (small / "s.cache").string()});
+        for (const auto& e : fs::directory_iterator(small)) ++left[json], (void)e;
+    }
+    std::system(("umount '" + small.string() + "'").c_str());
+    for (int json = 0; json < 2; ++json) {
+        EXPECT_EQ(r[json].exit_code, 2) << r[json].err;
+        EXPECT_NE(r[json].err.find("No space left on device"), std::string::npos) << r[json].err;
+        EXPECT_NE(r[json].err.find("s.cache"), std::string::npos) << r[json].err;
+        EXPECT_EQ(left[json], 0u) << "no cache and no temporary on the full disk";
+    }
 }
 
 }  // namespace

@@ -12,11 +12,13 @@
 
 #include "core/enum_names.h"
 #include "descriptors/analysis.h"
+#include "descriptors/descriptor_table.h"
 #include "descriptors/windows.h"
 #include "image/filter.h"
 #include "image/view_transform.h"
 #include "mapping/control_fields.h"
 #include "motion/units.h"
+#include "scene/motion_options.h"
 #include "scene/scene.h"
 
 namespace iamatree {
@@ -86,6 +88,31 @@ TEST(VocabularyDocs, AnalysisFlags) {
     expect_documented<motion::LengthUnit>("DESCRIPTORS.md", "--units");
     expect_documented<motion::UpAxis>("DESCRIPTORS.md", "--up-axis");
     expect_documented<motion::LengthUnit>("MOTION.md", "--units");
+}
+
+// Every row of the load/analysis table (scene/motion_option_table.h) has its scene-key row in
+// SCENES.md "Loading and analysis", naming its flag and (for a closed vocabulary) every value, and
+// its flag in DESCRIPTORS.md's synopsis.
+TEST(VocabularyDocs, MotionOptions) {
+    for (const scene::MotionOptionRow& row : scene::kMotionOptionRows) {
+        const std::string key =
+            "| `" + std::string(row.key) + "` | `" + std::string(row.flag) + "` |";
+        bool found = false;
+        for (const std::string& line : doc_lines("SCENES.md"))
+            found = found || line.rfind(key, 0) == 0;
+        EXPECT_TRUE(found) << "docs/SCENES.md has no row starting \"" << key << "\"";
+        bool flag = false;
+        for (const std::string& line : doc_lines("DESCRIPTORS.md"))
+            flag = flag || has_word(line, std::string(row.flag));
+        EXPECT_TRUE(flag) << "docs/DESCRIPTORS.md never names " << row.flag;
+    }
+    expect_documented<motion::LengthUnit>("SCENES.md", "| `units` | `--units` |");
+    expect_documented<motion::UpAxis>("SCENES.md", "| `up_axis` | `--up-axis` |");
+    expect_documented<descriptors::GapPolicy>("SCENES.md", "| `gaps` | `--gaps` |");
+    expect_documented<descriptors::JointWeights>("SCENES.md", "| `weights` | `--weights` |");
+    expect_documented<descriptors::WindowAlign>("SCENES.md", "| `window` | `--window` |");
+    expect_documented<descriptors::ComModel>("SCENES.md", "| `com` | `--com` |");
+    expect_documented<descriptors::CalibrationMode>("SCENES.md", "| `mode` |");
 }
 
 // Mapping files name a parameter per row: each has its row in MAPPING.md's parameter table.

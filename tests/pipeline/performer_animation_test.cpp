@@ -21,7 +21,7 @@ scene::PerformerSpec spec_of(const std::string& motion) {
     scene::PerformerSpec s;
     s.motion = motion;
     s.name = "p";
-    s.file = "<test>";
+    s.file = std::string("<test>");  // (GCC 12 -Wrestrict false positive on = "...")
     return s;
 }
 
@@ -113,8 +113,9 @@ TEST(PerformerAnimation, YawAndScaleTurnAboutTheAnchor) {
 TEST(PerformerAnimation, BadLoadOptionsNameTheSceneLine) {
     scene::PerformerSpec s = spec_of(happy_bvh());
     s.file = "scene.toml";
-    s.units = "furlongs";
-    s.units_line = 7;
+    s.options.file = "scene.toml";
+    s.options.section = "performer[0]";
+    s.options.values = {{"units", "furlongs", 0.0, 7}};
     try {
         PerformerAnimation::load({s}, 25.0);
         FAIL() << "bad units accepted";
@@ -122,8 +123,7 @@ TEST(PerformerAnimation, BadLoadOptionsNameTheSceneLine) {
         EXPECT_NE(std::string(e.what()).find("scene.toml:7"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("furlongs"), std::string::npos) << e.what();
     }
-    s.units = "cm";  // the demo's own unit: accepted
-    s.up_axis = "y";
+    s.options.values = {{"units", "cm", 0.0, 7}, {"up_axis", "y", 0.0, 8}};  // the demo's own
     EXPECT_EQ(PerformerAnimation::load({s}, 25.0).frame_count(),
               PerformerAnimation::load({spec_of(happy_bvh())}, 25.0).frame_count());
 }

@@ -31,8 +31,7 @@ TEST(PerformerSpec, MinimalPerformerGetsTheDefaults) {
     EXPECT_EQ(s.bone_radius, 0.02);
     EXPECT_EQ(s.joint_radius, 0.035);
     EXPECT_EQ(s.material, "performer");
-    EXPECT_EQ(s.units, "");
-    EXPECT_EQ(s.up_axis, "");
+    EXPECT_TRUE(s.options.values.empty());
     EXPECT_EQ(s.source_line, 1);
 }
 
@@ -49,9 +48,11 @@ TEST(PerformerSpec, ReadsEveryKey) {
     EXPECT_EQ(s.bone_radius, 0.01);
     EXPECT_EQ(s.joint_radius, 0.0);
     EXPECT_EQ(s.material, "bark");
-    EXPECT_EQ(s.units, "cm");
-    EXPECT_EQ(s.units_line, 10);
-    EXPECT_EQ(s.up_axis, "y");
+    ASSERT_NE(s.options.find("units"), nullptr);
+    EXPECT_EQ(s.options.find("units")->text, "cm");
+    EXPECT_EQ(s.options.find("units")->line, 10);
+    ASSERT_NE(s.options.find("up_axis"), nullptr);
+    EXPECT_EQ(s.options.find("up_axis")->text, "y");
 }
 
 TEST(PerformerSpec, BadKeysAndValuesNameTheLine) {
