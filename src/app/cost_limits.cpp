@@ -110,6 +110,7 @@ pipeline::AnimationOptions checked_animation_options(const scene::Scene& scene, 
                                                      const CostLimits& limits) {
     pipeline::AnimationOptions options;
     options.fps = fps;
+    options.calibration_sets = scene.calibration_sets;
     options.before_simulating = [&scene, limits](const pipeline::AnimationPlan& plan) {
         check_cache_limit(scene, plan, limits);
     };

@@ -13,6 +13,7 @@
 #include "image/filter.h"
 #include "image/view_transform.h"
 #include "scene/camera_move.h"
+#include "scene/calibration_set.h"
 #include "scene/performer_spec.h"
 #include "scene/tree_spec.h"
 
@@ -189,7 +190,8 @@ struct Scene {
     std::string hash;            // content hash (scene_file.h content_hash), 16 hex digits
     std::string animation_hash;  // what the simulation depends on (scene_file.h)
     std::vector<TreeSpec> trees;
-    std::vector<PerformerSpec> performers;  // stick figures (the paper's "Character")
+    std::vector<PerformerSpec> performers;             // stick figures (the paper's "Character")
+    std::vector<CalibrationSetSpec> calibration_sets;  // named by `calibration = "set:NAME"`
     Camera camera;           // the still camera; with camera keys, the camera at time 0
     CameraMove camera_move;  // keys / framing / chosen shot (scene/camera_move.h)
     Sun sun;
