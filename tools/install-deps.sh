@@ -16,6 +16,7 @@ packages=(
   # render --renderer raster: EGL/OSMesa/GL headers to build (the libraries are opened at run
   # time), Mesa's EGL vendor and llvmpipe to run (libgbm1 comes with libegl-mesa0)
   libegl-dev libgl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
+  libopencolorio-dev opencolorio-tools  # render.view = "ocio:VIEW" (OIIO ColorConfig); ociocheck
   slurm-wlm munge            # tests/farm: the Slurm round trip on a private single-node cluster
 )
 # Installed without recommends (on Debian 12, chromium's recommends are ~130 packages

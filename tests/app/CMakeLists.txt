@@ -28,7 +28,7 @@ target_compile_definitions(iat_app_color_tests PRIVATE
   IAT_MATERIALS_DIR="${PROJECT_SOURCE_DIR}/materials")
 # CLI tests of `iamatree render` and `iamatree export` (small renders, bad input, exports).
 iat_add_tests(app_render
-  SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_cli_test.cpp
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_cli_test.cpp ${CMAKE_CURRENT_LIST_DIR}/figure_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_render_tests iamatree)
 # CLI tests of `iamatree compare` (image mode JSON and errors, scene mode on a tiny scene).
