@@ -70,6 +70,7 @@ TEST(VocabularyDocs, SceneKeys) {
     expect_documented<scene::RendererKind>("SCENES.md", "| `renderer` |");
     expect_documented<scene::GlBackend>("SCENES.md", "| `gl_backend` |");
     expect_documented<scene::GlDevice>("SCENES.md", "| `gl_device` |");
+    expect_documented<scene::FilmMode>("SCENES.md", "| `film` |");
 }
 
 TEST(VocabularyDocs, RenderFlags) {
@@ -77,6 +78,7 @@ TEST(VocabularyDocs, RenderFlags) {
     expect_documented<scene::GlBackend>("CLI.md", "--gl-backend");
     expect_documented<scene::GlDevice>("CLI.md", "--gl-device");
     expect_documented<image::ViewKind>("CLI.md", "--view");
+    expect_documented<scene::FilmMode>("CLI.md", "--film");
 }
 
 TEST(VocabularyDocs, AnalysisFlags) {

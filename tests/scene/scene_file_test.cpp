@@ -90,6 +90,32 @@ TEST(SceneFile, DefinesOverrideAnyValue) {
     EXPECT_NE(s.hash, load_scene(f.string()).hash);
 }
 
+TEST(SceneFile, FigureOutputKeys) {
+    const fs::path dir = test::temp_dir();
+    const fs::path f = write(dir, "a.toml", kScene);
+    Scene s = load_scene(f.string(), {"render.film=transparent", "render.bit_depth=16",
+                                      "render.dpi=300", "render.crop=[0.25, 0.75, 0, 0.5]",
+                                      "render.view=\"ocio:AgX\"", "render.ocio_config=cfg.ocio"});
+    EXPECT_EQ(s.render.film, FilmMode::Transparent);
+    EXPECT_EQ(s.render.bit_depth, 16);
+    EXPECT_EQ(s.render.dpi, 300.0);
+    EXPECT_EQ(s.render.crop.x0, 0.25);
+    EXPECT_EQ(s.render.crop.y1, 0.5);
+    EXPECT_FALSE(s.render.crop.whole());
+    EXPECT_EQ(s.render.ocio_view, "AgX");
+    EXPECT_EQ(s.render.ocio_config, (dir / "cfg.ocio").lexically_normal().string());
+    // The built-in curve's old name still loads, as the renamed curve.
+    s = load_scene(f.string(), {"render.view=filmic"});
+    EXPECT_EQ(s.render.view, image::ViewKind::AcesNarkowicz);
+    EXPECT_TRUE(s.render.ocio_view.empty());
+    EXPECT_TRUE(load_scene(f.string()).render.crop.whole());
+    expect_error(f, {"render.crop", "x0 < x1"}, {"render.crop=[0.5, 0.5, 0, 1]"});
+    expect_error(f, {"render.crop", "[x0, x1, y0, y1]"}, {"render.crop=[0, 1]"});
+    expect_error(f, {"render.bit_depth", "8 or 16"}, {"render.bit_depth=12"});
+    expect_error(f, {"render.film", "opaque, transparent"}, {"render.film=glass"});
+    expect_error(f, {"render.view", "needs a view name"}, {"render.view=\"ocio:\""});
+}
+
 TEST(SceneFile, BadDefinesAreErrors) {
     const fs::path f = write(test::temp_dir(), "a.toml", kScene);
     expect_error(f, {"-D render.spp", "key=value"}, {"render.spp"});
