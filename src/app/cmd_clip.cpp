@@ -208,8 +208,9 @@ void add_clip_command(CLI::App& app, int& exit_code) {
     add_choice_option(*sub, "--from", o->from,
                       "auto (the PNG, else the EXR; the EXR first for prores4444), png, exr");
     sub->add_option("--scene", o->scene, "Scene the frames come from: its fps and view transform");
-    add_choice_option(*sub, "--view", o->view,
-                      "View transform for EXR frames (default: --scene's render.view, filmic)");
+    add_choice_option(
+        *sub, "--view", o->view,
+        "View transform for EXR frames (default: --scene's render.view, aces-narkowicz)");
     sub->add_option("--exposure", o->exposure_ev, "Exposure in EV for EXR frames");
     add_progress_options(*sub, o->progress, o->progress_interval_s);
     sub->callback([o, &exit_code] { exit_code = run_clip(*o); });

@@ -24,7 +24,7 @@ struct MetricEntry {
 constexpr MetricEntry kMetrics[] = {
     {Metric::Rmse, "rmse"}, {Metric::Psnr, "psnr"}, {Metric::Ssim, "ssim"}, {Metric::Flip, "flip"}};
 
-// The view a PNG-less EXR is shown through: ViewTransform's defaults (filmic, 0 EV), the same as
+// The view a PNG-less EXR is shown through: ViewTransform's defaults (aces-narkowicz, 0 EV), as
 // a scene that does not set render.view / render.exposure.
 const image::ViewTransform& default_view() {
     static const image::ViewTransform view{};

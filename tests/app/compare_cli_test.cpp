@@ -112,7 +112,9 @@ TEST(CompareCli, PngInputsAndExrWithoutPngUseTheirOwnDisplay) {
     r = test::run_cli({"compare", a.string(), (dir / "alone" / "b.exr").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     j = parse_json(r.out);
-    EXPECT_EQ(j["display_source"]["test"].get<std::string>().rfind("view transform: filmic", 0), 0u)
+    EXPECT_EQ(
+        j["display_source"]["test"].get<std::string>().rfind("view transform: aces-narkowicz", 0),
+        0u)
         << j["display_source"];
 }
 
