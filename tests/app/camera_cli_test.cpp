@@ -78,5 +78,19 @@ TEST(CameraCli, UnknownShotIsExit2WithTheChoices) {
     EXPECT_FALSE(fs::exists(dir / "x.exr"));
 }
 
+TEST(CameraCli, KeysOutOfOrderAreExit2AtTheirLine) {
+    const fs::path dir = test::temp_dir();
+    const fs::path scene = test::write_text(dir / "order.toml",
+                                            "[[camera.key]]\ntime = 2\nposition = [0, -3, 1]\n"
+                                            "look_at = [0, 0, 1]\n[[camera.key]]\ntime = 1\n"
+                                            "position = [1, -3, 1]\nlook_at = [0, 0, 1]\n");
+    const auto r = test::run_cli({"render", scene.string(), "-o", (dir / "x.exr").string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("order.toml:6: 'camera.key[1].time': key at 1 s is not after the "
+                         "previous key (2 s)"),
+              std::string::npos)
+        << r.err;
+}
+
 }  // namespace
 }  // namespace iamatree
