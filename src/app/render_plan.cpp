@@ -77,9 +77,9 @@ void check_frames_inside(const std::vector<int>& frames, int frame_count,
         if (f < 0 || f >= frame_count)
             throw_input_error(scene.file, 0,
                               "frame " + std::to_string(f) + " of --frames/render.frames '" +
-                                  scene.render.frames + "' is outside the animation (" +
-                                  std::to_string(frame_count) + " frames, 0-" +
-                                  std::to_string(frame_count - 1) + " at " +
+                                  scene.render.frames + "' is outside the animation (frames 0-" +
+                                  std::to_string(frame_count - 1) + ": " +
+                                  std::to_string(frame_count) + " frames at " +
                                   fps_text(scene.render.fps) + " fps)");
 }
 

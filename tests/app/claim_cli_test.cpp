@@ -21,12 +21,11 @@ namespace fs = std::filesystem;
 namespace iamatree {
 namespace {
 
+// One tree on the demo's sad motion (read in place), small frames.
 fs::path tree_scene(const fs::path& dir) {
-    fs::copy_file(test::source_dir() / "motions" / "sad.bvh", dir / "m.bvh",
-                  fs::copy_options::overwrite_existing);
-    return test::write_text(dir / "s.toml",
-                            "[[tree]]\nmotion = \"m.bvh\"\n"
-                            "[render]\nwidth = 64\nheight = 36\nspp = 2\n");
+    const std::string motion = (test::source_dir() / "motions" / "sad.bvh").string();
+    return test::write_text(dir / "s.toml", "[[tree]]\nmotion = \"" + motion +
+                                                "\"\n[render]\nwidth = 64\nheight = 36\nspp = 2\n");
 }
 
 std::string host() {
@@ -156,16 +155,16 @@ TEST(FramesCli, FramesPastTheEndFailBeforeSimulating) {
     const std::string msg = r.err;
     const std::smatch m = [&] {
         std::smatch s;
-        std::regex_search(msg, s, std::regex(R"(\((\d+) frames, 0-(\d+))"));
+        std::regex_search(msg, s, std::regex(R"(\(frames 0-(\d+): (\d+) frames)"));
         return s;
     }();
     ASSERT_EQ(m.size(), 3u) << msg;
-    const std::string last = m[2].str();
+    const std::string last = m[1].str();
     const auto ok = test::run_cli({"render", scene.string(), "--frames", last, "--res", "16x9",
                                    "-o", (dir / "last.exr").string(), "--progress", "none"});
     EXPECT_EQ(ok.exit_code, 0) << ok.err;
     const auto past =
-        test::run_cli({"render", scene.string(), "--frames", m[1].str(), "--res", "16x9", "-o",
+        test::run_cli({"render", scene.string(), "--frames", m[2].str(), "--res", "16x9", "-o",
                        (dir / "past.exr").string(), "--progress", "none"});
     EXPECT_EQ(past.exit_code, 2) << past.err;
     EXPECT_EQ(past.err.find("simulating"), std::string::npos) << past.err;
