@@ -1,11 +1,16 @@
 // Path tracer micro/macro benchmarks (docs/PERFORMANCE.md, "Path tracer"):
 //   BM_LeafBvhBuild/N/Q  per-frame leaf BVH rebuild of N leaves at quality Q (0 LOW, 1 MEDIUM)
 //   BM_AnchorFrame     the anchor frame, 640×480, 16 spp, 2 threads; counter Mrays/s
+//   BM_AnchorFrameMotionBlur/M  the anchor frame sharp and with a 180° shutter (branches at three
+//                      instants, leaves moving), alternated; counter cpu_ratio = blurred / sharp.
+//                      M = 0: moving; M = 1: the same time steps but nothing moves (the cost of
+//                      Embree's motion-blur BVHs and primitives alone)
 #include <benchmark/benchmark.h>
 
 #include <ctime>
 
 #include "image/film.h"
+#include "process_cpu.h"
 #include "render/path/device.h"
 #include "render/path/frame_scene.h"
 #include "render/path/renderer.h"
@@ -59,5 +64,40 @@ static void BM_AnchorFrame(benchmark::State& state) {
     state.counters["render_s"] = secs / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_AnchorFrame)->Unit(benchmark::kSecond)->Iterations(3);
+
+static void BM_AnchorFrameMotionBlur(benchmark::State& state) {
+    const scene::Scene s = bench::anchor_scene();
+    scene::FrameGeometry sharp = bench::anchor_frame();
+    const bool still = state.range(0) == 1;
+    if (still)  // in both frames: velocity also turns a leaf's quad
+        for (auto& l : sharp.leaves) l.velocity = Vec3f(0.0f);
+    // A 180° shutter at 25 fps: ±10 ms around the frame; the branch tips sway ±3 cm in it (a
+    // lively moment of the captures), the leaves fall at their own velocities.
+    scene::FrameGeometry blurred = sharp;
+    blurred.shutter_open_s = sharp.time_s - 0.01;
+    blurred.shutter_close_s = sharp.time_s + 0.01;
+    for (float dx : {-0.03f, 0.0f, 0.03f}) {
+        std::vector<scene::TreeGeometry> trees = sharp.trees;
+        if (!still)
+            for (auto& b : trees[0].branches) b.p1 += Vec3f(dx, 0.5f * dx, 0.0f);
+        blurred.tree_steps.push_back(std::move(trees));
+    }
+    render::PathRenderer r(s);
+    image::Film film;
+    double sharp_cpu = 0.0, blur_cpu = 0.0;
+    for (auto _ : state) {  // alternated, so the machine's drift hits both alike
+        double t0 = bench::process_cpu_seconds();
+        r.render(sharp, 0, film);
+        sharp_cpu += bench::process_cpu_seconds() - t0;
+        t0 = bench::process_cpu_seconds();
+        r.render(blurred, 0, film);
+        blur_cpu += bench::process_cpu_seconds() - t0;
+    }
+    const double n = static_cast<double>(state.iterations());
+    state.counters["sharp_cpu_s"] = sharp_cpu / n;
+    state.counters["blur_cpu_s"] = blur_cpu / n;
+    state.counters["cpu_ratio"] = blur_cpu / sharp_cpu;
+}
+BENCHMARK(BM_AnchorFrameMotionBlur)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(3);
 
 }  // namespace iamatree
