@@ -58,3 +58,8 @@ iat_add_tests(app_performer
   SOURCES performer_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_performer_tests iamatree)
+# `render` with motion blur: --shutter, and --cache without shutter states (suite app_blur).
+iat_add_tests(app_blur
+  SOURCES motion_blur_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_blur_tests iamatree)

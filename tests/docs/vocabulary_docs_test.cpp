@@ -65,6 +65,7 @@ void expect_documented(const std::string& doc, const std::string& anchor) {
 
 TEST(VocabularyDocs, SceneKeys) {
     expect_documented<scene::SkyType>("SCENES.md", "| `type` |");
+    expect_documented<scene::ShutterCurve>("SCENES.md", "| `shutter_curve` |");
     expect_documented<image::FilterKind>("SCENES.md", "| `filter` |");
     expect_documented<image::ViewKind>("SCENES.md", "| `view` |");
     expect_documented<scene::RendererKind>("SCENES.md", "| `renderer` |");

@@ -90,6 +90,20 @@ TEST(SceneFile, DefinesOverrideAnyValue) {
     EXPECT_NE(s.hash, load_scene(f.string()).hash);
 }
 
+TEST(SceneFile, ShutterDefaultsTo180DegreesAndEntersTheHash) {
+    const fs::path f = write(test::temp_dir(), "a.toml", kScene);
+    const Scene s = load_scene(f.string());
+    EXPECT_EQ(s.camera.shutter, 0.5);
+    EXPECT_EQ(s.camera.shutter_curve, ShutterCurve::Box);
+    const Scene t = load_scene(f.string(), {"camera.shutter=0", "camera.shutter_curve=triangle"});
+    EXPECT_EQ(t.camera.shutter, 0.0);
+    EXPECT_EQ(t.camera.shutter_curve, ShutterCurve::Triangle);
+    // A blurred frame is not a sharp one: explicit and default 0.5 hash alike only via the key.
+    EXPECT_NE(load_scene(f.string(), {"camera.shutter=0.25"}).hash, s.hash);
+    expect_error(f, {"camera.shutter", "out of range"}, {"camera.shutter=1.5"});
+    expect_error(f, {"shutter_curve", "box, triangle"}, {"camera.shutter_curve=cosine"});
+}
+
 TEST(SceneFile, BadDefinesAreErrors) {
     const fs::path f = write(test::temp_dir(), "a.toml", kScene);
     expect_error(f, {"-D render.spp", "key=value"}, {"render.spp"});
