@@ -69,3 +69,8 @@ iat_add_tests(app_cache
   SOURCES cache_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_cache_tests iamatree)
+# `render` with motion blur: --shutter, and --cache without shutter states (suite app_blur).
+iat_add_tests(app_blur
+  SOURCES motion_blur_cli_test.cpp
+  DEPS iamatree::core)
+add_dependencies(iat_app_blur_tests iamatree)
