@@ -70,7 +70,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option("--spp", o->spp, "Samples per pixel (overrides render.spp)")
         ->check(CLI::Range(1, 1 << 20));
     sub->add_option("--noise-threshold", o->noise_threshold,
-                    "Adaptive sampling: stop a pixel once its relative error is below this "
+                    "Adaptive sampling: stop a pixel once its relative error × sqrt(luminance) is "
+                    "below this "
                     "(overrides render.noise_threshold; 0 = off, --spp is then the maximum)")
         ->check(CLI::Range(0.0, 1.0));
     sub->add_option("--min-spp", o->min_spp,

@@ -109,10 +109,10 @@ struct RenderSettings {
     int width = 1280, height = 720;
     int spp = 64;       // samples per pixel
     int max_depth = 8;  // path vertices after the camera
-    // Adaptive sampling (docs/RENDERING.md): a pixel stops once the standard error of its mean
-    // luminance is at most noise_threshold × that mean, after at least min_spp samples (0 = auto:
-    // 16, capped at spp; rounded up to a multiple of 8); spp is then the maximum. 0 = off: every
-    // pixel takes spp samples.
+    // Adaptive sampling (docs/RENDERING.md): a pixel stops when its mean luminance's standard
+    // error <= noise_threshold × sqrt(mean), after min_spp samples or more (0 = auto: 16, capped
+    // at spp; rounded up to a multiple of 8); spp is then the maximum. 0 = off: every pixel
+    // takes spp samples.
     double noise_threshold = 0.0;
     int min_spp = 0;
     image::FilterKind filter = image::FilterKind::BlackmanHarris;

@@ -139,6 +139,12 @@ TEST(AdaptiveSampling, ConvergenceRule) {
     for (int i = 0; i < 100; ++i) noisy.add(Vec3f(i % 2 ? 2.0f : 0.0f));
     EXPECT_TRUE(noisy.converged(0.11));
     EXPECT_FALSE(noisy.converged(0.09));
+    // A dark pixel, 0 and 0.08 alternating: mean 0.04, standard error ~0.00402 = 10 % of the
+    // mean, against threshold × sqrt(0.04) = 0.2 × threshold.
+    PixelConvergence dark;
+    for (int i = 0; i < 100; ++i) dark.add(Vec3f(i % 2 ? 0.08f : 0.0f));
+    EXPECT_TRUE(dark.converged(0.0205));
+    EXPECT_FALSE(dark.converged(0.0195));
 }
 
 }  // namespace
