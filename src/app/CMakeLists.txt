@@ -13,6 +13,9 @@ add_executable(iamatree
   cmd_info.cpp
   cmd_synth.cpp
   cmd_analyze.cpp
+  plot_cli.cpp
+  cmd_figure.cpp
+  figure_file.cpp
   cmd_calibrate.cpp
   cmd_simulate.cpp
   cmd_render.cpp

@@ -15,6 +15,7 @@ void add_export_command(CLI::App& app, int& exit_code);
 void add_color_command(CLI::App& app, int& exit_code);
 void add_palette_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
+void add_figure_command(CLI::App& app, int& exit_code);
 void add_study_command(CLI::App& app, int& exit_code);
 void add_clip_command(CLI::App& app, int& exit_code);
 void add_check_command(CLI::App& app, int& exit_code);

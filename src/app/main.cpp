@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
     app::add_color_command(app, exit_code);
     app::add_palette_command(app, exit_code);
     app::add_compare_command(app, exit_code);
+    app::add_figure_command(app, exit_code);
     app::add_study_command(app, exit_code);
     app::add_clip_command(app, exit_code);
     app::add_check_command(app, exit_code);

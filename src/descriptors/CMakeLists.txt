@@ -18,5 +18,6 @@ iat_add_module(descriptors
     calibration.cpp
     summary.cpp
     descriptor_csv.cpp
+    descriptor_labels.cpp
     plot.cpp
   DEPS iamatree::motion iamatree::core nlohmann_json::nlohmann_json)

@@ -35,6 +35,8 @@ Calibration calibrate(const std::vector<const DescriptorTable*>& tables, Calibra
         r.p99 = percentile_sorted(values, 99.0);
         r.lo = mode == CalibrationMode::Robust ? r.p1 : r.min;
         r.hi = mode == CalibrationMode::Robust ? r.p99 : r.max;
+        for (int q = 0; q < kQuantileCount; ++q)
+            r.quantiles.push_back(percentile_sorted(values, 100.0 * q / (kQuantileCount - 1)));
         c.ranges[name] = r;
     }
     return c;
@@ -53,6 +55,7 @@ void save_calibration(const Calibration& c, const std::string& path) {
         const Range& r = it->second;
         d[name] = {{"lo", r.lo},   {"hi", r.hi}, {"min", r.min},
                    {"max", r.max}, {"p1", r.p1}, {"p99", r.p99}};
+        if (!r.quantiles.empty()) d[name]["quantiles"] = r.quantiles;
     }
     j["descriptors"] = d;
     j["motions"] = c.motions;
@@ -107,6 +110,19 @@ Calibration load_calibration(const std::string& path) {
         num("p1", r.p1, false);
         num("p99", r.p99, false);
         if (r.hi < r.lo) fail("descriptor '" + name + "' has hi < lo");
+        if (v.is_object() && v.contains("quantiles")) {
+            const auto& q = v["quantiles"];
+            if (!q.is_array() || q.size() != static_cast<std::size_t>(kQuantileCount))
+                fail("descriptor '" + name + "' \"quantiles\" must be an array of " +
+                     std::to_string(kQuantileCount) + " numbers (p0 … p100)");
+            for (const auto& e : q) {
+                if (!e.is_number() || !std::isfinite(e.get<double>()) ||
+                    (!r.quantiles.empty() && e.get<double>() < r.quantiles.back()))
+                    fail("descriptor '" + name +
+                         "' \"quantiles\" must be finite and non-decreasing");
+                r.quantiles.push_back(e.get<double>());
+            }
+        }
         c.ranges[name] = r;
     }
     if (j.contains("motions") && j["motions"].is_array())

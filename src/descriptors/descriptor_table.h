@@ -42,7 +42,12 @@ struct Range {
     double lo = 0.0, hi = 1.0;  // the scaling range used by normalise()
     // Statistics over the calibration set (informative; lo/hi are min/max or p1/p99 of these).
     double min = 0.0, max = 1.0, p1 = 0.0, p99 = 1.0;
+    // The calibration set's percentiles p0, p1, ..., p100 (kQuantileCount values, non-decreasing),
+    // the distribution a mapping row with scaling = "quantile" reads; empty when a calibration
+    // file made before they were recorded has none.
+    std::vector<double> quantiles;
 };
+inline constexpr int kQuantileCount = 101;
 // How a calibration picks each descriptor's range: p1/p99 (robust to outliers) or min/max
 // (the paper's literal wording).
 enum class CalibrationMode { Robust, MinMax };

@@ -106,6 +106,20 @@ const descriptors::Range& range_of(const MappingRow& row, const descriptors::Cal
     return it->second;
 }
 
+// The rank of x in the calibration set, in [0, 1], from its percentiles p0 … p100 (linear
+// between them; a run of equal percentiles, e.g. many frames at 0, gives its middle rank).
+double quantile_rank(const std::vector<double>& q, double x) {
+    const auto last = static_cast<double>(q.size() - 1);
+    if (x < q.front()) return 0.0;
+    if (x > q.back()) return 1.0;
+    const auto lo = std::lower_bound(q.begin(), q.end(), x);
+    const auto hi = std::upper_bound(q.begin(), q.end(), x);
+    if (lo != hi)  // x equals one or more percentiles
+        return 0.5 * static_cast<double>((lo - q.begin()) + (hi - q.begin()) - 1) / last;
+    const auto i = static_cast<std::size_t>(lo - q.begin()) - 1;  // q[i] < x < q[i + 1]
+    return (static_cast<double>(i) + (x - q[i]) / (q[i + 1] - q[i])) / last;
+}
+
 // Descriptor value -> parameter value for one row (docs/MAPPING.md "Scaling").
 double apply_row(const MappingRow& row, const descriptors::Range& r, double x) {
     if (row.scaling == Scaling::Raw) {
@@ -114,6 +128,10 @@ double apply_row(const MappingRow& row, const descriptors::Range& r, double x) {
     }
     // n = (x - lo) / (hi - lo); a degenerate range gives 0.5 (as Calibration::normalise).
     double n = r.hi == r.lo ? 0.5 : (x - r.lo) / (r.hi - r.lo);
+    if (row.scaling == Scaling::Log)  // below lo there is no logarithm: held at 0
+        n = std::log1p(row.log_gain * std::max(n, 0.0)) / std::log1p(row.log_gain);
+    else if (row.scaling == Scaling::Quantile)
+        n = quantile_rank(r.quantiles, x);
     if (row.clamp) n = std::clamp(n, 0.0, 1.0);
     return row.decreasing ? row.range_hi - n * (row.range_hi - row.range_lo)
                           : row.range_lo + n * (row.range_hi - row.range_lo);
@@ -142,6 +160,12 @@ Controls compute_controls(const Mapping& mapping, const descriptors::DescriptorT
             const ColumnSource src = resolve_column(row, base, table);
             const std::vector<double> x = read_series(row, table, src);
             const descriptors::Range& r = range_of(row, calibration, src.column);
+            if (row.scaling == Scaling::Quantile && r.quantiles.empty())
+                throw_input_error(
+                    row.file, row.line,
+                    "scaling = \"quantile\" needs the calibration's percentiles of '" + src.column +
+                        "', which this calibration file lacks (expected one "
+                        "written by this version's `iamatree calibrate`)");
             // Gaps (NaN) hold the last valid control; before the first, the neutral value.
             double held = 0.0;
             bool have = false;

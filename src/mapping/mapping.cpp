@@ -75,6 +75,9 @@ MappingRow parse_row(const TomlTable& t) {
     r.decreasing = t.choice("direction", Direction::Increasing) == Direction::Decreasing;
     r.clamp = t.boolean("clamp", true);
     r.scale = t.number("scale", 1.0, -1e12, 1e12);
+    r.log_gain = t.number("log_gain", 30.0, 1e-3, 1e6);
+    if (t.has("log_gain") && r.scaling != Scaling::Log)
+        t.fail("log_gain", "log_gain applies to scaling = \"log\" only");
     r.effect = t.string("effect", "");
     if (r.scaling == Scaling::Raw) {
         if (!(r.range_lo < r.range_hi))
@@ -86,7 +89,9 @@ MappingRow parse_row(const TomlTable& t) {
         if (!t.has("scale"))
             t.fail("scale", "missing (raw scaling: parameter = scale * descriptor)");
     } else if (t.has("scale")) {
-        t.fail("scale", "scale applies to raw scaling only (calibrated rows use range)");
+        t.fail("scale",
+               "scale applies to raw scaling only (calibrated, log and quantile rows use "
+               "range)");
     }
     check_domain(t, param, parameter_domain(r.parameter), r.range_lo, r.range_hi);
     t.reject_unknown();

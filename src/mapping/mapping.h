@@ -10,10 +10,17 @@
 
 namespace iamatree::mapping {
 
-// How a row turns a descriptor value into the parameter (docs/MAPPING.md "Scaling").
-enum class Scaling { Calibrated, Raw };
+// How a row turns a descriptor value into the parameter (docs/MAPPING.md "Scaling"):
+// calibrated (linear between the calibration's lo and hi), log (the linear value through
+// ln(1 + g·m)/ln(1 + g): spreads the bottom of a heavy-tailed range), quantile (the value's rank
+// in the calibration set: equal shares of the set's frames get equal shares of the range), or
+// raw (parameter = scale · descriptor).
+enum class Scaling { Calibrated, Log, Quantile, Raw };
 inline constexpr EnumName<Scaling> kScalingNames[] = {{Scaling::Calibrated, "calibrated"},
-                                                      {Scaling::Raw, "raw"}};
+                                                      {Scaling::Log, "log"},
+                                                      {Scaling::Quantile, "quantile"},
+                                                      {Scaling::Raw, "raw"},
+                                                      {Scaling::Calibrated, "linear", kAlias}};
 constexpr std::span<const EnumName<Scaling>> enum_names(Scaling) { return kScalingNames; }
 
 // Calibrated rows: does the parameter grow or shrink with the descriptor?
@@ -30,7 +37,8 @@ struct MappingRow {
     double range_lo = 0.0, range_hi = 1.0;
     bool decreasing = false;  // calibrated: param = hi - n (hi - lo)
     bool clamp = true;
-    double scale = 1.0;  // raw: param = scale * x
+    double scale = 1.0;      // raw: param = scale * x
+    double log_gain = 30.0;  // log: g in ln(1 + g m) / ln(1 + g)
     std::string effect;
     std::string file;  // where the row was read, for messages
     int line = 0;

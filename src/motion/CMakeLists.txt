@@ -50,4 +50,5 @@ iat_add_module(motion
     synth/scenario.cpp
     synth/emotion_style.cpp
     synth/performer.cpp
+    synth/action_time.cpp  # named moments of the scenario
   DEPS iamatree::core)

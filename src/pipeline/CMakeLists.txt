@@ -1,5 +1,6 @@
 # motion -> descriptors -> mapping -> sim -> FrameGeometry for the trees of a scene.
 iat_add_module(pipeline
   SOURCES scene_animation.cpp tree_setup.cpp tree_geometry.cpp performer_animation.cpp
+          tree_look.cpp
   DEPS iamatree::sim iamatree::mapping iamatree::descriptors iamatree::motion iamatree::scene
        iamatree::color iamatree::core)

@@ -31,6 +31,11 @@ iat_add_tests(app_render
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_render_tests iamatree)
+# `iamatree figure`: two small synth performers, panels at their own timelines' moments, errors.
+iat_add_tests(app_figure
+  SOURCES figure_cli_test.cpp
+  DEPS iamatree::core nlohmann_json::nlohmann_json)
+add_dependencies(iat_app_figure_tests iamatree)
 # CLI tests of `iamatree compare` (image mode JSON and errors, scene mode on a tiny scene).
 iat_add_tests(app_compare
   SOURCES compare_cli_test.cpp

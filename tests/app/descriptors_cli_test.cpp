@@ -238,7 +238,81 @@ TEST(AnalyzeCli, PlotWritesPngAndPdfPerDescriptor) {
         }
     const std::string gp = read_file(out / "plots" / "descriptors.gp");
     EXPECT_NE(gp.find("'calm'"), std::string::npos);
-    EXPECT_NE(gp.find("flow_effort (m/s^3)"), std::string::npos);
+    EXPECT_NE(gp.find("Flow Effort [m/s³]"), std::string::npos);
+}
+
+// Width and height of a PNG from its IHDR chunk.
+std::pair<int, int> png_size(const fs::path& p) {
+    const std::string b = read_file(p);
+    auto be32 = [&](std::size_t at) {
+        return (static_cast<unsigned char>(b[at]) << 24) |
+               (static_cast<unsigned char>(b[at + 1]) << 16) |
+               (static_cast<unsigned char>(b[at + 2]) << 8) | static_cast<unsigned char>(b[at + 3]);
+    };
+    return {static_cast<int>(be32(16)), static_cast<int>(be32(20))};
+}
+
+TEST(AnalyzeCli, PlotFigureViewSizeLabelsAndAMovableScript) {
+    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+        GTEST_SKIP() << "gnuplot not installed";
+    const Files f = make_files();
+    const fs::path out = f.dir / "paper";
+    const auto r = test::run_cli({"analyze", f.calm.string(), f.lively.string(), "-o", out.string(),
+                                  "--plot", "--plot-view", "both", "--plot-size", "9x5cm",
+                                  "--labels", "calm=Calm motion"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* name : {"figure.png", "figure.pdf", "weight_effort.png", "com_x.pdf"})
+        EXPECT_TRUE(fs::exists(out / "plots" / name)) << name;
+    // 9 x 5 cm at 200 dpi; the PDF's page is 9 x 5 cm (255.1 x 141.7 pt, cairo writes whole pt).
+    EXPECT_EQ(png_size(out / "plots" / "figure.png"), std::make_pair(709, 394));
+    const std::string pdf = read_file(out / "plots" / "figure.pdf");
+    EXPECT_NE(pdf.find("/MediaBox [ 0 0 255 141 ]"), std::string::npos);
+    const std::string gp = read_file(out / "plots" / "descriptors.gp");
+    EXPECT_NE(gp.find("title 'Calm motion'"), std::string::npos);
+    EXPECT_NE(gp.find("title 'lively'"), std::string::npos);  // unlabelled stems stay
+    EXPECT_EQ(gp.find(out.string()), std::string::npos) << "the script names absolute paths";
+    // Move the folder, delete the figures, rerun the script from elsewhere: they come back.
+    const fs::path moved = f.dir / "elsewhere" / "moved";
+    fs::create_directories(moved.parent_path());
+    fs::rename(out, moved);
+    fs::remove(moved / "plots" / "figure.png");
+    fs::remove(moved / "plots" / "flow_effort.pdf");
+    const std::string cmd =
+        "cd / && gnuplot '" + (moved / "plots" / "descriptors.gp").string() + "' > /dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(png_size(moved / "plots" / "figure.png"), std::make_pair(709, 394));
+    EXPECT_TRUE(fs::exists(moved / "plots" / "flow_effort.pdf"));
+}
+
+TEST(AnalyzeCli, BadPlotOptionsExit2NamingTheValue) {
+    const Files f = make_files();
+    const std::string o = (f.dir / "bad").string();
+    auto run = [&](std::vector<std::string> extra) {
+        std::vector<std::string> args = {"analyze", f.calm.string(), "-o", o};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return test::run_cli(args);
+    };
+    struct Case {
+        std::vector<std::string> args;
+        const char* message;
+    };
+    const Case cases[] = {
+        {{"--plot", "--plot-size", "3.5x2"}, "--plot-size '3.5x2': no unit"},
+        {{"--plot", "--plot-size", "0.2x2in"}, "more than 0.5 in"},
+        {{"--plot", "--plot-size", "wide"}, "no 'x'"},
+        {{"--plot", "--labels", "sad=Sad"}, "'sad' is not the file stem of an input"},
+        {{"--plot", "--labels", "calm"}, "expected STEM=LABEL"},
+        {{"--plot", "--labels", "calm=A,calm=B"}, "given twice"},
+        {{"--labels", "calm=Calm"}, "apply to --plot"},
+        {{"--plot-view", "figure"}, "apply to --plot"},
+        {{"--plot", "--plot-view", "stacked"}, "stacked"},
+    };
+    for (const Case& c : cases) {
+        const auto r = run(c.args);
+        EXPECT_EQ(r.exit_code, 2) << c.message;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(f.dir / "bad" / "calm.descriptors.csv"));  // refused before work
 }
 
 // Orderings that hold robustly in the raw kinematics (issue 4, "Checked by"): Time and Weight

@@ -7,6 +7,7 @@ iat_add_tests(descriptors
     lowpass_test.cpp
     calibration_test.cpp
     analysis_test.cpp
+    plot_test.cpp
   DEPS iamatree::descriptors)
 # A travelling dummy root above the hips is not a body joint (BVH files, so also motion).
 iat_add_tests(descriptors_bvh_root

@@ -67,6 +67,7 @@ TEST(Calibration, JsonRoundTrip) {
         EXPECT_DOUBLE_EQ(q.max, r.max);
         EXPECT_DOUBLE_EQ(q.p1, r.p1);
         EXPECT_DOUBLE_EQ(q.p99, r.p99);
+        EXPECT_EQ(q.quantiles, r.quantiles);  // the percentiles a quantile mapping row reads
     }
     EXPECT_NO_THROW(check_compatible(back, a, path));
     const std::string text = read_file(path);
@@ -91,6 +92,30 @@ TEST(Calibration, IncompatibleRateOrSetIsRefusedNamingTheFile) {
     Calibration more = c;
     more.ranges["not_a_descriptor"] = Range{};
     EXPECT_THROW(check_compatible(more, a, "cal.json"), Error);
+}
+
+TEST(Calibration, PercentilesOfTheSet) {
+    const DescriptorTable a = ramp_table(101, 0.0), b = ramp_table(101, 100.0);  // 0..200
+    const Calibration c = calibrate({&a, &b}, CalibrationMode::Robust);
+    const Range& f = c.ranges.at("flow_effort");
+    ASSERT_EQ(f.quantiles.size(), static_cast<std::size_t>(kQuantileCount));
+    EXPECT_DOUBLE_EQ(f.quantiles.front(), f.min);
+    EXPECT_DOUBLE_EQ(f.quantiles[1], f.p1);
+    EXPECT_NEAR(f.quantiles[50], 100.0, 0.5);
+    EXPECT_DOUBLE_EQ(f.quantiles.back(), f.max);
+    // Optional on reading (files of earlier versions), checked when present.
+    const auto dir = test::temp_dir();
+    const std::string head =
+        R"({"format":"iamatree-calibration","version":1,"rate_hz":200,"descriptors":{"flow_effort":{"lo":0,"hi":1)";
+    write_file_atomically(dir / "noq.json", head + "}}}");
+    EXPECT_TRUE(
+        load_calibration((dir / "noq.json").string()).ranges.at("flow_effort").quantiles.empty());
+    write_file_atomically(dir / "shortq.json", head + R"(,"quantiles":[0,1]}}})");
+    EXPECT_THROW(load_calibration((dir / "shortq.json").string()), Error);
+    std::string down = head + R"(,"quantiles":[)";
+    for (int q = 0; q < kQuantileCount; ++q) down += (q ? "," : "") + std::to_string(100 - q);
+    write_file_atomically(dir / "downq.json", down + "]}}}");
+    EXPECT_THROW(load_calibration((dir / "downq.json").string()), Error);
 }
 
 TEST(Calibration, BadFilesAreInputErrors) {

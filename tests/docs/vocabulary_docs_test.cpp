@@ -12,11 +12,16 @@
 
 #include "core/enum_names.h"
 #include "descriptors/analysis.h"
+#include "descriptors/descriptor_labels.h"
+#include "descriptors/plot.h"
 #include "descriptors/windows.h"
 #include "image/filter.h"
 #include "image/view_transform.h"
 #include "mapping/control_fields.h"
+#include "mapping/mapping.h"
+#include "motion/synth/action_time.h"
 #include "motion/units.h"
+#include "pipeline/tree_look.h"
 #include "scene/scene.h"
 
 namespace iamatree {
@@ -86,6 +91,29 @@ TEST(VocabularyDocs, AnalysisFlags) {
     expect_documented<motion::LengthUnit>("DESCRIPTORS.md", "--units");
     expect_documented<motion::UpAxis>("DESCRIPTORS.md", "--up-axis");
     expect_documented<motion::LengthUnit>("MOTION.md", "--units");
+    expect_documented<descriptors::PlotView>("DESCRIPTORS.md", "--plot-view");
+}
+
+TEST(VocabularyDocs, MappingAndFigureKeys) {
+    expect_documented<mapping::Scaling>("MAPPING.md", "scaling = ");
+    expect_documented<motion::synth::Phase>("FIGURES.md", "| `at` |");
+    expect_documented<motion::synth::ActionPoint>("FIGURES.md", "| `at` |");
+    expect_documented<pipeline::LookQuantity>("FIGURES.md", "| `quantity` |");
+}
+
+// The units the figures print (descriptor_labels.cpp) are the units of DESCRIPTORS.md's table.
+TEST(VocabularyDocs, DescriptorUnits) {
+    const std::vector<std::string> lines = doc_lines("DESCRIPTORS.md");
+    for (const descriptors::DescriptorLabel& l : descriptors::descriptor_labels()) {
+        bool found = false;
+        for (const std::string& line : lines)
+            found = found || (line.rfind("| `", 0) == 0 && has_word(line, std::string(l.column)) &&
+                              line.size() > l.unit.size() + 4 &&
+                              line.compare(line.size() - l.unit.size() - 4, l.unit.size() + 4,
+                                           "| " + std::string(l.unit) + " |") == 0);
+        EXPECT_TRUE(found) << "docs/DESCRIPTORS.md: no row for `" << l.column << "` ending in | "
+                           << l.unit << " |";
+    }
 }
 
 // Mapping files name a parameter per row: each has its row in MAPPING.md's parameter table.

@@ -12,7 +12,7 @@ iat_add_tests(motion_bvh
 target_compile_definitions(iat_motion_bvh_tests PRIVATE IAT_BVH_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data/bvh")
 # Demo performer + BVH writer (suite motion_synth); the CLI cases run the real binary.
 iat_add_tests(motion_synth
-  SOURCES synth_test.cpp bvh_writer_test.cpp
+  SOURCES synth_test.cpp bvh_writer_test.cpp action_time_test.cpp
   DEPS iamatree::motion iamatree::core)
 add_dependencies(iat_motion_synth_tests iamatree)
 # C3D reader, gaps and marker sets (suite motion_c3d), and the CLI on malformed C3D (app_c3d).

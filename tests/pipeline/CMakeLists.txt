@@ -1,4 +1,5 @@
 # Tests for src/pipeline/ (one file per unit).
 iat_add_tests(pipeline
   SOURCES tree_geometry_test.cpp scene_animation_test.cpp performer_animation_test.cpp
+          tree_look_test.cpp
   DEPS iamatree::pipeline)

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "motion/synth/action_time.h"
 #include "motion/synth/scenario.h"
 
 namespace iamatree::motion::synth {
@@ -92,8 +93,7 @@ Variation make_variation(const EmotionStyle& style, double duration, std::uint64
 class Performer {
 public:
     Performer(const SynthOptions& o) : m_style(emotion_style(o.emotion)) {
-        Rng rng = Rng::for_key(o.seed, RngPurpose::Synth, static_cast<std::uint64_t>(o.emotion), 0);
-        m_timeline = make_timeline(o.seconds, rng);
+        m_timeline = performer_timeline(o);
         m_var = make_variation(m_style, o.seconds, o.seed);
     }
 
