@@ -124,6 +124,20 @@ int column_of(const std::string& name) {
     throw_internal_error("no descriptor column " + name);
 }
 
+// About three or four tick labels per axis: the step is chosen from the data's range over every
+// series (gnuplot's `stats`), not left to gnuplot, whose steps ignore the font size (a 1 in
+// panel got nine crowded labels).
+std::string y_ticks(const std::vector<std::string>& csv, int column) {
+    std::ostringstream b;
+    b << "y_lo = 1e300; y_hi = -1e300\n";
+    for (const std::string& file : csv)
+        b << "stats " << quoted(file) << " every ::1 using " << column << " nooutput\n"
+          << "if (STATS_records > 0) { y_lo = (STATS_min < y_lo ? STATS_min : y_lo); "
+             "y_hi = (STATS_max > y_hi ? STATS_max : y_hi) }\n";
+    b << "if (y_hi > y_lo) { set ytics nice_step(y_hi - y_lo) } else { set ytics autofreq }\n";
+    return b.str();
+}
+
 // One figure per descriptor, legend below the plot (never over the data).
 std::string descriptor_body(const std::string& name, const std::vector<PlotSeries>& series,
                             const std::vector<std::string>& csv) {
@@ -133,20 +147,7 @@ std::string descriptor_body(const std::string& name, const std::vector<PlotSerie
       << "set ylabel " << quoted(descriptor_axis_label(name)) << " noenhanced\n"
       << "set key outside below center horizontal maxcols 3 width -1 reverse Left samplen 1.2 "
          "spacing 0.9 noenhanced\n"
-      << plot_command(series, csv, column_of(name));
-    return b.str();
-}
-
-// A panel one inch high holds about three tick labels: the step is chosen from the data's range
-// over every series (gnuplot's `stats`), not left to gnuplot, whose steps ignore the font size.
-std::string y_ticks(const std::vector<std::string>& csv, int column) {
-    std::ostringstream b;
-    b << "y_lo = 1e300; y_hi = -1e300\n";
-    for (const std::string& file : csv)
-        b << "stats " << quoted(file) << " every ::1 using " << column << " nooutput\n"
-          << "if (STATS_records > 0) { y_lo = (STATS_min < y_lo ? STATS_min : y_lo); "
-             "y_hi = (STATS_max > y_hi ? STATS_max : y_hi) }\n";
-    b << "if (y_hi > y_lo) { set ytics nice_step(y_hi - y_lo) } else { set ytics autofreq }\n";
+      << y_ticks(csv, column_of(name)) << plot_command(series, csv, column_of(name));
     return b.str();
 }
 
