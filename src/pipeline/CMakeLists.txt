@@ -4,5 +4,6 @@ iat_add_module(pipeline
           shutter_states.cpp
           camera_framing.cpp scene_camera.cpp
           motion_options.cpp calibration_sets.cpp frame_count.cpp
+          tree_look.cpp
   DEPS iamatree::sim iamatree::mapping iamatree::descriptors iamatree::motion iamatree::scene
        iamatree::color iamatree::core)
