@@ -46,7 +46,7 @@ struct Range {
     // The calibration set's percentiles p0, p1, ..., p100 (kQuantileCount values, non-decreasing),
     // the distribution a mapping row with scaling = "quantile" reads; empty when a calibration
     // file made before they were recorded has none.
-    std::vector<double> quantiles;
+    std::vector<double> quantiles{};
 };
 inline constexpr int kQuantileCount = 101;
 // How a calibration picks each descriptor's range: p1/p99 (robust to outliers) or min/max
