@@ -1,5 +1,6 @@
 #include "app/compare_conditions.h"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "app/split_list.h"
@@ -28,14 +29,15 @@ Condition parse_one(const std::string& token, bool renderer_option) {
     Condition c;
     c.label = token;
     c.renderer = parts[0];
-    if (c.renderer == "character")
+    if (c.renderer == "character") {  // the paper drew its stick figure in real-time GL
+        c.renderer = "raster";
+        c.subjects = "performers";
+        c.compared = false;
+    } else if (c.renderer != "path" && c.renderer != "raster") {
         bad_condition(token,
-                      "the performer (stick figure) condition is not available yet (expected "
-                      "raster or path)");
-    if (c.renderer != "path" && c.renderer != "raster")
-        bad_condition(token,
-                      "unknown condition (expected path or raster, optionally with a variant "
-                      "such as path@seed=2 or path@spp=4)");
+                      "unknown condition (expected character, raster or path, optionally with a "
+                      "variant such as path@seed=2 or path@spp=4)");
+    }
     if (c.renderer == "raster" && !renderer_option)
         bad_condition(token,
                       "this build's `iamatree render` has no --renderer option, so only the "
@@ -65,6 +67,18 @@ std::vector<Condition> parse_conditions(const std::string& list, bool renderer_o
             if (c.label == token) bad_condition(token, "listed twice");
         out.push_back(parse_one(token, renderer_option));
     }
+    // With the stick figure listed, each tile shows one subject: the trees draw without it.
+    const bool character =
+        std::any_of(out.begin(), out.end(), [](const Condition& c) { return !c.compared; });
+    if (character)
+        for (Condition& c : out)
+            if (c.compared) c.subjects = "trees";
+    if (std::none_of(out.begin(), out.end(), [](const Condition& c) { return c.compared; }))
+        throw_input_error(
+            "", 0,
+            "--conditions '" + list +
+                "': the character condition is shown beside the trees, not "
+                "measured (expected a tree condition too, e.g. character,raster,path)");
     if (out.size() < 2)
         throw_input_error("", 0,
                           "--conditions '" + list +
@@ -75,6 +89,8 @@ std::vector<Condition> parse_conditions(const std::string& list, bool renderer_o
 std::size_t reference_condition(const std::vector<Condition>& conditions) {
     for (std::size_t i = 0; i < conditions.size(); ++i)
         if (conditions[i].label == "path") return i;
+    for (std::size_t i = 0; i < conditions.size(); ++i)
+        if (conditions[i].compared) return i;
     return 0;
 }
 

@@ -19,6 +19,7 @@
 #include "image/rgb_image_io.h"
 #include "scene/frame_range.h"
 #include "scene/output_pattern.h"
+#include "scene/scene.h"
 
 namespace iamatree::app {
 namespace fs = std::filesystem;
@@ -43,6 +44,7 @@ void render_condition(const SceneCompareOptions& o, const Condition& c, const st
     if (spp) args.insert(args.end(), {"--spp", std::to_string(*spp)});
     if (c.seed) args.insert(args.end(), {"--seed", std::to_string(*c.seed)});
     if (!o.res.empty()) args.insert(args.end(), {"--res", o.res});
+    if (!c.subjects.empty()) args.insert(args.end(), {"-D", "render.subjects=" + c.subjects});
     inform("compare: rendering condition '" + c.label + "' (frames " + o.frames + ")");
     std::fflush(stdout);
     const ChildResult r = run_self(args, false);
@@ -98,6 +100,10 @@ int run_scene_compare(const SceneCompareOptions& o) {
     const bool renderer_option = render_has_renderer_option();
     const std::vector<Condition> conditions = parse_conditions(o.conditions, renderer_option);
     const std::size_t ref = reference_condition(conditions);
+    // A scene the character condition cannot draw (no [[performer]]) is refused before any
+    // condition is rendered.
+    for (const Condition& c : conditions)
+        if (!c.subjects.empty()) scene::load_scene(o.scene, {"render.subjects=" + c.subjects});
     const fs::path dir = fs::absolute(o.output_dir);
     const std::string stem = fs::path(o.scene).stem().string();
 
@@ -135,7 +141,7 @@ int run_scene_compare(const SceneCompareOptions& o) {
         mosaics.push_back(mosaic_path);
 
         for (std::size_t i = 0; i < conditions.size(); ++i) {
-            if (i == ref) continue;
+            if (i == ref || !conditions[i].compared) continue;
             const auto lin =
                 compute_metrics(inputs[ref], inputs[i], metrics, Domain::Linear, o.flip_ppd);
             const auto disp =
@@ -160,15 +166,18 @@ int run_scene_compare(const SceneCompareOptions& o) {
     summary["frame_count"] = frames.size();
     nlohmann::ordered_json conds = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < conditions.size(); ++i)
-        conds.push_back({{"label", conditions[i].label},
-                         {"renderer", conditions[i].renderer},
-                         {"frames", patterns[i]}});
+        conds.push_back(
+            {{"label", conditions[i].label},
+             {"renderer", conditions[i].renderer},
+             {"subjects", conditions[i].subjects.empty() ? "all" : conditions[i].subjects},
+             {"compared", conditions[i].compared},
+             {"frames", patterns[i]}});
     summary["conditions"] = conds;
     summary["reference"] = conditions[ref].label;
     summary["flip_ppd"] = o.flip_ppd;
     nlohmann::ordered_json comparisons = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < conditions.size(); ++i) {
-        if (i == ref) continue;
+        if (i == ref || !conditions[i].compared) continue;
         nlohmann::ordered_json m;
         for (Metric metric : metrics)
             for (const char* domain : {"_linear", "_display"}) {

@@ -104,6 +104,12 @@ enum class GlDevice { Llvmpipe, Any };
 inline constexpr EnumName<GlDevice> kGlDeviceNames[] = {{GlDevice::Llvmpipe, "llvmpipe"},
                                                         {GlDevice::Any, "any"}};
 constexpr std::span<const EnumName<GlDevice>> enum_names(GlDevice) { return kGlDeviceNames; }
+// What a frame shows: every subject, the trees alone, or the [[performer]] stick figures alone
+// (the paper's "Character" condition: `compare --conditions character,…`, the study kit).
+enum class Subjects { All, Trees, Performers };
+inline constexpr EnumName<Subjects> kSubjectsNames[] = {
+    {Subjects::All, "all"}, {Subjects::Trees, "trees"}, {Subjects::Performers, "performers"}};
+constexpr std::span<const EnumName<Subjects>> enum_names(Subjects) { return kSubjectsNames; }
 
 struct RenderSettings {
     int width = 1280, height = 720;
@@ -125,6 +131,7 @@ struct RenderSettings {
     GlDevice gl_device = GlDevice::Llvmpipe;
     int msaa = 4;
     int shadow_map = 2048;
+    Subjects subjects = Subjects::All;
 };
 
 struct Scene {

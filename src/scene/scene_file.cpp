@@ -226,6 +226,7 @@ RenderSettings parse_render_settings(const TomlTable& t) {
     r.gl_device = t.choice("gl_device", r.gl_device);
     r.msaa = static_cast<int>(t.integer("msaa", r.msaa, 1, 8));
     r.shadow_map = static_cast<int>(t.integer("shadow_map", r.shadow_map, 0, 8192));
+    r.subjects = t.choice("subjects", r.subjects);
     t.reject_unknown();
     return r;
 }
@@ -299,6 +300,27 @@ std::string animation_hash(const toml::table& table, const Scene& scene) {
     return hex16(hash_tree_inputs(h, scene));
 }
 
+namespace {
+
+// render.subjects: the frame shows the trees alone or the performers alone, as if the scene
+// listed nothing else (nothing else is simulated, loaded or drawn).
+void keep_subjects(Scene& scene, const TomlTable& root) {
+    const Subjects s = scene.render.subjects;
+    if (s == Subjects::All) return;
+    const auto& kept = s == Subjects::Trees ? "[[tree]]" : "[[performer]]";
+    if (s == Subjects::Trees ? scene.trees.empty() : scene.performers.empty()) {
+        const auto render = root.table("render");
+        throw_input_error(scene.file, render ? render->line_of("subjects") : 0,
+                          std::string("render.subjects = \"") + std::string(enum_name(s)) +
+                              "\" but the scene has no " + kept +
+                              " section (expected \"all\", or a scene with one)");
+    }
+    if (s == Subjects::Trees) scene.performers.clear();
+    if (s == Subjects::Performers) scene.trees.clear();
+}
+
+}  // namespace
+
 int Scene::material_index(const std::string& name) const {
     for (std::size_t i = 0; i < materials.size(); ++i)
         if (materials[i].name == name) return static_cast<int>(i);
@@ -332,6 +354,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& define
     if (auto t = root.table("sky")) scene.sky = parse_sky(*t, scene.dir);
     if (auto t = root.table("ground")) scene.ground = parse_ground(*t);
     if (auto t = root.table("render")) scene.render = parse_render_settings(*t);
+    keep_subjects(scene, root);
     const std::string stem = fs::path(scene.file).stem().string();
     scene.output = resolve_output_path(root.string("output", "output/" + stem + ".exr"), scene.dir);
 

@@ -37,9 +37,11 @@ std::string toml_string(const fs::path& p) {
 RenderJob job_for(const Study& study, const MotionSpec& m, const ConditionSpec& c) {
     RenderJob job;
     if (c.name == "character") {
-        // The performer scene of issue #12 draws the capture named by performer[0].motion.
+        // The condition's scene draws the capture named by performer[0].motion, alone (a tree
+        // the scene may also hold is dropped: render.subjects).
         job.scene = c.scene;
         job.defines.push_back("performer[0].motion=" + toml_string(m.motion));
+        job.defines.push_back("render.subjects=\"performers\"");
     } else if (!m.scene.empty()) {
         job.scene = c.scene.empty() ? m.scene : c.scene;
     } else {

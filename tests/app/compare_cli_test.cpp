@@ -264,13 +264,7 @@ TEST(CompareCli, SceneModeRejectsUnavailableAndUnknownConditions) {
         return test::run_cli(
             {"compare", scene.string(), "--frames", "0", "-o", out, "--conditions", conditions});
     };
-    auto r = run("character,path");
-    EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(
-        r.err.find("'character': the performer (stick figure) condition is not available yet"),
-        std::string::npos)
-        << r.err;
-    r = run("path,foo");
+    auto r = run("path,foo");
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("'foo': unknown condition"), std::string::npos) << r.err;
     r = run("path");

@@ -70,6 +70,7 @@ TEST(VocabularyDocs, SceneKeys) {
     expect_documented<scene::RendererKind>("SCENES.md", "| `renderer` |");
     expect_documented<scene::GlBackend>("SCENES.md", "| `gl_backend` |");
     expect_documented<scene::GlDevice>("SCENES.md", "| `gl_device` |");
+    expect_documented<scene::Subjects>("SCENES.md", "| `subjects` |");
 }
 
 TEST(VocabularyDocs, RenderFlags) {

@@ -12,4 +12,4 @@ iat_add_tests(study_cli
 target_link_libraries(iat_study_cli_tests PRIVATE PkgConfig::CPPHTTPLIB)
 add_dependencies(iat_study_cli_tests iamatree)
 target_compile_definitions(iat_study_cli_tests PRIVATE IAT_STUDY_TEST_BINARY="$<TARGET_FILE:iamatree>")
-include(browser/browser.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/browser/browser.cmake)

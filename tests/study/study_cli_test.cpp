@@ -1,4 +1,4 @@
-// `iamatree study` through the real binary: make --no-render, make's missing-capability error,
+// `iamatree study` through the real binary: make --no-render, make without ffmpeg,
 // bad study files, the server killed mid-study (nothing answered is lost), SIGTERM stops it
 // cleanly, and analyze writes the report.
 #include <gtest/gtest.h>
@@ -106,16 +106,20 @@ TEST(StudyCli, MakeRefusesToRelabelStoredAnswers) {
     EXPECT_EQ(read_file(dir / "s/orders.json"), orders);
 }
 
-TEST(StudyCli, MakeWithoutTheClipCommandStopsClearly) {
-    if (run_cli({"clip", "--help"}).out.find("iamatree clip") != std::string::npos)
-        GTEST_SKIP() << "this build has `clip`; the rendering path is exercised by a real make";
+// `make` checks its tools before writing anything: without ffmpeg on PATH it stops at once.
+TEST(StudyCli, MakeWithoutFfmpegStopsClearly) {
     const fs::path dir = iamatree::test::temp_dir();
     const fs::path file = test::write_study(dir, test::study_toml(1, test::kPathOnly));
+    const fs::path no_tools = dir / "no-tools";
+    fs::create_directories(no_tools);
+    const char* path = std::getenv("PATH");
+    const std::string saved = path ? path : "";
+    setenv("PATH", no_tools.c_str(), 1);  // the child inherits it; the binary is run by path
     const auto r = run_cli({"study", "make", file.string(), "-o", (dir / "s").string()});
-    EXPECT_EQ(r.exit_code, 2);
+    setenv("PATH", saved.c_str(), 1);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("iamatree: error: "), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("no 'clip' command"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("--no-render"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("needs ffmpeg on PATH"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "s/manifest.json"));
 }
 
@@ -148,6 +152,38 @@ TEST(StudyCli, MakeRendersThenReusesClipsByHash) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(json::parse(r.out)["reused"], 1);
     EXPECT_EQ(json::parse(r.out)["rendered"], 0);
+}
+
+// The paper's character condition: each emotion's capture as a stick figure alone, from a scene
+// that also holds a tree (scenes/character.toml; render.subjects drops the tree).
+TEST(StudyCli, MakeRendersTheCharacterCondition) {
+    const fs::path src = iamatree::test::source_dir();
+    const fs::path dir = iamatree::test::temp_dir();
+    const fs::path file = dir / "character.toml";
+    std::ofstream(file) << "participants = 1\n[render]\nscene = \""
+                        << (src / "scenes/demo.toml").string()
+                        << "\"\nwidth = 64\nheight = 36\nfps = 10\n"
+                           "[[motion]]\nemotion = \"sad\"\nmotion = \""
+                        << (src / "motions/sad.bvh").string()
+                        << "\"\n[[chunk]]\nname = \"a\"\nstart_s = 0\nend_s = 0.4\n"
+                           "[[condition]]\nname = \"character\"\nscene = \""
+                        << (src / "scenes/character.toml").string() << "\"\n";
+    const std::string out = (dir / "s").string();
+    auto r = run_cli({"study", "make", file.string(), "-o", out, "--threads", "1"});
+    if (r.exit_code == 2 && r.err.find("refuses this scene") != std::string::npos &&
+        run_cli({"render", (src / "scenes/character.toml").string(), "--renderer", "raster",
+                 "--frames", "0", "-o", (dir / "probe.png").string()})
+                .exit_code == 1)
+        GTEST_SKIP() << "no GL here: " << r.err;
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json::parse(r.out)["rendered"], 1);
+    EXPECT_GT(fs::file_size(dir / "s/clips/s01.mp4"), 0u);
+    // What make asks render for (-D render.subjects=performers) drops the scene's tree: it is
+    // not even simulated.
+    const std::string attrs = run_cli({"render", (src / "scenes/character.toml").string(), "-D",
+                                       "render.subjects=performers", "--list-frames"})
+                                  .err;
+    EXPECT_EQ(attrs.find("simulating"), std::string::npos) << attrs;
 }
 
 TEST(StudyCli, BadStudyFileIsAnInputError) {
