@@ -7,22 +7,35 @@ add_custom_target(iat_version
   BYPRODUCTS ${IAT_VERSION_HEADER}
   COMMENT "git revision -> version.h" VERBATIM)
 
-# The `iamatree` CLI: one file per subcommand (cmd_<name>.cpp), then the helpers they share.
-add_executable(iamatree
-  main.cpp
+# Two executables, one command (docs/ARCHITECTURE.md): `iamatree`, which users run, holds the
+# commands that need no image or render stack (front_main.cpp: --version, info, synth, analyze,
+# calibrate, color) and execs `iamatree-render`, beside it, for everything else;
+# `iamatree-render` holds every command. The light commands are compiled once, here:
+add_library(iat_cli_front STATIC
+  cli_app.cpp  # the top-level app, global options, errors -> exit status
   cmd_info.cpp
   cmd_synth.cpp
   cmd_analyze.cpp
   cmd_calibrate.cpp
-  cmd_simulate.cpp
-  cmd_render.cpp
-  cmd_export.cpp
   cmd_color.cpp
-  cmd_palette.cpp
   # info: C3D details
   info_c3d.cpp
   # analyze, calibrate, info: loading and analysis options
-  descriptor_cli.cpp
+  descriptor_cli.cpp)
+target_include_directories(iat_cli_front PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(iat_cli_front PUBLIC
+  iamatree::descriptors iamatree::color iamatree::motion iamatree::core CLI11::CLI11
+  nlohmann_json::nlohmann_json PRIVATE iat_warnings)
+add_dependencies(iat_cli_front iat_version)
+
+# The `iamatree` CLI in full: one file per subcommand (cmd_<name>.cpp), then the helpers they
+# share. A new command goes here (and into main.cpp).
+add_executable(iamatree-render
+  main.cpp
+  cmd_simulate.cpp
+  cmd_render.cpp
+  cmd_export.cpp
+  cmd_palette.cpp
   # render: plan, one frame, run statistics; progress; the default scene
   render_plan.cpp
   cost_limits.cpp  # film and leaf estimates, checked before simulating
@@ -47,13 +60,18 @@ add_executable(iamatree
   farm_slurm.cpp
   render_chunk.cpp
   worker_threads.cpp)
-target_include_directories(iamatree PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(iamatree PRIVATE
+target_include_directories(iamatree-render PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(iamatree-render PRIVATE iat_cli_front
   iamatree::pipeline iamatree::render_path iamatree::render_raster iamatree::export iamatree::image iamatree::scene
   iamatree::sim iamatree::mapping iamatree::descriptors iamatree::color iamatree::motion
   iamatree::core iamatree::study iamatree::video CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb iat_warnings)
-set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-add_dependencies(iamatree iat_version)
+set_target_properties(iamatree-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # The default scene (scenes/figure1.toml) is found in the source tree the binary was built from.
 set_property(SOURCE render_common.cpp
   APPEND PROPERTY COMPILE_DEFINITIONS IAT_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+
+# The front: building `iamatree` builds both (it is useless without iamatree-render beside it).
+add_executable(iamatree front_main.cpp)
+target_link_libraries(iamatree PRIVATE iat_cli_front iat_warnings)
+set_target_properties(iamatree PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_dependencies(iamatree iamatree-render)

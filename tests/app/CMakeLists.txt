@@ -1,6 +1,6 @@
 # CLI tests: run the real binary (test_support run_cli). One suite per area.
 iat_add_tests(app
-  SOURCES main_test.cpp
+  SOURCES main_test.cpp front_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_tests iamatree)
 # `iamatree info` CLI tests (BVH part): JSON fields, --pose, malformed fixtures -> exit 2.
@@ -33,7 +33,7 @@ iat_add_tests(app_render
 add_dependencies(iat_app_render_tests iamatree)
 # CLI tests of `iamatree compare` (image mode JSON and errors, scene mode on a tiny scene).
 iat_add_tests(app_compare
-  SOURCES compare_cli_test.cpp
+  SOURCES compare_cli_test.cpp compare_character_test.cpp
   DEPS iamatree::core nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
 add_dependencies(iat_app_compare_tests iamatree)
 # CLI tests of `iamatree clip` (real ffmpeg/ffprobe) and the farm side of `render` and `farm`.

@@ -109,16 +109,22 @@ void surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth
 }
 )glsl";
 
-// One main for both surfaces and both passes: the normal turned towards the camera, then the
-// lit colour (beauty) or the AOVs.
+// The surface with its normal turned towards the camera; then one main per pass, for both
+// surfaces: the lit colour (beauty) or the AOVs.
+constexpr const char* kFacingSurface = R"glsl(
+void facing_surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth) {
+    surface(p, n, albedo, m, depth);
+    if (dot(n, u_camera_position - p) < 0.0) n = -n;
+}
+)glsl";
+
 constexpr const char* kBeautyMain = R"glsl(
 layout(location = 0) out vec4 o_beauty;
 void main() {
     vec3 p, n, albedo;
     int m;
     float depth;
-    surface(p, n, albedo, m, depth);
-    if (dot(n, u_camera_position - p) < 0.0) n = -n;
+    facing_surface(p, n, albedo, m, depth);
     o_beauty = vec4(shade(p, n, albedo, m), 1.0);
 }
 )glsl";
@@ -130,8 +136,7 @@ void main() {
     vec3 p, n, albedo;
     int m;
     float depth;
-    surface(p, n, albedo, m, depth);
-    if (dot(n, u_camera_position - p) < 0.0) n = -n;
+    facing_surface(p, n, albedo, m, depth);
     o_normal_depth = vec4(n, depth);
     o_albedo = vec4(albedo, 1.0);
 }
@@ -218,7 +223,7 @@ std::string surface_fragment_shader(Surface surface, Pass pass) {
     std::string s = std::string(kVersion) + kLighting;
     if (surface == Surface::Leaf) s += kLeafOutline;
     s += surface == Surface::Mesh ? kMeshSurface : kLeafSurface;
-    return s + (pass == Pass::Beauty ? kBeautyMain : kAovMain);
+    return s + kFacingSurface + (pass == Pass::Beauty ? kBeautyMain : kAovMain);
 }
 
 std::string shadow_fragment_shader(Surface surface) {
