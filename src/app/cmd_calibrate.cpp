@@ -7,6 +7,7 @@
 #include "app/descriptor_cli.h"
 #include "core/log.h"
 #include "descriptors/calibration.h"
+#include "pipeline/motion_options.h"
 
 namespace iamatree::app {
 namespace {
@@ -21,7 +22,7 @@ int run_calibrate(const CalibrateOptions& o) {
     using namespace descriptors;
     std::vector<DescriptorTable> tables;
     for (const std::string& path : o.common.motions)
-        tables.push_back(load_and_analyze(path, o.common));
+        tables.push_back(pipeline::load_and_analyze(path, o.common));
     std::vector<const DescriptorTable*> ptrs;
     for (const auto& t : tables) ptrs.push_back(&t);
     Calibration c = calibrate(ptrs, o.mode);

@@ -67,11 +67,6 @@ void add_load_options(CLI::App& sub, motion::LoadOptions& load) {
     add_rows(sub, view, false);
 }
 
-descriptors::DescriptorTable load_and_analyze(const std::string& path,
-                                              const DescriptorCliOptions& o) {
-    return pipeline::load_and_analyze(path, o);
-}
-
 std::vector<std::string> unique_stems(const std::vector<std::string>& paths) {
     std::vector<std::string> stems;
     std::map<std::string, std::string> seen;

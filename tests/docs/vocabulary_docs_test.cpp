@@ -80,6 +80,7 @@ TEST(VocabularyDocs, SceneKeys) {
     expect_documented<scene::GlDevice>("SCENES.md", "| `gl_device` |");
     expect_documented<scene::FrameOver>("SCENES.md", "| `frame_over` |");
     expect_documented<scene::FilmMode>("SCENES.md", "| `film` |");
+    expect_documented<scene::Subjects>("SCENES.md", "| `subjects` |");
 }
 
 TEST(VocabularyDocs, RenderFlags) {
