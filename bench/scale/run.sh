@@ -63,7 +63,7 @@ leaves_scene() {  # TREES RATE -> path of a scene with TREES copies of bench/sca
 }
 render_row() {  # NAME RES TREES RATE
     measure "$1" "$bin" render "$(leaves_scene "$3" "$4")" --res "$2" --frames 125 \
-        --max-cache-gib 8 --stats-json "$out/$1.json" -o "$out/$1.exr"
+        --max-cache-gib 8 --max-leaves 200000000 --stats-json "$out/$1.json" -o "$out/$1.exr"
     python3 - "$out/$1.json" "$2" "$3 × $4" "$CPU" "$WALL" "$RSS" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))

@@ -97,13 +97,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
     sub->add_option("--max-film-gib", o->limits.max_film_gib,
                     "Refuse films larger than this (GiB, estimated before simulating; default 4)")
         ->check(CLI::PositiveNumber);
-    sub->add_option("--max-leaves", o->limits.max_leaves,
-                    "Refuse scenes that could keep more leaves alive (default 20000000)")
-        ->check(CLI::PositiveNumber);
-    sub->add_option("--max-cache-gib", o->limits.max_cache_gib,
-                    "Refuse caches (read, or kept in memory when simulating) above this (GiB; "
-                    "default 2)")
-        ->check(CLI::PositiveNumber);
+    add_leaf_and_cache_limit_options(*sub, o->limits);
     sub->add_option("--cache", o->cache,
                     "Use a simulation cache (iamatree simulate -o) instead of simulating");
     add_progress_options(*sub, o->progress, o->progress_interval_s);

@@ -78,13 +78,7 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                       "binary (for render --cache) or json (for inspection)");
     sub->add_option("-D,--define", opts->defines,
                     "Override a scene value, e.g. -D tree[0].seed=7 (repeatable)");
-    sub->add_option("--max-leaves", opts->limits.max_leaves,
-                    "Refuse scenes that could keep more leaves alive (default 20000000)")
-        ->check(CLI::PositiveNumber);
-    sub->add_option("--max-cache-gib", opts->limits.max_cache_gib,
-                    "Refuse animations whose cache could exceed this (GiB, estimated before "
-                    "simulating; default 2)")
-        ->check(CLI::PositiveNumber);
+    add_leaf_and_cache_limit_options(*sub, opts->limits);
     sub->callback([&exit_code, opts] { exit_code = run_simulate(*opts); });
 }
 

@@ -31,6 +31,19 @@ std::string gib(double bytes) {
 
 }  // namespace
 
+void add_leaf_and_cache_limit_options(CLI::App& command, CostLimits& limits) {
+    command
+        .add_option("--max-leaves", limits.max_leaves,
+                    "Refuse scenes that could keep more leaves alive (default 20000000)")
+        ->check(CLI::PositiveNumber);
+    command
+        .add_option("--max-cache-gib", limits.max_cache_gib,
+                    "Refuse animations whose cache (written, or kept in memory by render) could "
+                    "exceed this, and --cache files above it (GiB, estimated before simulating; "
+                    "default 2)")
+        ->check(CLI::PositiveNumber);
+}
+
 std::uint64_t film_bytes(const scene::Scene& scene) {
     return static_cast<std::uint64_t>(scene.render.width) *
            static_cast<std::uint64_t>(scene.render.height) * kFilmBytesPerPixel;

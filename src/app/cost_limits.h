@@ -4,6 +4,7 @@
 // memory after minutes of simulation is refused at once, with the scene keys that cause it and
 // the option that raises the limit. The motion's duration is checked by the analysis itself
 // (descriptors/analysis_limits.h, `--max-duration`).
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 
@@ -19,6 +20,9 @@ struct CostLimits {
     // read, and the same records an in-process render keeps in memory.
     double max_cache_gib = 2.0;
 };
+
+// --max-leaves and --max-cache-gib (simulate and render).
+void add_leaf_and_cache_limit_options(CLI::App& command, CostLimits& limits);
 
 // Bytes of the film and its output copy per pixel: beauty RGBA, albedo and normal (3 floats
 // each), depth and sample count (image/film.h: 48 bytes), twice.

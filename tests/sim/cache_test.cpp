@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "core/error.h"
 #include "sim/frame_compare.h"
@@ -34,14 +34,28 @@ CacheHeader header() {
     return d;
 }
 
-// `frames` frames of two trees whose leaves come from real LeafSystems (8 steps a frame), with
-// short lifetimes so the live window moves on.
-std::vector<FrameRecord> records(int frames) {
+// One step of emission under controls that vary with the step.
+void emit(LeafSystem& l, std::int64_t step) {
+    mapping::ControlSample c;
+    c.leaf_rate = 0.5 + 0.5 * std::sin(0.01 * static_cast<double>(step));
+    c.leaf_vz = -1.0;
+    c.leaf_spread = 0.01;
+    c.leaf_hue = 0.25;
+    l.emit(step, c, 0.5, {Vec3(0.5, 0, 1.3), Vec3(0, 0.5, 1.3), Vec3(-0.5, 0, 1.3)});
+}
+
+LeafParams short_lived() {
     LeafParams p;
     p.rate_max = 300.0;
     p.lifetime_s = 0.4;
-    std::vector<LeafSystem> leaves = {LeafSystem(p, 5, 0, 1.0 / kRate),
-                                      LeafSystem(p, 5, 1, 1.0 / kRate)};
+    return p;
+}
+
+// `frames` frames of two trees whose leaves come from real LeafSystems (8 steps a frame), with
+// short lifetimes so the live window moves on.
+std::vector<FrameRecord> records(int frames) {
+    std::vector<LeafSystem> leaves = {LeafSystem(short_lived(), 5, 0, 1.0 / kRate),
+                                      LeafSystem(short_lived(), 5, 1, 1.0 / kRate)};
     std::vector<FrameRecord> out;
     LiveWindow window;
     std::int64_t step = 0;
@@ -50,13 +64,7 @@ std::vector<FrameRecord> records(int frames) {
         r.frame = f;
         for (; step < 8 * f;) {
             ++step;
-            mapping::ControlSample c;
-            c.leaf_rate = 0.5 + 0.5 * std::sin(0.01 * static_cast<double>(step));
-            c.leaf_vz = -1.0;
-            c.leaf_spread = 0.01;
-            c.leaf_hue = 0.25;
-            for (LeafSystem& l : leaves)
-                l.emit(step, c, 0.5, {Vec3(0.5, 0, 1.3), Vec3(0, 0.5, 1.3), Vec3(-0.5, 0, 1.3)});
+            for (LeafSystem& l : leaves) emit(l, step);
         }
         r.step = step;
         r.time_s = static_cast<double>(step) / kRate;
@@ -108,21 +116,10 @@ TEST(Cache, RebuiltLeavesAreTheSimulationsSnapshot) {
     // The same LeafSystems stepped again, compared with their own snapshot at every frame.
     const auto recs = records(40);
     const MemoryFrames memory(recs, kRate);
-    LeafParams p;
-    p.rate_max = 300.0;
-    p.lifetime_s = 0.4;
-    LeafSystem l(p, 5, 1, 1.0 / kRate);
+    LeafSystem l(short_lived(), 5, 1, 1.0 / kRate);
     std::int64_t step = 0;
     for (int f = 0; f < 40; ++f) {
-        for (; step < 8 * f;) {
-            ++step;
-            mapping::ControlSample c;
-            c.leaf_rate = 0.5 + 0.5 * std::sin(0.01 * static_cast<double>(step));
-            c.leaf_vz = -1.0;
-            c.leaf_spread = 0.01;
-            c.leaf_hue = 0.25;
-            l.emit(step, c, 0.5, {Vec3(0.5, 0, 1.3), Vec3(0, 0.5, 1.3), Vec3(-0.5, 0, 1.3)});
-        }
+        for (; step < 8 * f;) emit(l, ++step);
         std::vector<LeafState> expected = l.snapshot(step);
         for (LeafState& s : expected) s.albedo = Vec3f(0.2f, 0.4f, 0.1f);
         const auto got = memory.state(f).trees[1].leaves;
