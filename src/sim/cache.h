@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "mapping/control_fields.h"
 #include "sim/frame_record.h"
 #include "sim/frame_state.h"
 
@@ -22,7 +23,17 @@ namespace iamatree::sim {
 inline constexpr std::uint32_t kCacheVersion = 3;
 
 // Bytes of the fixed-size parts (docs/CACHE.md), for the size estimate made before simulating.
-inline constexpr std::uint64_t kCacheTreeStateBytes = (5 + 5 + 3 * 4 + 1) * 24 + 8 * 8;  // 616
+// A tree state: particles, velocities, 3 splines of 4 vec3, then every control-field row (so a
+// new row changes it, and the format: see docs/ARCHITECTURE.md "Add a mapped parameter").
+constexpr std::uint64_t control_field_bytes() {
+    std::uint64_t n = 0;
+    mapping::for_each_control_field([&](mapping::Parameter p, auto) {
+        n += 8 * static_cast<std::uint64_t>(mapping::parameter_components(p));
+    });
+    return n;
+}
+inline constexpr std::uint64_t kCacheTreeStateBytes =
+    (5 + 5 + 3 * 4) * 24 + control_field_bytes();  // 616 with today's 9 rows
 inline constexpr std::uint64_t kCacheBirthBytes = 112;
 inline constexpr std::uint64_t kCacheFrameBytes = 28 + 40;  // record header + index entry
 inline constexpr std::uint64_t kCacheTreeBirthCountBytes = 4;
