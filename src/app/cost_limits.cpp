@@ -95,8 +95,8 @@ double cache_limit_bytes(const CostLimits& limits) {
 
 void check_cache_limit(const scene::Scene& scene, const pipeline::AnimationPlan& plan,
                        const CostLimits& limits) {
-    const auto bytes =
-        static_cast<double>(sim::cache_size_bound(plan.trees, plan.frames, plan.births_bound));
+    const auto bytes = static_cast<double>(
+        sim::cache_size_bound(plan.trees, plan.frames, plan.births_bound, plan.shutter_instants));
     if (bytes <= cache_limit_bytes(limits)) return;
     throw_input_error(
         scene.file, 0,
@@ -119,11 +119,16 @@ void check_cache_file_limit(const std::string& path, const CostLimits& limits) {
                           ": raise the limit with --max-cache-gib G)");
 }
 
+double animation_shutter(const scene::Scene& scene) {
+    return scene.render.renderer == scene::RendererKind::Path ? scene.camera.shutter : 0.0;
+}
+
 pipeline::AnimationOptions checked_animation_options(const scene::Scene& scene, double fps,
                                                      const CostLimits& limits) {
     pipeline::AnimationOptions options;
     options.fps = fps;
     options.calibration_sets = scene.calibration_sets;
+    options.shutter = animation_shutter(scene);
     options.before_simulating = [&scene, limits](const pipeline::AnimationPlan& plan) {
         check_cache_limit(scene, plan, limits);
     };

@@ -40,6 +40,10 @@ std::uint64_t peak_leaf_bound(const scene::Scene& scene);
 void check_film_limit(const scene::Scene& scene, const CostLimits& limits);
 void check_leaf_limit(const scene::Scene& scene, const CostLimits& limits);
 
+// The camera.shutter a simulation records motion-blur states for: the scene's, for the path
+// tracer (the raster renderer draws sharp frames, so its animation needs none).
+double animation_shutter(const scene::Scene& scene);
+
 // The cache's size bound from the plan (trees × frames × tree-state record + births bound ×
 // birth record, sim/cache.h cache_size_bound), known after the analysis and before the first
 // simulation step; a located error naming --max-cache-gib above the limit.

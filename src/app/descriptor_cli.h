@@ -23,7 +23,6 @@ std::string given_motion_option(const CLI::App& sub);
 // Only the Load rows (--units, --up-axis, --roles, --markerset); `info` uses it.
 void add_load_options(CLI::App& sub, motion::LoadOptions& load);
 
-
 // Output stem of a motion file ("dir/a.bvh" -> "a"); throws if two inputs share a stem.
 std::vector<std::string> unique_stems(const std::vector<std::string>& paths);
 

@@ -194,32 +194,33 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     // Simulate once (or read a cache) — every frame of a chunk comes from the same animation,
     // so frames do not depend on where a farm splits the range.
     const auto t_sim = std::chrono::steady_clock::now();
-    // Motion blur needs the trees inside each frame's shutter, which the cache does not hold
-    // (yet): the path tracer re-simulates (same frames as the cache, plus the shutter states).
-    const double shutter =
-        scene.render.renderer == scene::RendererKind::Path ? scene.camera.shutter : 0.0;
-    const bool cache_lacks_shutter = !o.cache.empty() && shutter > 0.0 && !scene.trees.empty();
+    // Motion blur needs the trees inside each frame's shutter: a cache holds them for the
+    // shutter `simulate` was run with. Another shutter re-simulates (the same frames, with the
+    // states this render needs) rather than drawing wrong trails.
+    bool resimulate = false;
     if (!o.cache.empty()) {
         check_cache_file_limit(o.cache, o.limits);
         plan.animation = pipeline::SceneAnimation::read_cache(o.cache);
         check_cache_matches(*plan.animation, scene, o.cache);
+        const double shutter = animation_shutter(scene);
+        if (plan.animation->shutter() != shutter && !scene.trees.empty()) {
+            char text[96];
+            std::snprintf(text, sizeof text, "camera.shutter = %g, this render %g",
+                          plan.animation->shutter(), shutter);
+            warn("--cache " + o.cache + ": its motion-blur states are for " + text +
+                 "; re-simulating the trees (simulate with this render's camera.shutter to "
+                 "use the cache)");
+            check_leaf_limit(scene, o.limits);
+            resimulate = true;
+        }
     }
-    if (cache_lacks_shutter) {
-        char text[32];
-        std::snprintf(text, sizeof text, "%g", shutter);
-        warn("--cache " + o.cache + ": the cache holds no motion-blur states (camera.shutter = " +
-             text + "); re-simulating the trees (-D camera.shutter=0 renders " +
-             "sharp frames from the cache)");
-        check_leaf_limit(scene, o.limits);
-    }
-    if ((o.cache.empty() || cache_lacks_shutter) && !scene.trees.empty()) {
+    if ((o.cache.empty() || resimulate) && !scene.trees.empty()) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
         pipeline::AnimationOptions options =
             checked_animation_options(scene, scene.render.fps, o.limits);
         // Known frames: simulate up to the last one only (time and memory follow the frame).
         if (!plan.frames.empty())
             options.last_frame = *std::max_element(plan.frames.begin(), plan.frames.end());
-        options.shutter = shutter;
         plan.animation = pipeline::SceneAnimation::simulate(scene.trees, options);
     }
     if (!scene.performers.empty())

@@ -11,10 +11,10 @@
 #include "mapping/controls.h"
 #include "mapping/mapping.h"
 #include "motion/load_motion.h"
-#include "pipeline/shutter_states.h"
 #include "pipeline/calibration_sets.h"
 #include "pipeline/frame_count.h"
 #include "pipeline/motion_options.h"
+#include "pipeline/shutter_states.h"
 #include "pipeline/tree_geometry.h"
 #include "pipeline/tree_setup.h"
 #include "sim/cache.h"
@@ -94,6 +94,7 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
         AnimationPlan plan;
         plan.trees = trees.size();
         plan.frames = static_cast<std::uint64_t>(frames);
+        plan.shutter_instants = options.shutter > 0.0 ? kShutterTimeSteps : 0;
         for (const scene::TreeSpec& spec : trees)  // emission adds at most rate_max dt a step
             plan.births_bound +=
                 sim::kBranchCount *
@@ -169,6 +170,7 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
            " leaf births");
     SceneAnimation a(options.fps, rate, std::move(infos), std::move(records));
     a.m_frame_count = frames;
+    a.m_shutter = options.shutter;
     return a;
 }
 
@@ -177,6 +179,7 @@ SceneAnimation SceneAnimation::read_cache(const std::string& path) {
     SceneAnimation a;
     a.m_fps = reader->header().fps;
     a.m_rate_hz = reader->header().rate_hz;
+    a.m_shutter = reader->header().shutter;
     a.m_trees = reader->header().trees;
     a.m_animation_hash = reader->header().animation_hash;
     a.m_frame_count = reader->frame_count();
@@ -186,9 +189,10 @@ SceneAnimation SceneAnimation::read_cache(const std::string& path) {
 
 namespace {
 sim::CacheHeader cache_header(double fps, double rate, const std::vector<sim::TreeInfo>& trees,
-                              const std::string& hash) {
+                              const std::string& hash, double shutter) {
     sim::CacheHeader d;
     d.animation_hash = hash;
+    d.shutter = shutter;
     d.fps = fps;
     d.rate_hz = rate;
     d.trees = trees;
@@ -199,15 +203,15 @@ sim::CacheHeader cache_header(double fps, double rate, const std::vector<sim::Tr
 void SceneAnimation::write_cache(const std::string& path) const {
     if (!m_records || m_records->frame_count() != m_frame_count)
         throw_internal_error("only a wholly simulated animation can be written as a cache");
-    sim::write_cache_binary(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash),
+    sim::write_cache_binary(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash, m_shutter),
                             m_records->records(), path);
 }
 
 void SceneAnimation::write_cache_json(const std::string& path) const {
     if (!m_frames || m_frames->frame_count() != m_frame_count)
         throw_internal_error("only a whole animation can be written as a cache");
-    sim::write_cache_json(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash), *m_frames,
-                          path);
+    sim::write_cache_json(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash, m_shutter),
+                          *m_frames, path);
 }
 
 sim::FrameState SceneAnimation::state(int frame) const {

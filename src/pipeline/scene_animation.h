@@ -23,7 +23,8 @@ namespace iamatree::pipeline {
 // estimate its memory and cache size (app/cost_limits.h check_cache_limit).
 struct AnimationPlan {
     std::uint64_t trees = 0, frames = 0;
-    std::uint64_t births_bound = 0;  // every emitter at rate_max for the whole animation
+    std::uint64_t births_bound = 0;      // every emitter at rate_max for the whole animation
+    std::uint64_t shutter_instants = 0;  // motion-blur instants per frame (0 = sharp frames)
 };
 
 struct AnimationOptions {
@@ -61,6 +62,8 @@ public:
     void set_animation_hash(std::string h) { m_animation_hash = std::move(h); }
     double fps() const { return m_fps; }
     double rate_hz() const { return m_rate_hz; }
+    // The camera.shutter its frames carry motion-blur states for (0 = none: sharp frames).
+    double shutter() const { return m_shutter; }
     const std::vector<sim::TreeInfo>& trees() const { return m_trees; }
     // Frame in [0, frame_count), live leaves rebuilt from their births (sim/frame_record.h).
     sim::FrameState state(int frame) const;
@@ -74,7 +77,7 @@ public:
     SceneAnimation() = default;
 
 private:
-    double m_fps = 25.0, m_rate_hz = 200.0;
+    double m_fps = 25.0, m_rate_hz = 200.0, m_shutter = 0.0;
     std::string m_animation_hash;
     std::vector<sim::TreeInfo> m_trees;
     int m_frame_count = 0;  // the animation's (a render may simulate fewer: last_frame)

@@ -12,8 +12,8 @@
 #include "core/math.h"
 #include "image/filter.h"
 #include "image/view_transform.h"
-#include "scene/camera_move.h"
 #include "scene/calibration_set.h"
+#include "scene/camera_move.h"
 #include "scene/performer_spec.h"
 #include "scene/tree_spec.h"
 

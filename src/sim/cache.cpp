@@ -152,8 +152,8 @@ LeafBirth get_birth(Reader& r) {
     return b;
 }
 
-// The TreeStates a record carries, in order: one per tree. (More samples per frame, e.g.
-// shutter open/close for motion blur, are appended here and read back in read_states.)
+// The TreeStates a record carries, in order: one per tree, then the motion-blur instants
+// (each its time and one state per tree; none for sharp frames). Read back in CacheReader::state.
 void put_states(Writer& w, const FrameRecord& f) {
     w.put(static_cast<std::int32_t>(f.frame));
     w.put(f.time_s);
@@ -161,6 +161,13 @@ void put_states(Writer& w, const FrameRecord& f) {
     w.put(f.first_live_frame);
     w.put(static_cast<std::uint32_t>(f.trees.size()));
     for (const TreeState& t : f.trees) put_tree_state(w, t);
+    w.put(static_cast<std::uint32_t>(f.shutter.size()));
+    for (const ShutterState& s : f.shutter) {
+        if (s.trees.size() != f.trees.size())
+            throw_internal_error("a shutter instant has another tree count than its frame");
+        w.put(s.time_s);
+        for (const TreeState& t : s.trees) put_tree_state(w, t);
+    }
 }
 
 void put_births(Writer& w, const FrameRecord& f) {
@@ -176,6 +183,7 @@ void put_header(Writer& w, const CacheHeader& d, std::size_t frames) {
     w.put(d.fps);
     w.put(d.rate_hz);
     w.str(d.animation_hash);
+    w.put(d.shutter);
     w.put(static_cast<std::uint32_t>(d.trees.size()));
     w.put(static_cast<std::uint32_t>(frames));
     for (const TreeInfo& t : d.trees) {
@@ -196,8 +204,10 @@ std::uint32_t get_header(Reader& r, CacheHeader& d) {
     d.fps = r.get<double>();
     d.rate_hz = r.get<double>();
     d.animation_hash = r.str();
+    d.shutter = r.get<double>();
     const auto trees = r.get<std::uint32_t>(), frames = r.get<std::uint32_t>();
-    if (!(d.fps > 0 && d.rate_hz > 0) || trees > kMaxTrees) r.fail("corrupt cache header");
+    if (!(d.fps > 0 && d.rate_hz > 0) || trees > kMaxTrees || !(d.shutter >= 0 && d.shutter <= 1))
+        r.fail("corrupt cache header");
     for (std::uint32_t i = 0; i < trees; ++i) {
         TreeInfo t;
         t.name = r.str();
@@ -238,12 +248,14 @@ std::string version_problem(std::uint32_t version) {
 
 }  // namespace
 
-std::uint64_t cache_size_bound(std::uint64_t trees, std::uint64_t frames, std::uint64_t births) {
-    const std::uint64_t header =
-        8 + 4 + 16 + (4 + kMaxString) + 8 + trees * (3 * (4 + kMaxString) + 2 * 24 + 2 * 8 + 6 * 8);
+std::uint64_t cache_size_bound(std::uint64_t trees, std::uint64_t frames, std::uint64_t births,
+                               std::uint64_t shutter_instants) {
+    const std::uint64_t header = 8 + 4 + 16 + (4 + kMaxString) + 8 + 8 +
+                                 trees * (3 * (4 + kMaxString) + 2 * 24 + 2 * 8 + 6 * 8);
     return header + kTrailerBytes +
            frames *
-               (kCacheFrameBytes + trees * (kCacheTreeStateBytes + kCacheTreeBirthCountBytes)) +
+               (kCacheFrameBytes + trees * (kCacheTreeStateBytes + kCacheTreeBirthCountBytes) +
+                shutter_instants * (kCacheShutterInstantBytes + trees * kCacheTreeStateBytes)) +
            births * kCacheBirthBytes;
 }
 
@@ -422,6 +434,15 @@ FrameState CacheReader::state(int frame) const {
         r.fail("corrupt cache (frame " + std::to_string(frame) + "'s record header)");
     r.need(count * kCacheTreeStateBytes);
     for (std::uint32_t i = 0; i < count; ++i) out.trees.push_back(get_tree_state(r));
+    const auto instants = r.get<std::uint32_t>();
+    if (instants > 64) r.fail("corrupt cache (frame " + std::to_string(frame) + "'s shutter)");
+    r.need(instants * (kCacheShutterInstantBytes + count * kCacheTreeStateBytes));
+    for (std::uint32_t k = 0; k < instants; ++k) {
+        ShutterState s;
+        s.time_s = r.get<double>();
+        for (std::uint32_t i = 0; i < count; ++i) s.trees.push_back(get_tree_state(r));
+        out.shutter.push_back(std::move(s));
+    }
     if (!r.at_end()) r.fail("corrupt cache (frame " + std::to_string(frame) + "'s states size)");
 
     const double dt = 1.0 / m_header.rate_hz;

@@ -35,17 +35,24 @@ constexpr std::uint64_t control_field_bytes() {
 inline constexpr std::uint64_t kCacheTreeStateBytes =
     (5 + 5 + 3 * 4) * 24 + control_field_bytes();  // 616 with today's 9 rows
 inline constexpr std::uint64_t kCacheBirthBytes = 112;
-inline constexpr std::uint64_t kCacheFrameBytes = 28 + 40;  // record header + index entry
+inline constexpr std::uint64_t kCacheFrameBytes = 32 + 40;  // record header + index entry
+// Motion blur: one shutter instant of a record (its time, then one tree state per tree).
+inline constexpr std::uint64_t kCacheShutterInstantBytes = 8;
 inline constexpr std::uint64_t kCacheTreeBirthCountBytes = 4;
 
 // Upper bound of a cache's size: header and trees (strings at most 4 kB each), frames × (record
 // header + index entry + trees × (tree state + birth count)), births × birth record.
-std::uint64_t cache_size_bound(std::uint64_t trees, std::uint64_t frames, std::uint64_t births);
+// `shutter_instants`: the motion-blur instants each record carries (0 = sharp frames).
+std::uint64_t cache_size_bound(std::uint64_t trees, std::uint64_t frames, std::uint64_t births,
+                               std::uint64_t shutter_instants = 0);
 
 struct CacheHeader {
     double fps = 25.0;
     double rate_hz = 200.0;
     std::string animation_hash;  // what made it (scene_file.h animation_hash + software version)
+    // The camera.shutter the records' motion-blur states were made for (0 = none; then the
+    // records carry no shutter instants): a render with another shutter cannot use them.
+    double shutter = 0.0;
     std::vector<TreeInfo> trees;
 };
 

@@ -1,6 +1,6 @@
-// render's motion blur from the command line: --shutter 0 renders sharp frames from a cache
-// alone; with a shutter, render --cache warns that the cache holds no shutter states and
-// re-simulates, giving the same image as a render without the cache; a bad --shutter is refused.
+// render's motion blur from the command line: a cache holds the shutter states `simulate` made
+// (render --cache with that shutter is the in-process render, bit for bit); another shutter
+// re-simulates and says so; a bad --shutter is refused.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -18,10 +18,11 @@ std::string slurp(const fs::path& p) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(MotionBlurCli, CacheWithAShutterReSimulatesAndSaysSo) {
+TEST(MotionBlurCli, ACacheHoldsItsShutterAndAnotherShutterReSimulates) {
     const fs::path dir = test::temp_dir();
     const std::string scene = (test::source_dir() / "scenes/character.toml").string();
-    const auto sim = test::run_cli({"simulate", scene, "-o", (dir / "c.cache").string()});
+    const std::string cache = (dir / "c.cache").string();
+    const auto sim = test::run_cli({"simulate", scene, "-o", cache});  // the default 180°
     ASSERT_EQ(sim.exit_code, 0) << sim.err;
     auto render = [&](const std::string& out, std::vector<std::string> extra) {
         std::vector<std::string> args = {
@@ -31,18 +32,29 @@ TEST(MotionBlurCli, CacheWithAShutterReSimulatesAndSaysSo) {
         return test::run_cli(args);
     };
     const auto fresh = render("fresh.exr", {});
-    const auto cached = render("cached.exr", {"--cache", (dir / "c.cache").string()});
-    const auto sharp =
-        render("sharp.exr", {"--cache", (dir / "c.cache").string(), "--shutter", "0"});
+    const auto cached = render("cached.exr", {"--cache", cache});
+    const auto sharp = render("sharp.exr", {"--cache", cache, "--shutter", "0"});
     ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
     ASSERT_EQ(cached.exit_code, 0) << cached.err;
     ASSERT_EQ(sharp.exit_code, 0) << sharp.err;
-    EXPECT_NE(cached.err.find("holds no motion-blur states"), std::string::npos) << cached.err;
-    EXPECT_EQ(sharp.err.find("motion-blur"), std::string::npos) << sharp.err;
-    EXPECT_EQ(fresh.err.find("motion-blur"), std::string::npos) << fresh.err;
-    // The re-simulated, blurred frame is the fresh one; the sharp frame differs from both.
+    // The cache's shutter states are this render's: no re-simulation, the same blurred frame.
+    EXPECT_EQ(cached.err.find("motion-blur states"), std::string::npos) << cached.err;
+    EXPECT_EQ(cached.err.find("simulating"), std::string::npos) << cached.err;
     EXPECT_EQ(slurp(dir / "fresh.png"), slurp(dir / "cached.png"));
+    // Another shutter cannot use them: it re-simulates and says so; sharp differs from blurred.
+    EXPECT_NE(sharp.err.find("motion-blur states are for camera.shutter = 0.5, this render 0"),
+              std::string::npos)
+        << sharp.err;
     EXPECT_NE(slurp(dir / "fresh.png"), slurp(dir / "sharp.png"));
+    // A cache simulated sharp serves sharp renders as they are.
+    const std::string sharp_cache = (dir / "sharp.cache").string();
+    ASSERT_EQ(
+        test::run_cli({"simulate", scene, "-o", sharp_cache, "-D", "camera.shutter=0"}).exit_code,
+        0);
+    const auto from_sharp = render("from_sharp.exr", {"--cache", sharp_cache, "--shutter", "0"});
+    ASSERT_EQ(from_sharp.exit_code, 0) << from_sharp.err;
+    EXPECT_EQ(from_sharp.err.find("motion-blur states"), std::string::npos) << from_sharp.err;
+    EXPECT_EQ(slurp(dir / "sharp.png"), slurp(dir / "from_sharp.png"));
 }
 
 TEST(MotionBlurCli, ShutterOutOfRangeIsRefused) {

@@ -69,9 +69,9 @@ TEST(PerformerCli, ACachedAnimationStillDrawsThePerformer) {
     const std::string scene = (test::source_dir() / "scenes/character.toml").string();
     const auto sim = test::run_cli({"simulate", scene, "-o", (dir / "c.cache").string()});
     ASSERT_EQ(sim.exit_code, 0) << sim.err;
-    // Sharp frames: with motion blur, render --cache re-simulates (motion_blur_cli_test).
-    const std::vector<std::string> common = {"render", scene,   "--frames", "100",       "--res",
-                                             "64x36",  "--spp", "2",        "--shutter", "0"};
+    // The cache holds the default shutter's motion-blur states (motion_blur_cli_test).
+    const std::vector<std::string> common = {"render", scene,   "--frames", "100",
+                                             "--res",  "64x36", "--spp",    "2"};
     auto with = [&](std::vector<std::string> extra) {
         std::vector<std::string> args = common;
         args.insert(args.end(), extra.begin(), extra.end());

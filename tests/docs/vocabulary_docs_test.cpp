@@ -12,8 +12,8 @@
 
 #include "core/enum_names.h"
 #include "descriptors/analysis.h"
-#include "descriptors/descriptor_table.h"
 #include "descriptors/descriptor_labels.h"
+#include "descriptors/descriptor_table.h"
 #include "descriptors/plot.h"
 #include "descriptors/windows.h"
 #include "image/filter.h"
@@ -22,8 +22,8 @@
 #include "mapping/mapping.h"
 #include "motion/synth/action_time.h"
 #include "motion/units.h"
-#include "scene/motion_options.h"
 #include "pipeline/tree_look.h"
+#include "scene/motion_options.h"
 #include "scene/scene.h"
 
 namespace iamatree {

@@ -10,6 +10,7 @@
 #include "pipeline/scene_animation.h"
 #include "scene/scene.h"
 #include "sim/cache.h"
+#include "sim/frame_compare.h"
 #include "support/test_support.h"
 
 namespace iamatree::pipeline {
@@ -61,13 +62,23 @@ TEST(ShutterStates, FrameStatesUnchangedAndInstantsAreTheSimulationsOwn) {
     // frames 4f ∓ 1 there.
     const SceneAnimation dense = SceneAnimation::simulate(trees, {100.0, 0.0});
     ASSERT_EQ(sharp.frame_count(), blurred.frame_count());
+    // Recording the shutter leaves every frame's own state (trees and live leaves) as it was.
+    for (int f = 0; f < sharp.frame_count(); f += 7)
+        sim::expect_identical(blurred.state(f), sharp.state(f));
+    // The cache keeps the shutter states, bit for bit, and the shutter they were made for.
     const auto dir = test::temp_dir();
-    sharp.write_cache((dir / "a.cache").string());
     blurred.write_cache((dir / "b.cache").string());
-    std::ifstream fa(dir / "a.cache", std::ios::binary), fb(dir / "b.cache", std::ios::binary);
-    const std::string ca((std::istreambuf_iterator<char>(fa)), {}),
-        cb((std::istreambuf_iterator<char>(fb)), {});
-    EXPECT_EQ(ca, cb) << "recording the shutter changed the frames' own states";
+    const SceneAnimation read = SceneAnimation::read_cache((dir / "b.cache").string());
+    EXPECT_EQ(read.shutter(), blurred.shutter());
+    for (int f = 0; f < blurred.frame_count(); f += 11) {
+        const sim::FrameState a = blurred.state(f), b = read.state(f);
+        ASSERT_EQ(a.shutter.size(), b.shutter.size());
+        for (std::size_t k = 0; k < a.shutter.size(); ++k) {
+            sim::expect_same_bits(a.shutter[k].time_s, b.shutter[k].time_s, "instant time");
+            for (std::size_t i = 0; i < a.shutter[k].trees.size(); ++i)
+                sim::expect_identical(a.shutter[k].trees[i], b.shutter[k].trees[i]);
+        }
+    }
     for (int f = 1; f + 1 < sharp.frame_count(); f += 37) {
         const sim::FrameState& s = blurred.state(f);
         ASSERT_EQ(s.shutter.size(), static_cast<std::size_t>(kShutterTimeSteps));
