@@ -44,6 +44,7 @@ add_executable(iamatree-render
   # render: plan, one frame, run statistics; progress; the default scene
   render_plan.cpp
   figure_options.cpp
+  print_size.cpp  # render --size and analyze --plot-size
   cost_limits.cpp  # film and leaf estimates, checked before simulating
   render_frame.cpp
   render_stats.cpp
