@@ -98,7 +98,8 @@ int run_figure(const FigureOptions& o) {
     ro.defines.insert(ro.defines.end(), o.defines.begin(), o.defines.end());
     ro.spp = o.spp;
     ro.res = o.res;
-    ro.frames = "0";  // the panels' frames are chosen below, from the animation's fps
+    ro.frames = "0";            // the panels' frames are chosen below, from the animation's fps
+    ro.whole_animation = true;  // the measures read every frame
     ro.progress = ProgressMode::None;
     const RenderPlan plan = plan_render(ro);
     if (!plan.animation) throw_input_error(fig.scene, 0, "the scene has no [[tree]] to show");

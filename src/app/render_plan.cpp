@@ -219,7 +219,7 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
         pipeline::AnimationOptions options =
             checked_animation_options(scene, scene.render.fps, o.limits);
         // Known frames: simulate up to the last one only (time and memory follow the frame).
-        if (!plan.frames.empty())
+        if (!plan.frames.empty() && !o.whole_animation)
             options.last_frame = *std::max_element(plan.frames.begin(), plan.frames.end());
         plan.animation = pipeline::SceneAnimation::simulate(scene.trees, options);
     }

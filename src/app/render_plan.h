@@ -22,6 +22,9 @@ namespace iamatree::app {
 struct RenderOptions {
     std::string scene;
     std::string frames, res, output, stats_json, cache;
+    // Simulate the whole animation even when the frames are known (a caller that reads other
+    // frames than it renders: `figure`'s measures); else the simulation stops at the last frame.
+    bool whole_animation = false;
     // Figure output (docs/CLI.md): --size W[unit]xH[unit] (needs --dpi), --crop x0,x1,y0,y1.
     std::string size, crop;
     std::optional<int> depth;

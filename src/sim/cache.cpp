@@ -2,6 +2,7 @@
 #include "sim/cache.h"
 
 #include <bit>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -225,6 +226,13 @@ std::uint32_t get_header(Reader& r, CacheHeader& d) {
 }
 
 // Streams blocks to `out`, keeping the offset.
+// The failed write's own reason (errno of the write(2) a stream failed on: "No space left on
+// device", "Input/output error"), not a guess.
+std::string write_failure() {
+    const int e = errno;
+    return std::string("cannot write the cache: ") + (e ? std::strerror(e) : "write failed");
+}
+
 struct Sink {
     std::ostream& out;
     const std::string& name;
@@ -235,7 +243,7 @@ struct Sink {
         offset += bytes.size();
     }
     void check() const {
-        if (!out) throw_input_error(name, 0, "cannot write the cache (disk full?)");
+        if (!out) throw_input_error(name, 0, write_failure());
     }
 };
 
@@ -303,7 +311,7 @@ void write_cache_binary(const CacheHeader& d, const std::vector<FrameRecord>& re
         if (!out) throw_input_error(tmp.string(), 0, "cannot open for writing");
         write_cache(d, records, out, path);
         out.close();
-        if (!out) throw_input_error(path, 0, "cannot write the cache (disk full?)");
+        if (!out) throw_input_error(path, 0, write_failure());
     });
 }
 

@@ -53,14 +53,21 @@ TEST(ShutterStates, BlendIsLinearBetweenTwoStates) {
     EXPECT_EQ(m.particles[2], Vec3(1.0));
 }
 
+AnimationOptions at(double fps, double shutter) {
+    AnimationOptions o;
+    o.fps = fps;
+    o.shutter = shutter;
+    return o;
+}
+
 TEST(ShutterStates, FrameStatesUnchangedAndInstantsAreTheSimulationsOwn) {
     IAT_REQUIRE_SHARED(motion, "motions/bandai/dataset-1_bye_happy_001.bvh");
     const auto trees = one_tree(motion);
-    const SceneAnimation sharp = SceneAnimation::simulate(trees, {25.0, 0.0});
-    const SceneAnimation blurred = SceneAnimation::simulate(trees, {25.0, 0.5});
+    const SceneAnimation sharp = SceneAnimation::simulate(trees, at(25.0, 0.0));
+    const SceneAnimation blurred = SceneAnimation::simulate(trees, at(25.0, 0.5));
     // 100 fps samples steps 2g: frame f's shutter open/close at 25 fps (steps 8f ∓ 2) are
     // frames 4f ∓ 1 there.
-    const SceneAnimation dense = SceneAnimation::simulate(trees, {100.0, 0.0});
+    const SceneAnimation dense = SceneAnimation::simulate(trees, at(100.0, 0.0));
     ASSERT_EQ(sharp.frame_count(), blurred.frame_count());
     // Recording the shutter leaves every frame's own state (trees and live leaves) as it was.
     for (int f = 0; f < sharp.frame_count(); f += 7)

@@ -69,11 +69,12 @@ TEST(TreeLook, HueSpreadGrowsWithTheHues) {
 }
 
 TEST(TreeLook, ContrastShareCountsFramesWhereBothAreDefined) {
-    std::vector<sim::FrameState> frames;
+    std::vector<sim::FrameRecord> frames;
     for (int k = 0; k < 4; ++k) {
-        sim::FrameState f;
+        sim::FrameRecord f;
         f.frame = k;
         f.trees = {tree_with_tips(k < 3 ? 0.5 : 0.1), tree_with_tips(0.3)};
+        f.births.resize(2);  // no leaves
         frames.push_back(f);
     }
     const SceneAnimation anim(25.0, 200.0, std::vector<sim::TreeInfo>(2), frames);
