@@ -219,7 +219,11 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
         pipeline::AnimationOptions options =
             checked_animation_options(scene, scene.render.fps, o.limits);
         // Known frames: simulate up to the last one only (time and memory follow the frame).
-        if (!plan.frames.empty() && !o.whole_animation)
+        // Framing over the animation reads every frame's bounds: it needs them all.
+        const scene::CameraFraming& framing = scene.camera_move.framing;
+        const bool frames_whole_animation =
+            framing.enabled() && framing.over == scene::FrameOver::Animation;
+        if (!plan.frames.empty() && !o.whole_animation && !frames_whole_animation)
             options.last_frame = *std::max_element(plan.frames.begin(), plan.frames.end());
         plan.animation = pipeline::SceneAnimation::simulate(scene.trees, options);
     }

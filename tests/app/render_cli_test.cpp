@@ -60,6 +60,18 @@ TEST(RenderCli, RendersATinySceneToExrAndPng) {
         EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
+// The quick start's main job (README) at a thumbnail's cost: the default scene with everything
+// it turns on (camera framed over the whole animation, 180° motion blur, five trees).
+TEST(RenderCli, TheDefaultSceneRenders) {
+    const fs::path dir = test::temp_dir();
+    const auto r = test::run_cli({"render", (test::source_dir() / "scenes/figure1.toml").string(),
+                                  "--res", "32x18", "--spp", "1", "-o",
+                                  (dir / "figure1.exr").string(), "--progress", "none"});
+    ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+    EXPECT_TRUE(starts_with_bytes(dir / "figure1.exr", kExrMagic));
+    EXPECT_TRUE(starts_with_bytes(dir / "figure1.png", kPngMagic));
+}
+
 TEST(RenderCli, FrameRangesUsePaddedPatternsAndSkipExisting) {
     const fs::path dir = test::temp_dir();
     const fs::path scene = test::write_text(dir / "tiny.toml", kEmptyScene);
