@@ -33,8 +33,10 @@ const Figure1& figure1() {
     static const Figure1 f = [] {
         Figure1 out;
         out.scene = scene::load_scene(IAT_SOURCE_ROOT "/scenes/figure1.toml");
-        const auto animation = pipeline::SceneAnimation::simulate(
-            out.scene.trees, {out.scene.render.fps, out.scene.calibration_sets});
+        pipeline::AnimationOptions options;
+        options.fps = out.scene.render.fps;
+        options.calibration_sets = out.scene.calibration_sets;
+        const auto animation = pipeline::SceneAnimation::simulate(out.scene.trees, options);
         out.geometry = animation.frame_geometry(300);
         out.geometry.frame = 300;
         out.geometry.camera =
