@@ -12,19 +12,7 @@ namespace fs = std::filesystem;
 namespace iamatree {
 namespace {
 
-const char* kSkyScene = R"(
-[camera]
-position = [0, -3, 1]
-look_at = [0, 0, 0.5]
-fov_deg = 40
-[sun]
-elevation_deg = 45
-irradiance = 3
-[render]
-width = 32
-height = 24
-spp = 32
-)";
+const std::string kSkyScene = test::ground_sky_scene(32, 24, 32);
 
 TEST(AdaptiveCli, NoiseThresholdRendersAndReportsTheMeanSpp) {
     const fs::path dir = test::temp_dir();

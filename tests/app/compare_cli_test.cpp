@@ -17,19 +17,7 @@ namespace iamatree {
 namespace {
 
 // Ground, sky and sun: noisy enough at 2 spp for two seeds to differ.
-const char* kTinyScene = R"(
-[camera]
-position = [0, -3, 1]
-look_at = [0, 0, 0.5]
-fov_deg = 40
-[sun]
-elevation_deg = 45
-irradiance = 3
-[render]
-width = 40
-height = 24
-spp = 2
-)";
+const std::string kTinyScene = test::ground_sky_scene(40, 24, 2);
 
 // Renders the tiny scene with `seed` to DIR/NAME.exr (+ .png beside it).
 fs::path render_tiny(const fs::path& dir, const std::string& name, int seed,

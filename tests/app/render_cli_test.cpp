@@ -19,19 +19,7 @@ const std::string kExrMagic("\x76\x2f\x31\x01", 4);
 const std::string kPngMagic("\x89PNG", 4);
 
 // Ground and sky only: exercises the whole render path without motions.
-const char* kEmptyScene = R"(
-[camera]
-position = [0, -3, 1]
-look_at = [0, 0, 0.5]
-fov_deg = 40
-[sun]
-elevation_deg = 45
-irradiance = 3
-[render]
-width = 32
-height = 24
-spp = 2
-)";
+const std::string kEmptyScene = test::ground_sky_scene(32, 24, 2);
 
 // One tree driven by the repository's demo performance (skipped if it is absent).
 std::string tree_scene(const fs::path& motion) {

@@ -5,25 +5,11 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "mapping/mapping_text.h"
 #include "support/test_support.h"
 
 namespace iamatree::mapping {
 namespace {
-
-Mapping parse(const std::string& text) {
-    static std::vector<TomlDocument> keep;  // TomlTable views need their document alive
-    keep.push_back(parse_toml_string(text, "m.toml"));
-    return parse_mapping(keep.back().root());
-}
-
-std::string error_of(const std::string& text) {
-    try {
-        parse(text);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 TEST(Mapping, DefaultReproducesTable1) {
     const Mapping m = default_mapping();

@@ -9,24 +9,10 @@
 #include "descriptors/calibration.h"
 #include "mapping/controls.h"
 #include "mapping/mapping.h"
+#include "mapping/mapping_text.h"
 
 namespace iamatree::mapping {
 namespace {
-
-Mapping parse(const std::string& text) {
-    static std::vector<TomlDocument> keep;  // TomlTable views need their document alive
-    keep.push_back(parse_toml_string(text, "m.toml"));
-    return parse_mapping(keep.back().root());
-}
-
-std::string error_of(const std::string& text) {
-    try {
-        parse(text);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
 
 // weight_effort takes the given values; every other column 0.
 descriptors::DescriptorTable table_of(const std::vector<double>& weight) {

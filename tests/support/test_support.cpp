@@ -109,4 +109,11 @@ CliResult run_cli(const std::vector<std::string>& args, double timeout_s) {
     return r;
 }
 
+std::string ground_sky_scene(int width, int height, int spp) {
+    return "[camera]\nposition = [0, -3, 1]\nlook_at = [0, 0, 0.5]\nfov_deg = 40\n"
+           "[sun]\nelevation_deg = 45\nirradiance = 3\n[render]\nwidth = " +
+           std::to_string(width) + "\nheight = " + std::to_string(height) +
+           "\nspp = " + std::to_string(spp) + "\n";
+}
+
 }  // namespace iamatree::test

@@ -18,6 +18,10 @@ std::filesystem::path temp_dir();
 // Writes `text` to `path` (creating its parent directories) and returns `path`.
 std::filesystem::path write_text(const std::filesystem::path& path, const std::string& text);
 
+// A scene of ground, sky and sun only (no motions), at width x height and spp: the whole render
+// path at a thumbnail's cost.
+std::string ground_sky_scene(int width, int height, int spp);
+
 struct CliResult {
     int exit_code = -1;  // -1 if killed by a signal
     int signal = 0;
