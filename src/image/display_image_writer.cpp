@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/strings.h"
 #include "image/image_output_oiio.h"
+#include "image/tiff_description.h"
 
 namespace iamatree::image {
 namespace {
@@ -65,7 +66,13 @@ void write_display_image(const Film& film, const std::filesystem::path& path,
     spec.attribute("viewTransform", o.view.describe());
     if (!o.content_hash.empty()) spec.attribute("contentHash", o.content_hash);
     if (o.alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (format == "tiff") spec.attribute("compression", "zip");
+    if (format == "tiff") {
+        spec.attribute("compression", "zip");
+        // OIIO's TIFF writer drops attributes it does not know: keep ours in ImageDescription.
+        std::vector<std::pair<std::string, std::string>> kept{{"viewTransform", o.view.describe()}};
+        if (!o.content_hash.empty()) kept.emplace_back("contentHash", o.content_hash);
+        spec.attribute("ImageDescription", attributes_description(kept));
+    }
     if (o.dpi > 0.0) {
         spec.attribute("XResolution", static_cast<float>(o.dpi));
         spec.attribute("YResolution", static_cast<float>(o.dpi));

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "image/tiff_description.h"
+
 namespace iamatree::image {
 
 std::optional<ImageHeader> read_image_header(const std::string& path) {
@@ -26,6 +28,10 @@ std::optional<ImageHeader> read_image_header(const std::string& path) {
         else if (p.type() == OIIO::TypeInt)
             h.attributes[p.name().string()] = std::to_string(p.get_int());
     }
+    // A TIFF keeps the attributes its writer drops in ImageDescription (tiff_description.h).
+    if (std::string(in->format_name()) == "tiff")
+        for (const auto& [name, value] : description_attributes(h.attribute("ImageDescription")))
+            h.attributes.emplace(name, value);
     in->close();
     return h;
 }

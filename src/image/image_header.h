@@ -9,7 +9,8 @@ namespace iamatree::image {
 
 struct ImageHeader {
     int width = 0, height = 0, channels = 0;
-    // Every string and integer attribute, integers as decimal text ("samplesPerPixel" -> "48").
+    // Every string and integer attribute, integers as decimal text ("samplesPerPixel" -> "48"),
+    // and a TIFF's ImageDescription attributes (tiff_description.h).
     std::map<std::string, std::string> attributes;
     std::string attribute(const std::string& name) const {
         auto it = attributes.find(name);

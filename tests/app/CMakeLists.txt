@@ -55,7 +55,7 @@ add_dependencies(iat_app_farm_tests iamatree)
 # `iamatree check` and render --skip-existing: torn, stale and missing frames, byte-identical
 # files, outputs checked before the work, a full disk.
 iat_add_tests(app_check
-  SOURCES check_cli_test.cpp claim_cli_test.cpp
+  SOURCES check_cli_test.cpp claim_cli_test.cpp skip_existing_formats_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_check_tests iamatree)
 # Inputs that are not regular files (FIFO, device, directory) and inputs over a cost limit
