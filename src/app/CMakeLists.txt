@@ -50,6 +50,7 @@ add_executable(iamatree-render
   render_stats.cpp
   frame_status.cpp    # render --skip-existing and check: is a frame whole and current?
   frame_claim.cpp     # render --claim: one worker per frame
+  claim_file.cpp      # render --claim: atomic claim files, exact removal
   frame_renderer.cpp  # path tracer or raster, one face for the frame loop
   progress.cpp
   render_common.cpp

@@ -1,17 +1,15 @@
 // Per-frame claim files for workers sharing a range (app/frame_claim.h).
 #include "app/frame_claim.h"
 
-#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "app/claim_file.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/log.h"
@@ -21,20 +19,6 @@ namespace fs = std::filesystem;
 namespace iamatree::app {
 
 namespace {
-
-std::string this_host() {
-    char h[256] = {};
-    if (gethostname(h, sizeof h - 1) != 0 || !h[0]) return "unknown";
-    return h;
-}
-
-// The file's text ("" if it cannot be read: it was just removed).
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 ClaimHolder parse_holder(const std::string& text) {
     ClaimHolder h;
@@ -60,30 +44,8 @@ bool is_stale(const ClaimHolder& h, double stale_after_s) {
     return ::kill(static_cast<pid_t>(h.pid), 0) != 0 && errno == ESRCH;
 }
 
-// Creates the claim exclusively; false if it exists.
-bool create_claim(const std::string& path) {
-    register_temporary(path);  // before creating it: a signal in between removes it
-    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) {
-        const int e = errno;
-        unregister_temporary(path);
-        if (e == EEXIST) return false;
-        throw_input_error(path, 0,
-                          std::string("cannot create the frame's claim: ") + std::strerror(e));
-    }
-    const std::string text = "host " + this_host() + "\npid " + std::to_string(::getpid()) +
-                             "\ntime " +
-                             std::to_string(static_cast<long long>(std::time(nullptr))) + "\n";
-    const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
-    const int e = errno;
-    ::close(fd);
-    if (!ok) {
-        ::unlink(path.c_str());
-        unregister_temporary(path);
-        throw_input_error(path, 0,
-                          std::string("cannot write the frame's claim: ") + std::strerror(e));
-    }
-    return true;
+bool text_is_stale(const std::string& text, double stale_after_s) {
+    return is_stale(parse_holder(text), stale_after_s);
 }
 
 }  // namespace
@@ -101,43 +63,52 @@ std::optional<FrameClaim> FrameClaim::acquire(const std::string& frame_path, dou
     const std::string path = claim_path(frame_path);
     std::error_code ec;
     fs::create_directories(fs::path(path).parent_path(), ec);
-    for (int attempt = 0; attempt < 3; ++attempt) {
-        if (create_claim(path)) return FrameClaim(path);
-        const std::string text = read_text(path);
-        if (text.empty() && !fs::exists(path, ec)) continue;  // released meanwhile: try again
+    const std::string own = new_claim_text();
+    for (int attempt = 0; attempt < 8; ++attempt) {
+        if (publish_exclusively(path, own)) return FrameClaim(path, own, stale_after_s);
+        const std::optional<std::string> read = read_text(path);
+        if (!read) continue;  // released meanwhile: try again
+        const std::string& text = *read;
+        race_window();
         const ClaimHolder h = parse_holder(text);
         if (!is_stale(h, stale_after_s)) {
             if (holder) *holder = h;
             return std::nullopt;
         }
-        // Take the stale claim aside under a name of our own; only the worker whose rename moved
-        // the stale text (not a fresh claim made meanwhile) goes on to claim the frame.
-        const std::string aside = path + ".stale-" + this_host() + "-" + std::to_string(::getpid());
-        if (::rename(path.c_str(), aside.c_str()) != 0) continue;
-        const bool moved_the_stale_one = read_text(aside) == text;
-        if (!moved_the_stale_one && ::link(aside.c_str(), path.c_str()) != 0) {
-            // Someone's fresh claim, and the name is taken again: leave both to their owners.
-        }
-        ::unlink(aside.c_str());
-        if (!moved_the_stale_one) {
-            if (holder) *holder = parse_holder(read_text(path));
+        // Remove exactly the stale claim read above (claim_file.h), then claim the frame as
+        // anyone else would: the first to publish its claim renders it.
+        const Removal r = remove_exact(path, text, text_is_stale, stale_after_s);
+        if (r == Removal::Removed)
+            warn("took over the stale claim " + path + " (" + h.describe() + ")");
+        if (r == Removal::Busy) {  // another worker is taking it over: the frame is theirs
+            if (holder)
+                *holder = parse_holder(read_text(takeover_lock_path(path, text)).value_or(""));
             return std::nullopt;
         }
-        warn("taking over the stale claim " + path + " (" + h.describe() + ")");
     }
-    if (holder) *holder = parse_holder(read_text(path));
+    if (holder) *holder = parse_holder(read_text(path).value_or(""));
     return std::nullopt;
 }
 
-FrameClaim::FrameClaim(std::string path) : m_path(std::move(path)) {}
+FrameClaim::FrameClaim(std::string path, std::string text, double stale_after_s)
+    : m_path(std::move(path)), m_text(std::move(text)), m_stale_after_s(stale_after_s) {}
 
-FrameClaim::FrameClaim(FrameClaim&& other) noexcept : m_path(std::move(other.m_path)) {
+FrameClaim::FrameClaim(FrameClaim&& other) noexcept
+    : m_path(std::move(other.m_path)),
+      m_text(std::move(other.m_text)),
+      m_stale_after_s(other.m_stale_after_s) {
     other.m_path.clear();
 }
 
 FrameClaim::~FrameClaim() {
     if (m_path.empty()) return;
-    ::unlink(m_path.c_str());
+    // Only our own text: if a worker took this claim over (we outlived --claim-stale-after),
+    // the claim now at this name is theirs and stays.
+    try {
+        remove_exact(m_path, m_text, text_is_stale, m_stale_after_s);
+    } catch (const Error&) {
+        // Cannot make the lock (the folder went read-only): the claim goes stale with us.
+    }
     unregister_temporary(m_path);
 }
 

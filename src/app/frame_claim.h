@@ -3,14 +3,15 @@
 // split it instead of rendering frames twice (like Blender's "placeholders", plus stale-claim
 // recovery; docs/FARM.md "Workers sharing a range").
 //
-// The claim is `<frame file>.claim` beside the frame's EXR (or PNG), created with
-// O_CREAT | O_EXCL — atomic on local filesystems and on NFSv3+ — holding "host", "pid" and
-// "time" (Unix seconds) lines. A worker renders a frame only while it holds its claim; the claim
-// is removed when the frame has landed, when the worker fails, and by the SIGTERM/SIGINT
-// handler (core/interrupt.h). A claim is stale, and taken over, when its holder is gone: the
-// same host and a pid that no longer exists, or older than `stale_after_s` whatever the host
-// (a crashed node). Taking over renames the stale file aside first, so two workers that both
-// find it stale cannot both win.
+// The claim is `<frame file>.claim` beside the frame's EXR (or PNG), published whole and
+// exclusively (link(2) of a unique temporary: atomic on local filesystems and NFS), holding
+// "host", "pid", "time" (Unix seconds) and "token" (random) lines. A worker renders a frame only
+// while it holds its claim; the claim is released when the frame has landed, when the worker
+// fails, and by the SIGTERM/SIGINT handler (core/interrupt.h). A claim is stale, and taken over,
+// when its holder is gone: the same host and a pid that no longer exists, or older than
+// `stale_after_s` whatever the host (a crashed node). Taking over and releasing both remove
+// exactly the claim text they read, under a per-text lock (app/claim_file.h): a fresh claim is
+// never removed, for any number of workers racing.
 #include <optional>
 #include <string>
 
@@ -35,10 +36,13 @@ public:
     FrameClaim(const FrameClaim&) = delete;
     ~FrameClaim();  // removes the claim file
     const std::string& path() const { return m_path; }
+    const std::string& text() const { return m_text; }  // host, pid, time, token
 
 private:
-    explicit FrameClaim(std::string path);
+    FrameClaim(std::string path, std::string text, double stale_after_s);
     std::string m_path;
+    std::string m_text;  // what we published: released only while the claim still holds it
+    double m_stale_after_s = 0.0;
 };
 
 // The claim file of a frame ("<frame_path>.claim").

@@ -58,6 +58,14 @@ iat_add_tests(app_check
   SOURCES check_cli_test.cpp claim_cli_test.cpp skip_existing_formats_cli_test.cpp
   DEPS iamatree::core)
 add_dependencies(iat_app_check_tests iamatree)
+# render --claim's claim files raced by forked workers over pre-planted stale claims (the app's
+# claim sources compiled in: the app is an executable, not a module).
+iat_add_tests(app_claim
+  SOURCES frame_claim_race_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_claim.cpp
+          ${PROJECT_SOURCE_DIR}/src/app/claim_file.cpp
+  DEPS iamatree::core)
+# Pauses inside the claim code's race windows (claim_file.h race_window), so workers interleave.
+target_compile_definitions(iat_app_claim_tests PRIVATE IAT_CLAIM_RACE_WINDOW_US=3000)
 # Inputs that are not regular files (FIFO, device, directory) and inputs over a cost limit
 # (duration, film, leaves): exit 2 at once, under a watchdog.
 iat_add_tests(app_inputs

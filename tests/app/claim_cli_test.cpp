@@ -6,13 +6,16 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <future>
 #include <map>
 #include <regex>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "support/test_support.h"
 
@@ -108,6 +111,72 @@ TEST(ClaimCli, LiveClaimsAreSkippedAndStaleOnesTakenOver) {
     count_saved(again.out, saved_again);
     EXPECT_EQ(saved_again[1], 1);
     EXPECT_EQ(saved_again.size(), 1u) << again.out;
+}
+
+// Four workers over one range whose every frame has a stale claim (dead pids on this host,
+// another host's old claims): each frame is rendered once, each stale claim is taken over
+// exactly once, and every takeover names a planted holder, never a live worker's claim.
+TEST(ClaimCli, FourWorkersTakeOverPlantedStaleClaimsOnce) {
+    const fs::path dir = test::temp_dir();
+    const fs::path scene =
+        test::write_text(dir / "s.toml", "[[tree]]\nmotion = \"" +
+                                             (test::source_dir() / "motions" / "sad.bvh").string() +
+                                             "\"\n[render]\nwidth = 32\nheight = 18\nspp = 1\n");
+    const std::string pattern = (dir / "out" / "f.####.exr").string();
+    fs::create_directories(dir / "out");
+    constexpr int kFrames = 16;
+    std::set<long long> planted;
+    for (int f = 0; f < kFrames; ++f) {
+        char name[32];
+        std::snprintf(name, sizeof name, "f.%04d.exr.claim", f);
+        long long pid = 0;
+        std::string text;
+        if (f % 2 == 0) {
+            const pid_t dead = fork();
+            if (dead == 0) _exit(0);
+            ASSERT_GT(dead, 0);
+            ASSERT_EQ(waitpid(dead, nullptr, 0), dead);
+            pid = dead;
+            text = "host " + host() + "\npid " + std::to_string(pid) + "\ntime " +
+                   std::to_string(time(nullptr)) + "\n";
+        } else {
+            pid = 900000 + f;  // another host's, a day and more old
+            text = "host elsewhere\npid " + std::to_string(pid) + "\ntime 1000\n";
+        }
+        planted.insert(pid);
+        test::write_text(dir / "out" / name, text);
+    }
+    auto worker = [&] {
+        return test::run_cli({"render", scene.string(), "--frames", "0-15", "-o", pattern,
+                              "--claim", "--threads", "1", "--progress", "none"},
+                             900);
+    };
+    std::vector<std::future<test::CliResult>> runs;
+    for (int w = 0; w < 4; ++w) runs.push_back(std::async(std::launch::async, worker));
+    std::map<int, int> saved;
+    std::map<std::string, int> taken_over;  // claim file -> takeovers
+    const std::regex took(
+        R"(took over the stale claim \S*/(f\.\d{4}\.exr\.claim) \(host \S+, pid (\d+))");
+    std::string all;
+    for (auto& run : runs) {
+        const test::CliResult r = run.get();
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        count_saved(r.out, saved);
+        for (std::sregex_iterator it(r.err.begin(), r.err.end(), took), end; it != end; ++it) {
+            ++taken_over[(*it)[1].str()];
+            EXPECT_EQ(planted.count(std::stoll((*it)[2].str())), 1u)
+                << "a takeover of a claim that was not planted:\n"
+                << r.err;
+        }
+        all += r.out + r.err;
+    }
+    for (int f = 0; f < kFrames; ++f) EXPECT_EQ(saved[f], 1) << "frame " << f << "\n" << all;
+    EXPECT_EQ(taken_over.size(), static_cast<std::size_t>(kFrames)) << all;
+    for (const auto& [claim, n] : taken_over) EXPECT_EQ(n, 1) << claim << "\n" << all;
+    for (const auto& e : fs::directory_iterator(dir / "out"))
+        EXPECT_EQ(e.path().string().find(".claim"), std::string::npos) << e.path();
+    const auto c = test::run_cli({"check", pattern, "--frames", "0-15", "--scene", scene.string()});
+    EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
 }
 
 // SIGTERM while a frame is being rendered: the claim goes with the temporaries.
