@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/log.h"
 #include "core/strings.h"
+#include "pipeline/animation_framing.h"
 #include "pipeline/frame_count.h"
 #include "scene/frame_range.h"
 #include "scene/output_pattern.h"
@@ -198,6 +199,10 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
     // shutter `simulate` was run with. Another shutter re-simulates (the same frames, with the
     // states this render needs) rather than drawing wrong trails.
     bool resimulate = false;
+    // Performers first: framing over the animation frames them with the trees while simulating.
+    if (!scene.performers.empty())
+        plan.performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);
+    std::optional<pipeline::AnimationFraming> framing;  // filled while simulating
     if (!o.cache.empty()) {
         check_cache_file_limit(o.cache, o.limits);
         plan.animation = pipeline::SceneAnimation::read_cache(o.cache);
@@ -218,17 +223,33 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
         inform("simulating " + std::to_string(scene.trees.size()) + " tree(s) of " + scene.file);
         pipeline::AnimationOptions options =
             checked_animation_options(scene, scene.render.fps, o.limits);
-        // Known frames: simulate up to the last one only (time and memory follow the frame).
-        // Framing over the animation reads every frame's bounds: it needs them all.
-        const scene::CameraFraming& framing = scene.camera_move.framing;
-        const bool frames_whole_animation =
-            framing.enabled() && framing.over == scene::FrameOver::Animation;
-        if (!plan.frames.empty() && !o.whole_animation && !frames_whole_animation)
-            options.last_frame = *std::max_element(plan.frames.begin(), plan.frames.end());
+        // Known frames: simulate up to the last one only, and free the other frames' records as
+        // the simulation passes them (time and memory follow the frames rendered).
+        // Framing over the animation reads every frame's bounds: it simulates them all and
+        // reads each one as it is made.
+        const bool frames_whole_animation = pipeline::frames_over_animation(scene);
+        if (!plan.frames.empty() && !o.whole_animation) {
+            const auto [first, last] = std::minmax_element(plan.frames.begin(), plan.frames.end());
+            if (!frames_whole_animation) options.last_frame = *last;
+            options.first_read_frame = *first;
+            options.last_read_frame = *last;
+        }
+        if (frames_whole_animation) {
+            framing.emplace(scene);
+            options.each_frame = [&framing, &plan](int f, scene::FrameGeometry& g) {
+                if (plan.performers) plan.performers->add_to(g, f);
+                framing->add(g);
+            };
+        }
         plan.animation = pipeline::SceneAnimation::simulate(scene.trees, options);
+        // Performers longer than the trees: their last frames (as SceneCamera walks them).
+        for (int f = plan.animation->frame_count();
+             framing && plan.performers && f < plan.performers->frame_count(); ++f) {
+            scene::FrameGeometry g;
+            plan.performers->add_to(g, f);
+            framing->add(g);
+        }
     }
-    if (!scene.performers.empty())
-        plan.performers = pipeline::PerformerAnimation::load(scene.performers, scene.render.fps);
     plan.simulate_s = seconds_since(t_sim);
     // The trees set the length; a scene with performers only, the longest performer.
     const int frame_count = plan.animation    ? plan.animation->frame_count()
@@ -236,8 +257,11 @@ RenderPlan plan_render(const RenderOptions& o, bool simulate) {
                                               : 0;
     if (plan.frames.empty()) plan.frames = chunk_of({frame_count > 0 ? frame_count / 2 : 0});
     if (plan.animation || plan.performers) check_frames_inside(plan.frames, frame_count, scene);
-    plan.camera.emplace(scene, plan.animation ? &*plan.animation : nullptr,
-                        plan.performers ? &*plan.performers : nullptr);
+    if (framing)
+        plan.camera.emplace(scene, *framing);
+    else
+        plan.camera.emplace(scene, plan.animation ? &*plan.animation : nullptr,
+                            plan.performers ? &*plan.performers : nullptr);
     if (plan.frames.size() > 1 && !scene::has_frame_token(plan.pattern))
         plan.pattern = scene::with_frame_token(plan.pattern);
     return plan;

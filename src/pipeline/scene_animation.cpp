@@ -18,6 +18,7 @@
 #include "pipeline/tree_geometry.h"
 #include "pipeline/tree_setup.h"
 #include "sim/cache.h"
+#include "sim/record_release.h"
 
 namespace iamatree::pipeline {
 
@@ -111,6 +112,10 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
     std::vector<sim::FrameRecord> records;
     records.reserve(static_cast<std::size_t>(simulated));
     sim::LiveWindow window;
+    std::optional<sim::RecordRelease> release;
+    if (options.first_read_frame || options.last_read_frame)
+        release.emplace(options.first_read_frame.value_or(0),
+                        options.last_read_frame.value_or(std::numeric_limits<int>::max() - 1));
     std::uint64_t births = 0;
     std::vector<ShutterSampler> shutter_samplers(sims.begin(), sims.end());
     for (int f = 0; f < simulated; ++f) {
@@ -159,6 +164,12 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
                                  " has non-finite values after the stability guard");
         rec.first_live_frame = window.add(rec);
         records.push_back(std::move(rec));
+        if (options.each_frame) {
+            scene::FrameGeometry g =
+                to_frame_geometry(infos, sim::state_from_records(records, f, 1.0 / rate));
+            options.each_frame(f, g);
+        }
+        if (release) release->after_frame(records);
     }
     std::size_t peak = 0;
     for (const auto& s : sims) peak += s.leaves().peak_live();
@@ -170,6 +181,10 @@ SceneAnimation SceneAnimation::simulate(const std::vector<scene::TreeSpec>& tree
            " leaf births");
     SceneAnimation a(options.fps, rate, std::move(infos), std::move(records));
     a.m_frame_count = frames;
+    if (release) {
+        a.m_read_from = options.first_read_frame.value_or(0);
+        a.m_read_to = options.last_read_frame.value_or(std::numeric_limits<int>::max());
+    }
     a.m_shutter = options.shutter;
     return a;
 }
@@ -201,14 +216,16 @@ sim::CacheHeader cache_header(double fps, double rate, const std::vector<sim::Tr
 }  // namespace
 
 void SceneAnimation::write_cache(const std::string& path) const {
-    if (!m_records || m_records->frame_count() != m_frame_count)
+    if (!m_records || m_records->frame_count() != m_frame_count || m_read_from > 0 ||
+        m_read_to < m_frame_count - 1)
         throw_internal_error("only a wholly simulated animation can be written as a cache");
     sim::write_cache_binary(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash, m_shutter),
                             m_records->records(), path);
 }
 
 void SceneAnimation::write_cache_json(const std::string& path) const {
-    if (!m_frames || m_frames->frame_count() != m_frame_count)
+    if (!m_frames || m_frames->frame_count() != m_frame_count || m_read_from > 0 ||
+        m_read_to < m_frame_count - 1)
         throw_internal_error("only a whole animation can be written as a cache");
     sim::write_cache_json(cache_header(m_fps, m_rate_hz, m_trees, m_animation_hash, m_shutter),
                           *m_frames, path);
@@ -222,6 +239,9 @@ sim::FrameState SceneAnimation::state(int frame) const {
                                            std::to_string(frame_count() - 1) + ")");
     if (frame >= m_frames->frame_count())
         throw_internal_error("frame " + std::to_string(frame) + " was not simulated (last_frame)");
+    if (frame < m_read_from || frame > m_read_to)
+        throw_internal_error("frame " + std::to_string(frame) +
+                             " was freed (outside AnimationOptions::first/last_read_frame)");
     return m_frames->state(frame);
 }
 

@@ -6,6 +6,7 @@
 // any frame's FrameGeometry from the cache without re-simulating.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,15 @@ struct AnimationOptions {
     // depend on that frame, not on the animation's length. frame_count() stays the whole
     // animation's; state(n) of a later frame is an internal error.
     std::optional<int> last_frame;
+    // A render of known frames reads only [first_read_frame, last_read_frame]: the records of
+    // other frames are freed while simulating (sim/record_release.h), so its memory follows the
+    // live leaves and the frames it renders, not the frame index. state(n) of another frame is
+    // then an internal error, and no cache can be written.
+    std::optional<int> first_read_frame, last_read_frame;
+    // Called with every simulated frame's geometry (frame_geometry(f)), in frame order, as soon
+    // as the frame is simulated: framing over the animation reads every frame here, before the
+    // early ones are freed. The callee may add to the geometry (performers).
+    std::function<void(int frame, scene::FrameGeometry& geometry)> each_frame;
     // Motion blur: the shutter as a fraction of a frame (scene::Camera::shutter); > 0 records
     // the trees at kShutterTimeSteps instants over each frame's shutter (FrameState::shutter).
     double shutter = 0.0;
@@ -81,6 +91,8 @@ private:
     std::string m_animation_hash;
     std::vector<sim::TreeInfo> m_trees;
     int m_frame_count = 0;  // the animation's (a render may simulate fewer: last_frame)
+    // Frames outside [m_read_from, m_read_to] were freed (AnimationOptions::first_read_frame).
+    int m_read_from = 0, m_read_to = std::numeric_limits<int>::max();
     std::shared_ptr<const sim::FrameSource> m_frames;
     std::shared_ptr<const sim::MemoryFrames> m_records;  // simulated: what write_cache writes
 };

@@ -3,38 +3,38 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "pipeline/animation_framing.h"
 #include "pipeline/camera_framing.h"
 #include "scene/camera_keys.h"
 
 namespace iamatree::pipeline {
 
-SceneCamera::SceneCamera(const scene::Scene& scene, const SceneAnimation* animation,
-                         const PerformerAnimation* performers)
+SceneCamera::SceneCamera(const scene::Scene& scene)
     : m_camera(scene.camera),
       m_move(scene.camera_move),
-      m_file(scene.file),
       m_fps(scene.render.fps),
       m_width(scene.render.width),
-      m_height(scene.render.height) {
-    if (!m_move.framing.enabled() || m_move.framing.over != scene::FrameOver::Animation) return;
+      m_height(scene.render.height) {}
+
+SceneCamera::SceneCamera(const scene::Scene& scene, const SceneAnimation* animation,
+                         const PerformerAnimation* performers)
+    : SceneCamera(scene) {
+    if (!frames_over_animation(scene)) return;
     const int frames = std::max(animation ? animation->frame_count() : 0,
                                 performers ? performers->frame_count() : 0);
-    const scene::Camera view = framing_view(m_camera, m_move.framing);
-    FramingFit fit(view, m_width, m_height, m_move.framing.margin);
-    std::vector<FramedSphere> spheres;
+    AnimationFraming framing(scene);
     for (int f = 0; f < frames; ++f) {
         scene::FrameGeometry g;
         if (animation && f < animation->frame_count()) g = animation->frame_geometry(f);
         if (performers) performers->add_to(g, f);
-        spheres.clear();
-        add_framed_spheres(g, m_move.framing, spheres);
-        for (const FramedSphere& s : spheres) fit.add(s);
+        framing.add(g);
     }
-    if (fit.empty())
-        throw_input_error(m_file, 0,
-                          "camera.frame: nothing to frame in any frame of the animation (expected "
-                          "trees or performers with geometry)");
-    m_fitted = fit.camera();
+    m_fitted = framing.camera();
+}
+
+SceneCamera::SceneCamera(const scene::Scene& scene, const AnimationFraming& framing)
+    : SceneCamera(scene) {
+    m_fitted = framing.camera();
 }
 
 scene::Camera SceneCamera::at(int frame, const scene::FrameGeometry& geometry) const {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "pipeline/animation_framing.h"
 #include "pipeline/performer_animation.h"
 #include "pipeline/scene_animation.h"
 #include "scene/frame_geometry.h"
@@ -21,14 +22,16 @@ public:
     // file) when nothing framed is found in any frame.
     SceneCamera(const scene::Scene& scene, const SceneAnimation* animation,
                 const PerformerAnimation* performers);
+    // Framing over the animation already fed with every frame (a render while simulating).
+    SceneCamera(const scene::Scene& scene, const AnimationFraming& framing);
 
     // The camera of output frame `frame`, whose geometry (trees and performers) is `geometry`.
     scene::Camera at(int frame, const scene::FrameGeometry& geometry) const;
 
 private:
+    explicit SceneCamera(const scene::Scene& scene);  // the scene's camera and moves, unfitted
     scene::Camera m_camera;
     scene::CameraMove m_move;
-    std::string m_file;
     double m_fps = 25.0;
     int m_width = 1, m_height = 1;
     std::optional<scene::Camera> m_fitted;  // framing over the whole animation

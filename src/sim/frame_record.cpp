@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "sim/record_release.h"
 
 namespace iamatree::sim {
 
@@ -43,14 +44,7 @@ MemoryFrames::MemoryFrames(std::vector<FrameRecord> records, double rate_hz)
     : m_records(std::move(records)), m_dt(1.0 / rate_hz) {}
 
 FrameState MemoryFrames::state(int frame) const {
-    if (frame < 0 || frame >= frame_count())
-        throw_internal_error("frame " + std::to_string(frame) + " outside the records");
-    const FrameRecord& r = m_records[static_cast<std::size_t>(frame)];
-    FrameState out = frame_without_leaves(r);
-    for (auto g = static_cast<std::size_t>(r.first_live_frame);
-         g <= static_cast<std::size_t>(frame); ++g)
-        add_live_leaves(m_records[g].births, m_dt, out);
-    return out;
+    return state_from_records(m_records, frame, m_dt);
 }
 
 }  // namespace iamatree::sim
