@@ -40,10 +40,28 @@ void tube(const std::vector<Vec3f>& centres, const std::vector<Vec3f>& tangents,
         for (int s = 0; s < sides; ++s) {
             // (t, n, b) is right-handed, so increasing s turns counter-clockwise about t and
             // (r,s) -> (r,s+1) -> (r+1,s+1) faces outwards.
+            if (o.quads) {
+                mesh.quads.emplace_back(idx(r, s), idx(r, s + 1), idx(r + 1, s + 1), idx(r + 1, s));
+                continue;
+            }
             mesh.triangles.emplace_back(idx(r, s), idx(r, s + 1), idx(r + 1, s + 1));
             mesh.triangles.emplace_back(idx(r, s), idx(r + 1, s + 1), idx(r + 1, s));
         }
     if (!o.caps) return;
+    // Quads: each cap's ring again, with the cap's normal (first/last ring at base_ring).
+    auto cap_ring = [&](int r, const Vec3f& normal) {
+        const auto first = static_cast<std::uint32_t>(mesh.positions.size());
+        for (int s = 0; s < sides; ++s) {
+            mesh.positions.push_back(mesh.positions[idx(r, s)]);
+            mesh.normals.push_back(normal);
+        }
+        return first;
+    };
+    const std::uint32_t ring0 = o.quads ? cap_ring(0, -tangents.front()) : idx(0, 0);
+    const std::uint32_t ring1 = o.quads ? cap_ring(rings - 1, tangents.back()) : idx(rings - 1, 0);
+    auto cap = [&](std::uint32_t ring, int s) {
+        return ring + static_cast<std::uint32_t>(s % sides);
+    };
     const auto c0 = static_cast<std::uint32_t>(mesh.positions.size());
     mesh.positions.push_back(centres.front());
     mesh.normals.push_back(-tangents.front());
@@ -51,8 +69,15 @@ void tube(const std::vector<Vec3f>& centres, const std::vector<Vec3f>& tangents,
     mesh.positions.push_back(centres.back());
     mesh.normals.push_back(tangents.back());
     for (int s = 0; s < sides; ++s) {
-        mesh.triangles.emplace_back(c0, idx(0, s + 1), idx(0, s));
-        mesh.triangles.emplace_back(c1, idx(rings - 1, s), idx(rings - 1, s + 1));
+        const glm::uvec3 a(c0, cap(ring0, s + 1), cap(ring0, s));
+        const glm::uvec3 b(c1, cap(ring1, s), cap(ring1, s + 1));
+        if (o.quads) {
+            mesh.quads.emplace_back(a.x, a.y, a.z, a.z);
+            mesh.quads.emplace_back(b.x, b.y, b.z, b.z);
+        } else {
+            mesh.triangles.push_back(a);
+            mesh.triangles.push_back(b);
+        }
     }
 }
 

@@ -16,12 +16,19 @@ struct Mesh {
     std::vector<Vec3f> positions;
     std::vector<Vec3f> normals;         // one per position (smooth)
     std::vector<glm::uvec3> triangles;  // counter-clockwise seen from outside
+    // With TessellationOptions::quads, the faces instead: (r,s), (r,s+1), (r+1,s+1), (r+1,s)
+    // around the tube; a cap triangle as a quad with its last index repeated (Embree's encoding).
+    std::vector<glm::uvec4> quads;
 };
 
 struct TessellationOptions {
     int sides = 12;                // vertices around each ring
     int segments_per_branch = 16;  // rings along a branch minus one (uniform in t)
     bool caps = true;              // close both ends (watertight)
+    // Faces as quads (Mesh::quads, for the path tracer's quad BVH). Caps then get rings of
+    // their own carrying the cap's normal, so normals interpolated over any face stay smooth
+    // on the tube and flat on the cap.
+    bool quads = false;
 };
 
 // Appends a tube to `mesh`. Trunk: axis p0 -> p1. Branch: rings at t = i/segments on the curve,

@@ -3,7 +3,7 @@ iat_add_tests(render
   SOURCES light_transport_test.cpp determinism_test.cpp frame_scene_test.cpp bsdf_test.cpp lights_test.cpp camera_test.cpp
           fast_trig_test.cpp filter_sampler_test.cpp sampler_test.cpp film_mode_test.cpp
           motion_blur_test.cpp
-          adaptive_sampling_test.cpp
+          adaptive_sampling_test.cpp bark_mesh_test.cpp
   DEPS iamatree::render_path iamatree::image embree OpenImageIO::OpenImageIO)
 add_subdirectory(raster)
 # Determinism under load: 50 renders of one frame (threads 1/2/4) with the other core busy give

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -57,6 +58,37 @@ TEST(Tessellate, CurvedBranchIsWatertightAndFollowsTheCurve) {
     for (int s = 0; s < sides; ++s) c += m.positions[(rings - 1) * sides + s];
     c /= float(sides);
     EXPECT_NEAR(glm::length(c - b.p1), 0.0f, 1e-5f);
+}
+
+// Quad mode (the path tracer's bark): the same tube, its faces as quads, caps flat.
+TEST(Tessellate, QuadModeIsTheSameTubeWithFlatCaps) {
+    BranchGeometry b{{0, 0, 1}, {0, 0, 1}, {0.5f, 0.2f, 1.3f}, {0, 0, -1}, 0.03f, 0.01f};
+    TessellationOptions o;
+    Mesh tris, quads;
+    tessellate_branch(b, o, tris);
+    o.quads = true;
+    tessellate_branch(b, o, quads);
+    EXPECT_TRUE(quads.triangles.empty());
+    const int rings = o.segments_per_branch + 1;
+    ASSERT_EQ(quads.quads.size(), static_cast<std::size_t>(o.sides * (rings - 1) + 2 * o.sides));
+    // Split as Embree does (v0,v1,v3 and v2,v3,v1; a repeated last index is a triangle): the
+    // enclosed volume of the triangle mesh (whose quads are split along the other diagonal).
+    Mesh split;
+    split.positions = quads.positions;
+    for (const auto& q : quads.quads) {
+        split.triangles.emplace_back(q.x, q.y, q.w);
+        if (q.z != q.w) split.triangles.emplace_back(q.z, q.w, q.y);
+    }
+    EXPECT_NEAR(volume(split), volume(tris), 2e-3 * std::fabs(volume(tris)));
+    // Side quads carry radial normals (orthogonal to the curve), cap quads one flat normal.
+    const auto side_quads = static_cast<std::size_t>(o.sides * (rings - 1));
+    for (std::size_t i = side_quads; i < quads.quads.size(); ++i) {
+        const auto& q = quads.quads[i];
+        const Vec3f n = quads.normals[q.x];
+        for (unsigned k : {q.y, q.z, q.w}) EXPECT_NEAR(glm::dot(quads.normals[k], n), 1.0f, 1e-5f);
+    }
+    const auto& q0 = quads.quads[0];
+    EXPECT_LT(glm::dot(quads.normals[q0.x], quads.normals[q0.y]), 0.99f);  // smooth, not flat
 }
 
 TEST(Tessellate, LeafQuadFacesTheCameraAndKeepsItsSize) {

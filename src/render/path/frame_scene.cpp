@@ -10,12 +10,11 @@
 #include "core/rng.h"
 #include "render/path/device.h"
 #include "render/path/performer_shapes.h"
-#include "scene/hermite.h"
 #include "scene/tessellate.h"
 
 namespace iamatree::render {
 namespace {
-constexpr unsigned kLeafGeometryId = 0, kCurveGeometryId = 1, kBoneGeometryId = 2,
+constexpr unsigned kLeafGeometryId = 0, kBarkGeometryId = 1, kBoneGeometryId = 2,
                    kJointGeometryId = 3;
 
 double ms_since(std::chrono::steady_clock::time_point t0) {
@@ -175,86 +174,36 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry,
 
 void FrameScene::build_static(const scene::FrameGeometry& geometry,
                               const PartMaterials& materials) {
-    RTCDevice dev = m_device.handle();
-    if (m_curve_attached) rtcDetachGeometry(m_scene, kCurveGeometryId);
-    m_curve_attached = false;
-
-    // Trunks and branches as round cubic Bézier curves (x, y, z, radius per control point).
-    // A Hermite piece on [ta, tb] is exactly the Bézier with b0 = p(ta), b1 = p(ta) + p'(ta)Δ/3,
-    // b2 = p(tb) - p'(tb)Δ/3, b3 = p(tb), Δ = tb - ta; a linear radius has control values r(ta),
-    // r(ta + Δ/3), r(ta + 2Δ/3), r(tb). Consecutive segments share their end control point.
-    std::vector<Vec4f> cps;
-    std::vector<unsigned> seg_index;
-    m_segment_material.clear();
-    bool first_step = true;  // segments and materials are recorded once (same for every step)
-    auto add_curve = [&](auto point, auto tangent, float r0, float r1, int segments, int material) {
-        const unsigned base = static_cast<unsigned>(cps.size());
-        for (int s = 0; s < segments; ++s) {
-            const float ta = static_cast<float>(s) / static_cast<float>(segments);
-            const float tb = static_cast<float>(s + 1) / static_cast<float>(segments);
-            const float d = tb - ta;
-            const Vec3f pa = point(ta), pb = point(tb);
-            const Vec3f b1 = pa + tangent(ta) * (d / 3.0f), b2 = pb - tangent(tb) * (d / 3.0f);
-            auto r = [&](float t) { return r0 + (r1 - r0) * t; };
-            if (s == 0) cps.emplace_back(pa, r(ta));
-            cps.emplace_back(b1, r(ta + d / 3.0f));
-            cps.emplace_back(b2, r(ta + 2.0f * d / 3.0f));
-            cps.emplace_back(pb, r(tb));
-            if (!first_step) continue;
-            seg_index.push_back(base + 3u * static_cast<unsigned>(s));
-            m_segment_material.push_back(material);
+    if (m_bark_attached) rtcDetachGeometry(m_scene, kBarkGeometryId);
+    m_bark_attached = false;
+    m_bark = build_bark_mesh(geometry, materials.bark);
+    if (!m_bark.quads.empty()) {
+        // A quad geometry like the leaves', so both share Embree's quad BVH; motion blur: one
+        // vertex buffer per shutter instant (Embree interpolates linearly between them).
+        RTCGeometry g = rtcNewGeometry(m_device.handle(), RTC_GEOMETRY_TYPE_QUAD);
+        const auto steps = static_cast<unsigned>(m_bark.steps());
+        if (steps > 1) rtcSetGeometryTimeStepCount(g, steps);
+        for (unsigned k = 0; k < steps; ++k) {
+            const std::vector<Vec3f>& p = m_bark.positions[k];
+            auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+                g, RTC_BUFFER_TYPE_VERTEX, k, RTC_FORMAT_FLOAT3, 3 * sizeof(float), p.size()));
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                v[3 * i] = p[i].x;
+                v[3 * i + 1] = p[i].y;
+                v[3 * i + 2] = p[i].z;
+            }
         }
-    };
-    auto add_trees = [&](const std::vector<scene::TreeGeometry>& trees) {
-        for (std::size_t i = 0; i < trees.size(); ++i) {
-            const auto& tree = trees[i];
-            const int mat = i < materials.bark.size() ? materials.bark[i] : 0;
-            const auto& tr = tree.trunk;
-            add_curve([&](float t) { return tr.p0 + (tr.p1 - tr.p0) * t; },
-                      [&](float) { return tr.p1 - tr.p0; }, tr.r0, tr.r1, 1, mat);
-            for (const auto& b : tree.branches)
-                add_curve(
-                    [&](float t) { return scene::hermite_point(b.p0, b.m0, b.p1, b.m1, t); },
-                    [&](float t) { return scene::hermite_tangent(b.p0, b.m0, b.p1, b.m1, t); },
-                    b.r0, b.r1, kBranchSegments, mat);
-        }
-    };
-    // Motion blur: the control points of each instant, one vertex buffer (time step) each.
-    const bool moving = geometry.motion_blurred() && geometry.tree_steps.size() >= 2;
-    std::vector<std::vector<Vec4f>> step_cps;
-    if (moving) {
-        for (const auto& trees : geometry.tree_steps) {
-            if (trees.size() != geometry.trees.size())
-                throw_internal_error("motion blur: a shutter instant has another tree count");
-            cps.clear();
-            add_trees(trees);
-            first_step = false;
-            step_cps.push_back(std::move(cps));
-            if (step_cps.back().size() != step_cps.front().size())
-                throw_internal_error("motion blur: a shutter instant has other branches");
-        }
-    } else {
-        add_trees(geometry.trees);
-        step_cps.push_back(std::move(cps));
-    }
-    if (!seg_index.empty()) {
-        RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_ROUND_BEZIER_CURVE);
-        if (moving) rtcSetGeometryTimeStepCount(g, static_cast<unsigned>(step_cps.size()));
-        for (std::size_t k = 0; k < step_cps.size(); ++k) {
-            auto* v = static_cast<Vec4f*>(
-                rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, static_cast<unsigned>(k),
-                                        RTC_FORMAT_FLOAT4, sizeof(Vec4f), step_cps[k].size()));
-            std::copy(step_cps[k].begin(), step_cps[k].end(), v);
-        }
-        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(unsigned), seg_index.size()));
-        std::copy(seg_index.begin(), seg_index.end(), idx);
+        auto* idx = static_cast<glm::uvec4*>(
+            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
+                                    sizeof(glm::uvec4), m_bark.quads.size()));
+        std::copy(m_bark.quads.begin(), m_bark.quads.end(), idx);
+        rtcSetGeometryBuildQuality(g, m_leaf_quality);
         rtcCommitGeometry(g);
-        rtcAttachGeometryByID(m_scene, g, kCurveGeometryId);
+        rtcAttachGeometryByID(m_scene, g, kBarkGeometryId);
         rtcReleaseGeometry(g);  // the scene holds it
-        m_curve_attached = true;
+        m_bark_attached = true;
     }
-    m_device.check("creating the branch curves");
+    m_device.check("creating the bark mesh");
 }
 
 void FrameScene::build_leaves(const scene::FrameGeometry& geometry, const scene::Camera& camera,
@@ -382,17 +331,18 @@ float FrameScene::ground_first(const Vec3f& org, const Vec3f& dir, float tfar, H
     if (!ground_hit(org, dir, tfar, t)) return tfar;
     hit.part = HitPart::Ground;
     hit.t = t;
-    hit.ng = Vec3f(0.0f, 0.0f, 1.0f);
+    hit.ng = hit.ns = Vec3f(0.0f, 0.0f, 1.0f);
     hit.material = m_ground_material;
     return t;
 }
 
 // An Embree hit (geometry, primitive, distance, geometric normal) as our Hit; false for a
 // degenerate normal.
-bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng,
-                            Hit& hit) const {
+bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng, float u,
+                            float v, float time, Hit& hit) const {
     hit.t = t;
     hit.ng = glm::normalize(ng);
+    hit.ns = hit.ng;
     if (geom_id == kLeafGeometryId) {
         const LeafRecord& rec = m_leaf_records[prim_id];
         hit.part = HitPart::Leaf;
@@ -403,7 +353,10 @@ bool FrameScene::embree_hit(unsigned geom_id, unsigned prim_id, float t, const V
         hit.material = (geom_id == kBoneGeometryId ? m_bone_material : m_joint_material)[prim_id];
     } else {
         hit.part = HitPart::Bark;
-        hit.material = m_segment_material[prim_id];
+        hit.material = m_bark.material[prim_id];
+        const Vec3f ns = bark_normal(m_bark, prim_id, u, v, time);
+        const float len = glm::length(ns);
+        if (len > 0.0f && std::isfinite(len)) hit.ns = ns / len;
     }
     return std::isfinite(hit.ng.x);
 }
@@ -433,7 +386,7 @@ bool FrameScene::intersect(const Vec3f& org, const Vec3f& dir, float tfar, Hit& 
     rtcIntersect1(m_scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return ground;
     return embree_hit(rh.hit.geomID, rh.hit.primID, rh.ray.tfar,
-                      Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), hit);
+                      Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), rh.hit.u, rh.hit.v, time, hit);
 }
 
 void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count, Hit* hits,
@@ -470,7 +423,8 @@ void FrameScene::intersect_packet(const Vec3f* org, const Vec3f* dir, int count,
     for (int i = 0; i < count; ++i)
         if (rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID)
             found[i] = embree_hit(rh.hit.geomID[i], rh.hit.primID[i], rh.ray.tfar[i],
-                                  Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), hits[i]);
+                                  Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]),
+                                  rh.hit.u[i], rh.hit.v[i], rh.ray.time[i], hits[i]);
 }
 
 bool FrameScene::occluded(const Vec3f& org, const Vec3f& dir, float tfar, float time) const {

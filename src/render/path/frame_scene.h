@@ -1,20 +1,21 @@
 #pragma once
 // One frame's ray-traceable world, queried with ONE Embree call per ray (two queries — a static
 // scene then a leaf scene — cost ~20 % more per frame):
-//  - trunks and branches: one round-Bézier curve geometry, re-created only when its content
-//    hash changes;
+//  - trunks and branches: one quad mesh (render/path/bark_mesh.h), re-created only when its
+//    content hash changes, in the same quad BVH as the leaves;
 //  - leaves: one quad geometry re-filled every frame from eye-facing quads (scene::leaf_quad),
 //    the leaf outline cut out by an intersection/occlusion filter;
 //  - performers (stick figures): round linear curves and sphere points, re-created every frame
 //    (render/path/performer_shapes.h), hits reported as HitPart::Bark with their own material;
-//  - motion blur (FrameGeometry::motion_blurred): the curves get one vertex buffer per
+//  - motion blur (FrameGeometry::motion_blurred): the bark gets one vertex buffer per
 //    FrameGeometry::tree_steps instant, the leaf quads two (shutter open and close, moved by
 //    their velocity); rays carry their instant (RTCRay::time). Performers and ground are still;
 //  - the ground: an analytic square in z = height, tested before Embree and clipping its ray
 //    (as a quad in the BVH its huge box overlapped every other primitive).
-// Embree keeps the curves and the quads in separate BVHs inside the scene but rebuilds both on
-// every commit; for our trees that is ~0.1 ms of curves against ~20 % faster tracing than two
-// scenes (docs/PERFORMANCE.md). RTC_SCENE_FLAG_DYNAMIC (per-geometry BVHs) measured the same.
+// Embree keeps one BVH per primitive type inside the scene (the quads: bark and leaves; the
+// performers' curves and points apart) and rebuilds them on every commit; one scene traces ~20 %
+// faster than two (docs/PERFORMANCE.md). RTC_SCENE_FLAG_DYNAMIC (per-geometry BVHs) measured the
+// same.
 #include <embree3/rtcore.h>
 
 #include <cstdint>
@@ -22,6 +23,7 @@
 
 #include "core/math.h"
 #include "image/image_reader.h"
+#include "render/path/bark_mesh.h"
 #include "scene/frame_geometry.h"
 #include "scene/scene.h"
 
@@ -35,6 +37,7 @@ struct Hit {
     HitPart part = HitPart::None;
     float t = 0.0f;
     Vec3f ng{0.0f};      // unit geometric normal (not yet flipped towards the ray)
+    Vec3f ns{0.0f};      // unit shading normal, on ng's side: the bark's smooth normal, else ng
     int material = 0;    // index into the renderer's material table
     Vec3f albedo{0.0f};  // leaves: per-leaf albedo; others: unused
 };
@@ -54,8 +57,6 @@ struct PartMaterials {
 // inside iff |x| <= 3.4 s(1-s)(1.2 - 0.4s), s = (y+1)/2 (widest a little below the middle).
 bool analytic_leaf_inside(float x, float y);
 
-// Number of Bézier segments each Hermite branch is split into (one long segment traces ~3× slower).
-inline constexpr int kBranchSegments = 4;
 // Leaf BVH build quality: MEDIUM (binned SAH) traces clearly faster than LOW (Morton) and still
 // builds 10k leaves in a few ms (docs/PERFORMANCE.md).
 inline constexpr RTCBuildQuality kLeafBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
@@ -120,23 +121,25 @@ private:
     void ensure_leaf_geometry(unsigned steps);
     void build_performers(const scene::FrameGeometry& geometry, const PartMaterials& materials);
     bool any_attached() const {
-        return m_leaf_attached || m_curve_attached || m_bone_attached || m_joint_attached;
+        return m_leaf_attached || m_bark_attached || m_bone_attached || m_joint_attached;
     }
 
     bool ground_hit(const Vec3f& org, const Vec3f& dir, float tfar, float& t) const;
     float ground_first(const Vec3f& org, const Vec3f& dir, float tfar, Hit& hit) const;
-    bool embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng, Hit& hit) const;
+    // u, v: Embree's hit coordinates; time: the ray's instant (the bark's normal moves with it).
+    bool embree_hit(unsigned geom_id, unsigned prim_id, float t, const Vec3f& ng, float u, float v,
+                    float time, Hit& hit) const;
 
     const Device& m_device;
     RTCScene m_scene = nullptr;
     RTCGeometry m_leaf_geom = nullptr;
-    bool m_leaf_attached = false, m_curve_attached = false;
+    bool m_leaf_attached = false, m_bark_attached = false;
     std::size_t m_leaf_capacity = 0;
     std::uint64_t m_static_hash = 0;
     bool m_has_static = false;
     float m_ground_height = 0.0f, m_ground_half = 0.0f;  // half-extent 0 = no ground
     int m_ground_material = 0;
-    std::vector<int> m_segment_material;  // curve primID -> material
+    BarkMesh m_bark;  // trunks and branches (quad primID -> material, smooth normals)
     bool m_bone_attached = false, m_joint_attached = false;
     std::vector<int> m_bone_material, m_joint_material;  // performer primID -> material
     std::vector<LeafRecord> m_leaf_records;

@@ -66,12 +66,22 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         const Vec3f p = org + dir * hit.t;
         const Vec3f wo = -dir;
         const Vec3f n = glm::dot(hit.ng, wo) >= 0.0f ? hit.ng : -hit.ng;  // faces the incoming ray
+        // The shading normal on n's side; where the view grazes the mesh so that wo falls below
+        // it (a silhouette facet), the facet's own normal.
+        Vec3f ns = glm::dot(hit.ns, n) >= 0.0f ? hit.ns : -hit.ns;
+        if (!(glm::dot(ns, wo) > 0.0f)) ns = n;
+        const bool smooth = ns != n;
+        // With a smooth normal, a direction must lie on the same side of the facet as of the
+        // shading normal, or the ray would start inside the tube (no light can come that way).
+        auto consistent = [&](const Vec3f& wi) {
+            return !smooth || ((glm::dot(wi, n) > 0.0f) == (glm::dot(wi, ns) > 0.0f));
+        };
         const MaterialParams& mat = m_materials[static_cast<std::size_t>(hit.material)];
-        const Bsdf bsdf(mat, hit.part == HitPart::Leaf ? hit.albedo : mat.base_color, n);
+        const Bsdf bsdf(mat, hit.part == HitPart::Leaf ? hit.albedo : mat.base_color, ns);
         if (depth == 0) {
             out.hit = true;
             out.albedo = bsdf.albedo();
-            out.normal = n;
+            out.normal = ns;
             out.depth = hit.t * glm::dot(dir, view_axis);
         }
         // The vertex's four pairs of sampler.h at fixed dimensions; a pair no strategy uses here
@@ -97,7 +107,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         if (use_nee) {
             Vec3f nee(0.0f);
             auto add_light = [&](const LightSample& ls, bool is_sun) {
-                if (!(ls.pdf > 0.0f)) return;
+                if (!(ls.pdf > 0.0f) || !consistent(ls.wi)) return;
                 const Vec3f f = bsdf.eval(wo, ls.wi);
                 if (f.r <= 0.0f && f.g <= 0.0f && f.b <= 0.0f) return;
                 ++out.rays;
@@ -120,7 +130,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         if (last && mode != LightSampling::BsdfOnly) break;
 
         BsdfSample bs;
-        if (!bsdf.sample(wo, u_lobe, u_bsdf, bs)) break;
+        if (!bsdf.sample(wo, u_lobe, u_bsdf, bs) || !consistent(bs.wi)) break;
         beta *= bs.weight;
         prev_bsdf_pdf = bs.pdf;
         org = offset_origin(p, n, bs.wi);
