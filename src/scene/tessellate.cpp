@@ -1,6 +1,7 @@
 #include "scene/tessellate.h"
 
 #include <cmath>
+#include <vector>
 
 #include "scene/hermite.h"
 
@@ -20,6 +21,12 @@ void tube(const std::vector<Vec3f>& centres, const std::vector<Vec3f>& tangents,
     const int rings = static_cast<int>(centres.size());
     const auto base = static_cast<std::uint32_t>(mesh.positions.size());
     Vec3f n = any_orthogonal(tangents[0]);
+    std::vector<float> cos_phi(static_cast<std::size_t>(sides)), sin_phi(cos_phi.size());
+    for (int s = 0; s < sides; ++s) {  // the same angles on every ring
+        const float phi = static_cast<float>(2.0 * kPi * s / sides);
+        cos_phi[static_cast<std::size_t>(s)] = std::cos(phi);
+        sin_phi[static_cast<std::size_t>(s)] = std::sin(phi);
+    }
     for (int r = 0; r < rings; ++r) {
         const Vec3f t = tangents[r];
         // Rotation-minimising frame (projection method): n <- normalize(n - (n·t) t).
@@ -27,8 +34,8 @@ void tube(const std::vector<Vec3f>& centres, const std::vector<Vec3f>& tangents,
         n = glm::length(m) > 1e-6f ? glm::normalize(m) : any_orthogonal(t);
         const Vec3f b = glm::cross(t, n);
         for (int s = 0; s < sides; ++s) {
-            const float phi = static_cast<float>(2.0 * kPi * s / sides);
-            const Vec3f dir = std::cos(phi) * n + std::sin(phi) * b;
+            const Vec3f dir =
+                cos_phi[static_cast<std::size_t>(s)] * n + sin_phi[static_cast<std::size_t>(s)] * b;
             mesh.positions.push_back(centres[r] + radii[r] * dir);
             mesh.normals.push_back(dir);
         }
