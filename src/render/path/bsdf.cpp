@@ -14,13 +14,12 @@ Vec3f cosine_hemisphere(Vec2f u) {
     const float a = 2.0f * u.x - 1.0f, b = 2.0f * u.y - 1.0f;
     float r = 0.0f, turns = 0.0f;  // φ = 2π·turns
     if (a != 0.0f || b != 0.0f) {
-        if (a * a > b * b) {
-            r = a;
-            turns = 0.125f * (b / a);  // φ = (π/4)(b/a)
-        } else {
-            r = b;
-            turns = 0.25f - 0.125f * (a / b);  // φ = π/2 - (π/4)(a/b)
-        }
+        // φ = (π/4)(b/a) where |a| > |b|, else π/2 - (π/4)(a/b): one division of selected
+        // operands, no branch (which half is random: a misprediction every other sample).
+        const bool a_major = a * a > b * b;
+        r = select(a_major, a, b);
+        const float ratio = select(a_major, b, a) / r;
+        turns = select(a_major, 0.125f * ratio, 0.25f - 0.125f * ratio);
     }
     float sin_p, cos_p;
     sincos_turns(turns, sin_p, cos_p);

@@ -7,7 +7,9 @@
 //    time by CPU, and the two may differ in the last bit. These polynomials are plain float
 //    arithmetic, compiled without contraction (-ffp-contract=off), so every x86-64 CPU gives
 //    the same bits.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace iamatree::render {
 
@@ -24,24 +26,16 @@ inline void sincos_turns(float turns, float& s, float& c) {
                           x2 * (1.0f / 120.0f + x2 * (-1.0f / 5040.0f + x2 * (1.0f / 362880.0f)))));
     const float cx =
         1.0f + x2 * (-0.5f + x2 * (1.0f / 24.0f + x2 * (-1.0f / 720.0f + x2 * (1.0f / 40320.0f))));
-    switch (static_cast<int>(q - 4.0f * std::floor(q * 0.25f))) {  // quadrant 0..3
-        case 0:
-            s = sx;
-            c = cx;
-            break;
-        case 1:
-            s = cx;
-            c = -sx;
-            break;
-        case 2:
-            s = -sx;
-            c = -cx;
-            break;
-        default:
-            s = -cx;
-            c = sx;
-            break;
-    }
+    // Quadrant 0..3 selects (s, c) among (sx, cx), (cx, -sx), (-sx, -cx), (-cx, sx): done with
+    // bit operations, not a switch, since the quadrant is random (a misprediction 3 times in 4).
+    // Swapping and negating are exact, so the bits are those of the switch.
+    const auto quadrant =
+        static_cast<std::uint32_t>(static_cast<int>(q - 4.0f * std::floor(q * 0.25f)));
+    const std::uint32_t bs = std::bit_cast<std::uint32_t>(sx),
+                        bc = std::bit_cast<std::uint32_t>(cx);
+    const std::uint32_t swap = (bs ^ bc) & (0u - (quadrant & 1u));  // odd quadrant: swap
+    s = std::bit_cast<float>((bs ^ swap) ^ ((quadrant & 2u) << 30));
+    c = std::bit_cast<float>((bc ^ swap) ^ (((quadrant + 1u) & 2u) << 30));
 }
 
 }  // namespace iamatree::render

@@ -7,8 +7,11 @@
 // kBins steps over [0, radius] (mirrored for negative offsets), i.e. the filter as a histogram
 // of radius/1024 px bins; its inverse CDF is tabulated at 4096 points.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "image/filter.h"
+#include "render/path/shading_math.h"
 
 namespace iamatree::render {
 
@@ -21,14 +24,16 @@ public:
     // u < 1/2 covers [-radius, 0], u >= 1/2 covers [0, radius). A lookup and a lerp in the
     // tabulated inverse CDF: a binary search here cost ~15 % of a frame (branch misses).
     float sample(float u) const {
+        // The side is random per sample, so it is selected without branches (select, sign bit).
         const bool negative = u < 0.5f;
         const float v =
-            negative ? 1.0f - 2.0f * u : 2.0f * u - 1.0f;  // mass from the centre outwards
+            select(negative, 1.0f - 2.0f * u, 2.0f * u - 1.0f);  // mass from the centre outwards
         const float t = v * static_cast<float>(kInverse);
         const int j = std::min(static_cast<int>(t), kInverse - 1);
         const float x =
             m_inverse[j] + (m_inverse[j + 1] - m_inverse[j]) * (t - static_cast<float>(j));
-        return negative ? -x : x;
+        return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) ^
+                                    (static_cast<std::uint32_t>(negative) << 31));  // ±x
     }
 
 private:

@@ -1,6 +1,8 @@
 #pragma once
 // Small float helpers shared by the BSDFs and the lights (one definition, inlined in the hot loop).
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/math.h"
 
@@ -11,6 +13,15 @@ inline constexpr float kInvPi = 1.0f / kPiF;
 
 // Rec.709 luminance of a linear RGB triple (Russian roulette, sampling weights).
 inline float luminance(const Vec3f& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+// c ? a : b without a branch, for conditions that are random per sample (a branch would be
+// mispredicted about half the time; GCC keeps a plain ?: on floats as a branch). Exact: the
+// result is one of the two operands, bit for bit.
+inline float select(bool c, float a, float b) {
+    const std::uint32_t m = 0u - static_cast<std::uint32_t>(c);
+    return std::bit_cast<float>((std::bit_cast<std::uint32_t>(a) & m) |
+                                (std::bit_cast<std::uint32_t>(b) & ~m));
+}
 
 // Branch-free orthonormal basis around unit n (Duff et al. 2017, "Building an Orthonormal Basis,
 // Revisited"): t, b, n right-handed.
