@@ -16,6 +16,8 @@ public:
     Camera(const scene::Camera& desc, int width, int height);
     // film_xy in pixels; lens_uv in [0,1)² (ignored for a pinhole).
     CameraRay generate(Vec2f film_xy, Vec2f lens_uv) const;
+    // A thin lens (aperture > 0): only then does generate() read lens_uv.
+    bool has_lens() const { return m_lens_radius > 0.0f; }
 
     Vec3f position() const { return m_position; }
     Vec3f forward() const { return m_forward; }

@@ -66,7 +66,9 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds);
             const Vec2f u = sampler.next2();
             const float dx = filter.sample(u.x), dy = filter.sample(u.y);
-            const Vec2f lens = sampler.next2();
+            // A pinhole ignores the lens pair: not drawn (the path's dimensions are fixed by
+            // set_dimension, so skipping it moves nothing).
+            const Vec2f lens = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
             rays[j] = camera.generate(
                 {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy}, lens);
             if (s.motion_blur) rays[j].time = shutter_instant(s.shutter_curve, sampler.time());
