@@ -88,8 +88,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         }
         sampler.set_dimension(base + 4);
         const Vec2f u_bsdf = sampler.next2();
-        const float u_lobe = sampler.next();
-        const float u_rr = sampler.next();
+        const float u_lobe = sampler.next();  // base + 6; the roulette's base + 7 only if used
         const bool last = depth + 1 >= m_settings.max_depth;
 
         // Next-event estimation: one sun and one sky sample. At the last vertex no BSDF ray
@@ -135,7 +134,8 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         }
         if (depth >= 2) {  // Russian roulette: continue with p = min(0.95, max β), β /= p
             const float q = std::min(0.95f, std::max(beta.r, std::max(beta.g, beta.b)));
-            if (u_rr >= q) break;
+            sampler.set_dimension(base + 7);
+            if (sampler.next() >= q) break;
             beta /= q;
         }
     }

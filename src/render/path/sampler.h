@@ -31,6 +31,15 @@ inline constexpr std::uint32_t reverse_bits(std::uint32_t x) {  // bits within b
     x = ((x >> 4) & 0x0F0F0F0Fu) | ((x & 0x0F0F0F0Fu) << 4);
     return __builtin_bswap32(x);
 }
+// reverse_bits of both halves of a 64-bit word in one pass (the 64-bit bswap also swaps the
+// halves back): the two coordinates of a pair for the price of one reversal.
+inline constexpr std::uint64_t reverse_bits_halves(std::uint64_t x) {
+    x = ((x >> 1) & 0x5555555555555555ull) | ((x & 0x5555555555555555ull) << 1);
+    x = ((x >> 2) & 0x3333333333333333ull) | ((x & 0x3333333333333333ull) << 2);
+    x = ((x >> 4) & 0x0F0F0F0F0F0F0F0Full) | ((x & 0x0F0F0F0F0F0F0F0Full) << 4);
+    x = __builtin_bswap64(x);
+    return (x >> 32) | (x << 32);
+}
 // Laine-Karras style hash in which every output bit depends only on the same or lower input
 // bits: applied to bit-reversed values, reverse(LK(reverse(x))) is a nested uniform (Owen)
 // scramble.
@@ -119,8 +128,7 @@ public:
         }
         std::uint32_t seed_index, seed_x, seed_y;
         SobolSeeds::seeds(m_pixel_key, kTimePair, seed_index, seed_x, seed_y);
-        const std::uint32_t i =
-            sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
+        const std::uint32_t i = shuffled_index(seed_index);
         return sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
     }
     static constexpr std::uint32_t kTimePair = 0x7FFFFFFFu;
@@ -143,8 +151,8 @@ public:
 private:
     // Sobol dimensions: the first kSobolDims, for sample indices that fit the 32-bit sequence.
     bool is_sobol(std::uint32_t d) const { return d < kSobolDims && m_sample <= 0xFFFFFFFFu; }
-    void sobol_pair(std::uint32_t pair, float& x, float& y) const {
-        std::uint32_t seed_index, seed_x, seed_y;
+    void pair_seeds(std::uint32_t pair, std::uint32_t& seed_index, std::uint32_t& seed_x,
+                    std::uint32_t& seed_y) const {
         if (m_seeds) {
             seed_index = m_seeds->index[pair];
             seed_x = m_seeds->x[pair];
@@ -152,14 +160,24 @@ private:
         } else {
             SobolSeeds::seeds(m_pixel_key, pair, seed_index, seed_x, seed_y);
         }
-        // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto
-        // an aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
-        // (Owen scrambles written out, with the reversals shared: m_reversed_sample is reverse(k).)
-        const std::uint32_t i =
-            sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
-        x = sobol::to_unit(sobol::reverse_bits(sobol::laine_karras(i, seed_x)));
-        y = sobol::to_unit(
-            sobol::reverse_bits(sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)));
+    }
+    // Shuffle: a nested scramble of the index maps each aligned block of 2^m indices onto an
+    // aligned block, so the first 2^m samples stay a net; then scramble each coordinate.
+    // (Owen scrambles written out, with the reversals shared: m_reversed_sample is reverse(k).)
+    std::uint32_t shuffled_index(std::uint32_t seed_index) const {
+        return sobol::reverse_bits(sobol::laine_karras(m_reversed_sample, seed_index));
+    }
+    void sobol_pair(std::uint32_t pair, float& x, float& y) const {
+        std::uint32_t seed_index, seed_x, seed_y;
+        pair_seeds(pair, seed_index, seed_x, seed_y);
+        const std::uint32_t i = shuffled_index(seed_index);
+        // Both coordinates' final reversals in one 64-bit pass: x in the low half, y in the high.
+        const std::uint64_t r = sobol::reverse_bits_halves(
+            sobol::laine_karras(i, seed_x) | static_cast<std::uint64_t>(sobol::laine_karras(
+                                                 sobol::reversed_second_dimension(i), seed_y))
+                                                 << 32);
+        x = sobol::to_unit(static_cast<std::uint32_t>(r));
+        y = sobol::to_unit(static_cast<std::uint32_t>(r >> 32));
     }
 
     float value(std::uint32_t d) {
@@ -169,12 +187,14 @@ private:
                                           (d + 1) * 0xd1b54a32d192ed03ULL);
             return static_cast<float>(h >> 40) * 0x1p-24f;
         }
-        const std::uint32_t pair = d >> 1;
-        if (pair != m_pair) {  // single dimensions: cache the pair for its other half
-            sobol_pair(pair, m_pair_value[0], m_pair_value[1]);
-            m_pair = pair;
-        }
-        return m_pair_value[d & 1u];
+        // A single dimension: only its own coordinate of the pair (the integrator draws the
+        // lobe choice alone at the Sobol vertices; the roulette half is never used there).
+        std::uint32_t seed_index, seed_x, seed_y;
+        pair_seeds(d >> 1, seed_index, seed_x, seed_y);
+        const std::uint32_t i = shuffled_index(seed_index);
+        return sobol::to_unit(sobol::reverse_bits(
+            (d & 1u) ? sobol::laine_karras(sobol::reversed_second_dimension(i), seed_y)
+                     : sobol::laine_karras(i, seed_x)));
     }
 
     std::uint64_t m_pixel_key = 0;
@@ -182,8 +202,6 @@ private:
     const SobolSeeds* m_seeds = nullptr;
     std::uint32_t m_reversed_sample = 0;
     std::uint32_t m_dim = 0;
-    std::uint32_t m_pair = 0xFFFFFFFFu;  // pair whose values are cached
-    float m_pair_value[2] = {0.0f, 0.0f};
 };
 
 }  // namespace iamatree::render
