@@ -3,9 +3,12 @@
 // frame with our path tracer (2 threads) and prints the stats; bench/render_anchor.sh then runs
 // Embree's pathtracer tutorial on the .ecs in the same run.
 //   usage: render_anchor DIR [--spp N] [--res WxH] [--frames N] [--sky auto|nee|bsdf] [--stem NAME]
+//                            [--threads N]
 //   (--spp: e.g. a high-spp reference for noise measurements; --res: e.g. a small frame for
 //   callgrind instruction counts, which do not depend on the machine's load; --frames: timed frames
-//   after the warm-up; --sky: the renderer's sky sampling strategy; --stem: output image names)
+//   after the warm-up; --sky: the renderer's sky sampling strategy; --stem: output image names;
+//   --threads: 1 gives a CPU time free of TBB workers spinning between tiles, the figure to
+//   compare two builds by on a loaded machine; the anchor itself is 2 threads)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,12 +26,12 @@ int main(int argc, char** argv) {
     auto usage = [] {
         std::fprintf(stderr,
                      "usage: render_anchor DIR [--spp N] [--res WxH] [--frames N] [--sky "
-                     "auto|nee|bsdf] [--stem NAME]\n");
+                     "auto|nee|bsdf] [--stem NAME] [--threads N]\n");
         return 2;
     };
     if (argc < 2) return usage();
     const std::string dir = argv[1];
-    int spp = 0, frames = 3, width = 0, height = 0;
+    int spp = 0, frames = 3, width = 0, height = 0, threads = 0;
     std::string stem = "anchor_iamatree";
     render::RendererOptions options;
     for (int i = 2; i < argc; i += 2) {
@@ -40,6 +43,7 @@ int main(int argc, char** argv) {
             frames = std::atoi(value.c_str());
         else if (key == "--res" && std::sscanf(value.c_str(), "%dx%d", &width, &height) == 2 &&
                  width > 0 && height > 0) {
+        } else if (key == "--threads" && (threads = std::atoi(value.c_str())) > 0) {
         } else if (key == "--stem")
             stem = value;
         else if (key == "--sky" && value == "auto")
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
     try {
         scene::Scene s = bench::anchor_scene();
         if (spp > 0) s.render.spp = spp;
+        if (threads > 0) s.render.threads = threads;
         if (width > 0) {
             s.render.width = width;
             s.render.height = height;
@@ -78,11 +83,11 @@ int main(int argc, char** argv) {
         }
         const double cpu_per_frame = (bench::process_cpu_seconds() - cpu0) / frames;
         std::printf(
-            "iamatree: %dx%d %d spp, %zu leaves, 2 threads: render %.3f s (best of %d), CPU %.3f "
+            "iamatree: %dx%d %d spp, %zu leaves, %d threads: render %.3f s (best of %d), CPU %.3f "
             "s/frame, "
             "%.2f Mrays/s, %llu rays, BVH %.2f ms, non-finite %llu\n",
-            s.render.width, s.render.height, s.render.spp, g.leaves.size(), best_stats.render_s,
-            frames, cpu_per_frame, best_stats.mrays_per_s,
+            s.render.width, s.render.height, s.render.spp, g.leaves.size(), s.render.threads,
+            best_stats.render_s, frames, cpu_per_frame, best_stats.mrays_per_s,
             static_cast<unsigned long long>(best_stats.rays), best_stats.bvh_build_ms,
             static_cast<unsigned long long>(best_stats.nonfinite_samples));
         image::ExrMetadata md = r.metadata(0, best_stats);
