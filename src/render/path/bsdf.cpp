@@ -235,13 +235,14 @@ Vec3f Bsdf::diffuse_f(const Vec3f& wo, const Vec3f& wi) const {
            m_ms * (kInvPi * std::max(1e-7f, 1.0f - eo) * std::max(1e-7f, 1.0f - ei));
 }
 
-Vec3f Bsdf::spec_f(const Vec3f& wo, const Vec3f& wi) const {
+Vec3f Bsdf::spec_f(const BsdfOutgoing& o, const Vec3f& wi) const {
+    const Vec3f& wo = o.local;
     if (wi.z < 1e-7f || wo.z < 1e-7f) return Vec3f(0.0f);  // G2 → 0; avoids 0/0 at the horizon
     const Vec3f h = glm::normalize(wo + wi);
     const float a2 = m_alpha * m_alpha;
     const float cos_oh = glm::dot(wo, h);
     // Height-correlated Smith G2 = 1 / (1 + Λ(wo) + Λ(wi)) (Heitz 2014).
-    const float g2 = 1.0f / (1.0f + smith_lambda(wo.z, a2) + smith_lambda(wi.z, a2));
+    const float g2 = 1.0f / (1.0f + o.lambda + smith_lambda(wi.z, a2));
     const float dg = ggx_d(h.z, a2) * g2 / (4.0f * wo.z * wi.z);
     Vec3f F = m_spec_color * schlick(m_f0, cos_oh);
     if (m_metal > 0.0f) {  // F82-tint Schlick, clamped to [0, 1]
@@ -253,8 +254,26 @@ Vec3f Bsdf::spec_f(const Vec3f& wo, const Vec3f& wi) const {
     return F * dg;
 }
 
-Vec3f Bsdf::eval(const Vec3f& wo_w, const Vec3f& wi_w) const {
-    const float cos_o = glm::dot(wo_w, m_n), cos_i = glm::dot(wi_w, m_n);
+BsdfOutgoing Bsdf::outgoing(const Vec3f& wo_w) const {
+    BsdfOutgoing o;
+    o.world = wo_w;
+    o.local.z = glm::dot(wo_w, m_n);
+    if ((!m_has_spec && !m_rough) || o.local.z <= 0.0f) return o;  // the queries need no more
+    o.local = to_local(wo_w);
+    const float cos_o = o.local.z;
+    o.p_spec = spec_probability(cos_o);
+    if (m_spec_weight > 0.0f) o.layer = 1.0f - m_spec_weight * schlick(m_f0, cos_o);
+    if (m_has_spec) {
+        const float a2 = m_alpha * m_alpha;
+        o.lambda = smith_lambda(cos_o, a2);
+        o.g1 = smith_g1(cos_o, a2);
+    }
+    if (m_metal > 0.0f) o.metal_e_ss = metal_albedo_ss(cos_o);
+    return o;
+}
+
+Vec3f Bsdf::eval(const BsdfOutgoing& o, const Vec3f& wi_w) const {
+    const float cos_o = o.local.z, cos_i = glm::dot(wi_w, m_n);
     if (cos_o <= 0.0f) return Vec3f(0.0f);
     if (!m_has_spec && !m_rough) {  // Lambert / plain sheet, the common case: no local frame needed
         if (cos_i < 0.0f)
@@ -263,50 +282,48 @@ Vec3f Bsdf::eval(const Vec3f& wo_w, const Vec3f& wi_w) const {
     }
     if (cos_i < 0.0f) {
         if (m_kind != BsdfKind::Leaf) return Vec3f(0.0f);
-        const float layer =
-            m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, cos_o) : 1.0f;
-        return m_transmit * (layer * -cos_i * kInvPi);
+        return m_transmit * (o.layer * -cos_i * kInvPi);
     }
     if (cos_i == 0.0f) return Vec3f(0.0f);
-    return eval_local(to_local(wo_w), to_local(wi_w));
+    return eval_local(o, to_local(wi_w));
 }
 
-Vec3f Bsdf::eval_local(const Vec3f& wo, const Vec3f& wi) const {
-    const float layer = m_spec_weight > 0.0f ? 1.0f - m_spec_weight * schlick(m_f0, wo.z) : 1.0f;
+Vec3f Bsdf::eval_local(const BsdfOutgoing& o, const Vec3f& wi) const {
+    const float layer = o.layer;
     if (wi.z < 0.0f)
         return m_kind == BsdfKind::Leaf ? m_transmit * (layer * -wi.z * kInvPi) : Vec3f(0.0f);
     if (wi.z == 0.0f) return Vec3f(0.0f);
-    Vec3f f = diffuse_f(wo, wi) * layer;
-    if (m_has_spec) f += spec_f(wo, wi);
-    if (m_metal > 0.0f)
-        f += m_metal_ms * ((1.0f - metal_albedo_ss(wo.z)) * (1.0f - metal_albedo_ss(wi.z)));
+    Vec3f f = diffuse_f(o.local, wi) * layer;
+    if (m_has_spec) f += spec_f(o, wi);
+    if (m_metal > 0.0f) f += m_metal_ms * ((1.0f - o.metal_e_ss) * (1.0f - metal_albedo_ss(wi.z)));
     return f * wi.z;
 }
 
-float Bsdf::pdf(const Vec3f& wo_w, const Vec3f& wi_w) const {
-    const float cos_o = glm::dot(wo_w, m_n), cos_i = glm::dot(wi_w, m_n);
+float Bsdf::pdf(const BsdfOutgoing& o, const Vec3f& wi_w) const {
+    const float cos_o = o.local.z, cos_i = glm::dot(wi_w, m_n);
     if (cos_o <= 0.0f) return 0.0f;
-    const float p_spec = spec_probability(cos_o);
+    const float p_spec = o.p_spec;
     if (cos_i < 0.0f)
         return m_kind == BsdfKind::Leaf ? (1.0f - p_spec) * m_p_transmit * -cos_i * kInvPi : 0.0f;
     if (cos_i == 0.0f) return 0.0f;
-    return pdf_reflect(cos_o, cos_i, glm::dot(glm::normalize(wo_w + wi_w), m_n), p_spec);
+    return pdf_reflect(o, cos_i, glm::dot(glm::normalize(o.world + wi_w), m_n));
 }
 
-float Bsdf::pdf_reflect(float cos_o, float cos_i, float cos_h, float p_spec) const {
+float Bsdf::pdf_reflect(const BsdfOutgoing& o, float cos_i, float cos_h) const {
+    const float p_spec = o.p_spec;
     float p = (1.0f - p_spec) * (1.0f - m_p_transmit) * cos_i * kInvPi;
     if (p_spec > 0.0f) {
         // Visible normals: pdf(wi) = D_wo(h) / (4 wo·h) = G1(wo) D(h) / (4 cosθo)
         const float a2 = m_alpha * m_alpha;
-        p += p_spec * smith_g1(cos_o, a2) * ggx_d(cos_h, a2) / (4.0f * cos_o);
+        p += p_spec * o.g1 * ggx_d(cos_h, a2) / (4.0f * o.local.z);
     }
     return p;
 }
 
-bool Bsdf::sample(const Vec3f& wo_w, float u0, Vec2f u, BsdfSample& out) const {
+bool Bsdf::sample(const BsdfOutgoing& o, float u0, Vec2f u, BsdfSample& out) const {
     // Lambert / plain sheet: weight = ρ/(lobe probability), no eval/pdf.
     if (!m_has_spec && !m_rough) {
-        if (!(glm::dot(wo_w, m_n) > 0.0f)) return false;
+        if (!(o.local.z > 0.0f)) return false;
         Vec3f wi = cosine_hemisphere(u);
         if (wi.z == 0.0f) return false;
         float p_lobe = 1.0f - m_p_transmit;
@@ -322,10 +339,10 @@ bool Bsdf::sample(const Vec3f& wo_w, float u0, Vec2f u, BsdfSample& out) const {
         out.weight = rho / p_lobe;
         return true;
     }
-    const Vec3f wo = to_local(wo_w);
+    const Vec3f& wo = o.local;
     if (wo.z <= 0.0f) return false;
     Vec3f wi;
-    const float p_spec = spec_probability(wo.z);
+    const float p_spec = o.p_spec;
     if (u0 < p_spec) {
         const Vec3f h = sample_vndf(wo, m_alpha, u);
         wi = 2.0f * glm::dot(wo, h) * h - wo;
@@ -340,10 +357,10 @@ bool Bsdf::sample(const Vec3f& wo_w, float u0, Vec2f u, BsdfSample& out) const {
     if (wi.z == 0.0f) return false;
     // pdf and f from the local directions, with the lobe probability already at hand.
     out.pdf = wi.z < 0.0f ? (1.0f - p_spec) * m_p_transmit * -wi.z * kInvPi
-                          : pdf_reflect(wo.z, wi.z, glm::normalize(wo + wi).z, p_spec);
+                          : pdf_reflect(o, wi.z, glm::normalize(wo + wi).z);
     if (!(out.pdf > 0.0f)) return false;
     out.wi = to_world(wi);
-    out.weight = eval_local(wo, wi) / out.pdf;
+    out.weight = eval_local(o, wi) / out.pdf;
     return true;
 }
 

@@ -53,15 +53,36 @@ struct BsdfSample {
     float pdf = 0.0f;
 };
 
+// What every query of one vertex's BSDF shares: the terms that depend on wo alone (the
+// vertex's NEE eval and pdf and its BSDF sample all use the same wo). Bsdf::outgoing makes it;
+// the queries give the same bits as computing each term where it is used.
+struct BsdfOutgoing {
+    Vec3f world{0.0f};        // wo
+    Vec3f local{0.0f};        // wo in the shading frame, z = cosθo (all of it only for the general
+                              // path: Lambert / plain sheet needs only z)
+    float p_spec = 0.0f;      // probability of sampling a GGX lobe
+    float layer = 1.0f;       // 1 - w_s F(cosθo): what the dielectric layer lets through
+    float lambda = 0.0f;      // Smith Λ(wo)
+    float g1 = 0.0f;          // Smith G1(wo)
+    float metal_e_ss = 0.0f;  // E(μo) of the metal's GGX lobe
+};
+
 class Bsdf {
 public:
     // n: unit shading normal facing wo (the direction back towards the previous vertex).
     Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n);
+    BsdfOutgoing outgoing(const Vec3f& wo) const;
     // f·|cosθi| for world directions wo, wi.
-    Vec3f eval(const Vec3f& wo, const Vec3f& wi) const;
-    float pdf(const Vec3f& wo, const Vec3f& wi) const;
+    Vec3f eval(const BsdfOutgoing& wo, const Vec3f& wi) const;
+    float pdf(const BsdfOutgoing& wo, const Vec3f& wi) const;
     // u0 picks the lobe, (u1, u2) the direction. Returns false if no direction was produced.
-    bool sample(const Vec3f& wo, float u0, Vec2f u, BsdfSample& out) const;
+    bool sample(const BsdfOutgoing& wo, float u0, Vec2f u, BsdfSample& out) const;
+    // The same for a single query.
+    Vec3f eval(const Vec3f& wo, const Vec3f& wi) const { return eval(outgoing(wo), wi); }
+    float pdf(const Vec3f& wo, const Vec3f& wi) const { return pdf(outgoing(wo), wi); }
+    bool sample(const Vec3f& wo, float u0, Vec2f u, BsdfSample& out) const {
+        return sample(outgoing(wo), u0, u, out);
+    }
     // Albedo AOV: diffuse reflection + transmission + metal F0.
     Vec3f albedo() const { return m_diffuse + m_transmit + m_metal_f0 * m_metal; }
 
@@ -71,10 +92,10 @@ private:
     }
     Vec3f to_world(const Vec3f& v) const { return m_t * v.x + m_b * v.y + m_n * v.z; }
     float spec_probability(float cos_o) const;
-    Vec3f eval_local(const Vec3f& wo, const Vec3f& wi) const;  // general path, wo.z > 0
-    float pdf_reflect(float cos_o, float cos_i, float cos_h, float p_spec) const;  // cos_i > 0
-    Vec3f spec_f(const Vec3f& wo, const Vec3f& wi) const;     // both GGX lobes, without cosθi
-    Vec3f diffuse_f(const Vec3f& wo, const Vec3f& wi) const;  // f_r (Lambert or EON), wi.z > 0
+    Vec3f eval_local(const BsdfOutgoing& wo, const Vec3f& wi) const;  // general path, wo.z > 0
+    float pdf_reflect(const BsdfOutgoing& wo, float cos_i, float cos_h) const;  // cos_i > 0
+    Vec3f spec_f(const BsdfOutgoing& wo, const Vec3f& wi) const;  // both GGX lobes, no cosθi
+    Vec3f diffuse_f(const Vec3f& wo, const Vec3f& wi) const;      // f_r (Lambert or EON), wi.z > 0
     BsdfKind m_kind;
     bool m_has_spec = false;  // a GGX lobe (dielectric layer or metal) is present
     bool m_rough = false;     // EON instead of Lambert

@@ -74,6 +74,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
             out.normal = n;
             out.depth = hit.t * glm::dot(dir, view_axis);
         }
+        const BsdfOutgoing bsdf_wo = bsdf.outgoing(wo);  // shared by the NEE queries and sample
         // The vertex's four pairs of sampler.h at fixed dimensions; a pair no strategy uses here
         // (the sky's, when the sky has no NEE) is not computed.
         const std::uint32_t base = kCameraDims + kVertexDims * static_cast<std::uint32_t>(depth);
@@ -97,14 +98,14 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
             Vec3f nee(0.0f);
             auto add_light = [&](const LightSample& ls, bool is_sun) {
                 if (!(ls.pdf > 0.0f)) return;
-                const Vec3f f = bsdf.eval(wo, ls.wi);
+                const Vec3f f = bsdf.eval(bsdf_wo, ls.wi);
                 if (f.r <= 0.0f && f.g <= 0.0f && f.b <= 0.0f) return;
                 ++out.rays;
                 if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf, camera_ray.time))
                     return;
                 float w = 1.0f;
                 if (mode == LightSampling::Mis && !last)
-                    w = power_heuristic(ls.pdf, bsdf.pdf(wo, ls.wi));
+                    w = power_heuristic(ls.pdf, bsdf.pdf(bsdf_wo, ls.wi));
                 // A sky sample inside the sun disc still counts as sky: the two are separate
                 // lights.
                 (void)is_sun;
@@ -119,7 +120,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         if (last && mode != LightSampling::BsdfOnly) break;
 
         BsdfSample bs;
-        if (!bsdf.sample(wo, u_lobe, u_bsdf, bs)) break;
+        if (!bsdf.sample(bsdf_wo, u_lobe, u_bsdf, bs)) break;
         beta *= bs.weight;
         prev_bsdf_pdf = bs.pdf;
         org = offset_origin(p, n, bs.wi);
