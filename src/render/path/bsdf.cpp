@@ -9,8 +9,10 @@
 namespace iamatree::render {
 namespace {
 
-// Cosine-weighted hemisphere (Malley): concentric disc mapped up; pdf = cosθ/π.
-Vec3f cosine_hemisphere(Vec2f u) {
+// Cosine-weighted hemisphere (Malley): concentric disc mapped up; pdf = cosθ/π. Inlined: as a
+// call, its Vec3f came back through the stack (two 4-byte stores read by one 8-byte load, a
+// store-forwarding stall that perf put on its `ret`).
+[[gnu::always_inline]] inline Vec3f cosine_hemisphere(Vec2f u) {
     const float a = 2.0f * u.x - 1.0f, b = 2.0f * u.y - 1.0f;
     float r = 0.0f, turns = 0.0f;  // φ = 2π·turns
     if (a != 0.0f || b != 0.0f) {

@@ -1,7 +1,10 @@
 #pragma once
 // Pinhole / thin-lens camera. Film coordinates: x right, y down, in pixels, (0,0) the top-left
 // corner of the image. Camera space: +X right, +Y up, looking down -Z (OpenGL/OpenEXR).
+#include <cmath>
+
 #include "core/math.h"
+#include "render/path/fast_trig.h"
 #include "scene/scene.h"
 
 namespace iamatree::render {
@@ -14,7 +17,9 @@ struct CameraRay {
 class Camera {
 public:
     Camera(const scene::Camera& desc, int width, int height);
-    // film_xy in pixels; lens_uv in [0,1)² (ignored for a pinhole).
+    // film_xy in pixels; lens_uv in [0,1)² (ignored for a pinhole). Inline (below): as a call,
+    // the returned ray went through memory and its copy into the packet stalled on store
+    // forwarding.
     CameraRay generate(Vec2f film_xy, Vec2f lens_uv) const;
     // A thin lens (aperture > 0): only then does generate() read lens_uv.
     bool has_lens() const { return m_lens_radius > 0.0f; }
@@ -32,5 +37,22 @@ private:
     int m_width = 1, m_height = 1;
     Mat4f m_world_to_camera{1.0f}, m_world_to_ndc{1.0f};
 };
+
+inline CameraRay Camera::generate(Vec2f film_xy, Vec2f lens_uv) const {
+    // Screen point on the plane at distance 1: sx, sy in [-1,1] scaled by tan(fov/2) (and aspect).
+    const float sx =
+        (2.0f * film_xy.x / static_cast<float>(m_width) - 1.0f) * m_tan_half_fov * m_aspect;
+    const float sy = (1.0f - 2.0f * film_xy.y / static_cast<float>(m_height)) * m_tan_half_fov;
+    Vec3f dir = m_forward + sx * m_right + sy * m_up;
+    if (m_lens_radius <= 0.0f) return {m_position, glm::normalize(dir)};
+    // Thin lens: aim at the point where the pinhole ray meets the focal plane (distance along
+    // the view axis = focus distance), from a uniformly sampled point on the lens disc.
+    const Vec3f focus = m_position + dir * m_focus_distance;  // dir has unit forward component
+    const float r = m_lens_radius * std::sqrt(lens_uv.x);
+    float sin_p, cos_p;
+    sincos_turns(lens_uv.y, sin_p, cos_p);
+    const Vec3f origin = m_position + r * cos_p * m_right + r * sin_p * m_up;
+    return {origin, glm::normalize(focus - origin)};
+}
 
 }  // namespace iamatree::render

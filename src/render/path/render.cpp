@@ -78,12 +78,15 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         }
         integrator.scene().intersect_packet(org, dir, count, first, found, time);
         for (int j = 0; j < count; ++j) {
-            PathResult res;
-            if (s.catcher && ShadowCatcher::takes(first[j], found[j]))
+            // trace's result initialises res in place (no copy of a just-stored struct, which
+            // stalled on store forwarding).
+            const bool caught = s.catcher && ShadowCatcher::takes(first[j], found[j]);
+            PathResult res = caught ? PathResult{}
+                                    : integrator.trace(rays[j], first[j], found[j], samplers[j],
+                                                       camera.forward());
+            if (caught)
                 res.catcher_alpha =
                     s.catcher->alpha(rays[j], first[j], found[j], samplers[j], res.rays);
-            else
-                res = integrator.trace(rays[j], first[j], found[j], samplers[j], camera.forward());
             stats.rays += res.rays;
             if (!finite3(res.radiance)) {
                 ++stats.nonfinite;
