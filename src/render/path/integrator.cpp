@@ -84,6 +84,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
             out.normal = ns;
             out.depth = hit.t * glm::dot(dir, view_axis);
         }
+        const BsdfOutgoing bsdf_wo = bsdf.outgoing(wo);  // shared by the NEE queries and sample
         // The vertex's four pairs of sampler.h at fixed dimensions; a pair no strategy uses here
         // (the sky's, when the sky has no NEE) is not computed.
         const std::uint32_t base = kCameraDims + kVertexDims * static_cast<std::uint32_t>(depth);
@@ -98,8 +99,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         }
         sampler.set_dimension(base + 4);
         const Vec2f u_bsdf = sampler.next2();
-        const float u_lobe = sampler.next();
-        const float u_rr = sampler.next();
+        const float u_lobe = sampler.next();  // base + 6; the roulette's base + 7 only if used
         const bool last = depth + 1 >= m_settings.max_depth;
 
         // Next-event estimation: one sun and one sky sample. At the last vertex no BSDF ray
@@ -108,14 +108,14 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
             Vec3f nee(0.0f);
             auto add_light = [&](const LightSample& ls, bool is_sun) {
                 if (!(ls.pdf > 0.0f) || !consistent(ls.wi)) return;
-                const Vec3f f = bsdf.eval(wo, ls.wi);
+                const Vec3f f = bsdf.eval(bsdf_wo, ls.wi);
                 if (f.r <= 0.0f && f.g <= 0.0f && f.b <= 0.0f) return;
                 ++out.rays;
                 if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf, camera_ray.time))
                     return;
                 float w = 1.0f;
                 if (mode == LightSampling::Mis && !last)
-                    w = power_heuristic(ls.pdf, bsdf.pdf(wo, ls.wi));
+                    w = power_heuristic(ls.pdf, bsdf.pdf(bsdf_wo, ls.wi));
                 // A sky sample inside the sun disc still counts as sky: the two are separate
                 // lights.
                 (void)is_sun;
@@ -130,7 +130,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         if (last && mode != LightSampling::BsdfOnly) break;
 
         BsdfSample bs;
-        if (!bsdf.sample(wo, u_lobe, u_bsdf, bs) || !consistent(bs.wi)) break;
+        if (!bsdf.sample(bsdf_wo, u_lobe, u_bsdf, bs) || !consistent(bs.wi)) break;
         beta *= bs.weight;
         prev_bsdf_pdf = bs.pdf;
         org = offset_origin(p, n, bs.wi);
@@ -145,7 +145,8 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         }
         if (depth >= 2) {  // Russian roulette: continue with p = min(0.95, max β), β /= p
             const float q = std::min(0.95f, std::max(beta.r, std::max(beta.g, beta.b)));
-            if (u_rr >= q) break;
+            sampler.set_dimension(base + 7);
+            if (sampler.next() >= q) break;
             beta /= q;
         }
     }
