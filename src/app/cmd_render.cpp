@@ -29,7 +29,8 @@ int run_render(const RenderOptions& o) {
         std::printf("%s\n", scene::format_frame_range(plan.frames).c_str());
         return 0;
     }
-    FrameRenderer renderer(plan.scene);  // render.renderer: path tracer or raster
+    // render.renderer: path tracer or raster (which skips its AOV pass when no EXR is written)
+    FrameRenderer renderer(plan.scene, !plan.display_only);
     const FrameContext context{plan,
                                renderer,
                                plan.view,

@@ -16,11 +16,15 @@ struct FrameRenderer::Impl {
     bool adaptive = false;  // render.noise_threshold > 0: the summary shows the mean spp
 };
 
-FrameRenderer::FrameRenderer(const scene::Scene& scene) : m_impl(std::make_unique<Impl>()) {
-    if (scene.render.renderer == scene::RendererKind::Raster)
-        m_impl->raster.emplace(scene, render::raster_options(scene.render));
-    else
+FrameRenderer::FrameRenderer(const scene::Scene& scene, bool aovs)
+    : m_impl(std::make_unique<Impl>()) {
+    if (scene.render.renderer == scene::RendererKind::Raster) {
+        render::RasterOptions options = render::raster_options(scene.render);
+        options.aovs = aovs;
+        m_impl->raster.emplace(scene, options);
+    } else {
         m_impl->path.emplace(scene);
+    }
     m_impl->adaptive = scene.render.noise_threshold > 0.0;
 }
 

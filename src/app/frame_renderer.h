@@ -15,8 +15,9 @@ namespace iamatree::app {
 
 class FrameRenderer {
 public:
-    // Throws Error (bad option: exit 2; GL stack missing or not llvmpipe: exit 1).
-    explicit FrameRenderer(const scene::Scene& scene);
+    // Throws Error (bad option: exit 2; GL stack missing or not llvmpipe: exit 1). `aovs` =
+    // false: the raster renderer skips its N/Z/albedo pass (nothing but a PNG/TIFF is written).
+    explicit FrameRenderer(const scene::Scene& scene, bool aovs = true);
     ~FrameRenderer();
 
     struct Frame {

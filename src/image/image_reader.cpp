@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "core/error.h"
@@ -36,6 +37,23 @@ std::vector<std::uint8_t> opacity_bits(const FloatImage& img) {
             bits[static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) +
                  static_cast<std::size_t>(x)] = img.at(x, y, c) >= 0.5f ? 1 : 0;
     return bits;
+}
+
+UvRect opacity_uv_bounds(const std::vector<std::uint8_t>& bits, int width, int height) {
+    int x0 = width, x1 = -1, y0 = height, y1 = -1;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            if (bits[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                     static_cast<std::size_t>(x)]) {
+                x0 = std::min(x0, x);
+                x1 = std::max(x1, x);
+                y0 = std::min(y0, y);
+                y1 = std::max(y1, y);
+            }
+    if (x1 < 0) return {};
+    const auto w = static_cast<float>(width), h = static_cast<float>(height);
+    return {static_cast<float>(x0) / w, static_cast<float>(x1 + 1) / w,
+            1.0f - static_cast<float>(y1 + 1) / h, 1.0f - static_cast<float>(y0) / h};
 }
 
 }  // namespace iamatree::image

@@ -23,4 +23,12 @@ FloatImage read_float_image(const std::string& path);
 // both renderers.
 std::vector<std::uint8_t> opacity_bits(const FloatImage& image);
 
+// The uv rectangle of a leaf quad that the inside texels of `bits` (width × height, row 0 =
+// the leaf tip at v = 1) cover: texel x spans u in [x/w, (x+1)/w), row y spans v in
+// (1 - (y+1)/h, 1 - y/h]; the whole square [0,1]² when nothing is inside.
+struct UvRect {
+    float u0 = 0.0f, u1 = 1.0f, v0 = 0.0f, v1 = 1.0f;
+};
+UvRect opacity_uv_bounds(const std::vector<std::uint8_t>& bits, int width, int height);
+
 }  // namespace iamatree::image

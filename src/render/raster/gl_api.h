@@ -59,6 +59,7 @@ namespace iamatree::render::gl {
     X(void, Uniform1f, (GLint, GLfloat))                                                   \
     X(void, Uniform1fv, (GLint, GLsizei, const GLfloat*))                                  \
     X(void, Uniform3fv, (GLint, GLsizei, const GLfloat*))                                  \
+    X(void, Uniform4fv, (GLint, GLsizei, const GLfloat*))                                  \
     X(void, UniformMatrix4fv, (GLint, GLsizei, GLboolean, const GLfloat*))                 \
     X(void, GenVertexArrays, (GLsizei, GLuint*))                                           \
     X(void, DeleteVertexArrays, (GLsizei, const GLuint*))                                  \
@@ -81,6 +82,7 @@ namespace iamatree::render::gl {
     X(void, ActiveTexture, (GLenum))                                                       \
     X(void, TexImage2D,                                                                    \
       (GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void*))        \
+    X(void, TexImage2DMultisample, (GLenum, GLsizei, GLenum, GLsizei, GLsizei, GLboolean)) \
     X(void, TexParameteri, (GLenum, GLenum, GLint))
 
 struct Api {

@@ -1,5 +1,6 @@
 #include "render/raster/gl_frame.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -110,7 +111,7 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
         throw_input_error(SourceLoc{}, "render.msaa = " + std::to_string(settings.msaa) +
                                            " is more than this GL device allows (" +
                                            std::to_string(max_samples) + ")");
-    m_sky = program(gl, sky_vertex_shader(), sky_fragment_shader(), "sky");
+    m_resolve = program(gl, sky_vertex_shader(), resolve_fragment_shader(settings.msaa), "resolve");
     const Surface surfaces[2] = {Surface::Mesh, Surface::Leaf};
     for (int k = 0; k < 2; ++k) {
         const std::string vs = surface_vertex_shader(surfaces[k]);
@@ -125,17 +126,34 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
                             shadow_fragment_shader(Surface::Leaf), "leaf shadow");
 
     const int w = settings.width, h = settings.height;
-    if (settings.msaa > 1) {
-        m_beauty_fbo = make_framebuffer(gl, w, h, settings.msaa, {kBeautyFormat}, true,
-                                        m_renderbuffers, "msaa");
-        m_resolve_fbo =
-            make_framebuffer(gl, w, h, 0, {kReadbackFormat}, false, m_renderbuffers, "resolve");
-    } else {
-        m_beauty_fbo = m_resolve_fbo =
-            make_framebuffer(gl, w, h, 0, {kReadbackFormat}, true, m_renderbuffers, "beauty");
+    // The beauty's colour and depth are textures: the resolve pass reads both, sample by sample.
+    const bool ms = settings.msaa > 1;
+    const GLenum target = ms ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+    gl.GenFramebuffers(1, &m_beauty_fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m_beauty_fbo);
+    gl.GenTextures(2, m_beauty_tex);
+    const GLenum formats[2] = {ms ? kBeautyFormat : kReadbackFormat, GL_DEPTH_COMPONENT32F};
+    const GLenum attachments[2] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT};
+    for (int i = 0; i < 2; ++i) {
+        gl.BindTexture(target, m_beauty_tex[i]);
+        if (ms) {
+            gl.TexImage2DMultisample(target, settings.msaa, formats[i], w, h, GL_TRUE);
+        } else {
+            gl.TexImage2D(target, 0, static_cast<GLint>(formats[i]), w, h, 0,
+                          i == 0 ? GL_RGBA : GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+            gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        }
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, attachments[i], target, m_beauty_tex[i], 0);
     }
-    m_aov_fbo = make_framebuffer(gl, w, h, 0, {kReadbackFormat, kReadbackFormat}, true,
-                                 m_renderbuffers, "aov");
+    gl.BindTexture(target, 0);
+    gl.DrawBuffers(1, kDrawBuffers);
+    check_fbo(gl, ms ? "msaa" : "beauty");
+    m_resolve_fbo =
+        make_framebuffer(gl, w, h, 0, {kReadbackFormat}, false, m_renderbuffers, "resolve");
+    if (settings.aovs)
+        m_aov_fbo = make_framebuffer(gl, w, h, 0, {kReadbackFormat, kReadbackFormat}, true,
+                                     m_renderbuffers, "aov");
     if (settings.shadow_map > 0) {
         gl.GenTextures(1, &m_shadow_tex);
         gl.BindTexture(GL_TEXTURE_2D, m_shadow_tex);
@@ -204,23 +222,19 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
 
 GlFrame::~GlFrame() {
     const gl::Api& gl = m_gl;
-    const unsigned programs[] = {m_sky,
-                                 m_beauty_programs[0],
-                                 m_beauty_programs[1],
-                                 m_aov_programs[0],
-                                 m_aov_programs[1],
-                                 m_mesh_shadow,
+    const unsigned programs[] = {m_resolve,         m_beauty_programs[0], m_beauty_programs[1],
+                                 m_aov_programs[0], m_aov_programs[1],    m_mesh_shadow,
                                  m_leaf_shadow};
     for (unsigned p : programs)
         if (p) gl.DeleteProgram(p);
-    const unsigned fbos[] = {m_beauty_fbo, m_resolve_fbo != m_beauty_fbo ? m_resolve_fbo : 0,
-                             m_aov_fbo, m_shadow_fbo};
+    const unsigned fbos[] = {m_beauty_fbo, m_resolve_fbo, m_aov_fbo, m_shadow_fbo};
     for (unsigned f : fbos)
         if (f) gl.DeleteFramebuffers(1, &f);
     if (!m_renderbuffers.empty())
         gl.DeleteRenderbuffers(static_cast<GLsizei>(m_renderbuffers.size()),
                                m_renderbuffers.data());
     if (m_shadow_tex) gl.DeleteTextures(1, &m_shadow_tex);
+    gl.DeleteTextures(2, m_beauty_tex);
     if (!m_mask_tex.empty())
         gl.DeleteTextures(static_cast<GLsizei>(m_mask_tex.size()), m_mask_tex.data());
     const unsigned vaos[] = {m_empty_vao, m_mesh_vao, m_leaf_vao};
@@ -267,6 +281,12 @@ void GlFrame::draw_leaves(unsigned p, const RasterLeaves& leaves) {
     gl.ActiveTexture(GL_TEXTURE0);
     for (const LeafBatch& b : leaves.batches) {
         uniform(gl, p, "u_has_mask", b.mask >= 0 ? 1 : 0);
+        // The quad cropped to the outline's uv bounds: fewer fragments only to be discarded.
+        const image::UvRect r = b.mask >= 0
+                                    ? m_materials.masks[static_cast<std::size_t>(b.mask)].bounds
+                                    : kAnalyticLeafBounds;
+        const float box[4] = {r.u0, r.v0, r.u1 - r.u0, r.v1 - r.v0};
+        gl.Uniform4fv(gl.GetUniformLocation(p, "u_uv_box"), 1, box);
         if (b.mask >= 0)
             gl.BindTexture(GL_TEXTURE_2D, m_mask_tex[static_cast<std::size_t>(b.mask)]);
         gl.DrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(b.count),
@@ -276,26 +296,40 @@ void GlFrame::draw_leaves(unsigned p, const RasterLeaves& leaves) {
 
 bool GlFrame::draw_shadow_map(const RasterMesh& mesh, const RasterLeaves& leaves,
                               const Lights& lights, Mat4f& to_light) {
-    const Bounds b = shadow_caster_bounds(mesh, leaves);
-    if (m_settings.shadow_map <= 0 || b.empty() || glm::length(lights.sun_irradiance) <= 0.0f)
-        return false;
+    if (m_settings.shadow_map <= 0 || glm::length(lights.sun_irradiance) <= 0.0f) return false;
+    const Bounds sphere = shadow_caster_bounds(mesh, leaves);
+    if (sphere.empty()) return false;
     const gl::Api& gl = m_gl;
-    // Orthographic view along the sun direction, fitted to the casters' bounding sphere.
-    const Vec3f centre = 0.5f * (b.lo + b.hi);
-    const float radius = std::max(0.5f * glm::length(b.hi - b.lo), 1e-3f);
+    // Orthographic view along the sun direction, fitted to the casters' bounds as the sun sees
+    // them: square texels of (longest side / shadow_map), so the map's texels all fall on the
+    // casters' footprint (a fit to their bounding sphere wasted most of them).
+    const Vec3f centre = 0.5f * (sphere.lo + sphere.hi);
+    const float radius = std::max(0.5f * glm::length(sphere.hi - sphere.lo), 1e-3f);
     const Vec3f d = lights.sun_direction;
     const Vec3f up = std::fabs(d.z) > 0.99f ? Vec3f(0.0f, 1.0f, 0.0f) : Vec3f(0.0f, 0.0f, 1.0f);
     const Mat4f view = glm::lookAt(centre + d * (2.0f * radius), centre, up);
-    const Mat4f proj = glm::ortho(-radius, radius, -radius, radius, radius, 3.0f * radius);
+    const Bounds b = shadow_caster_bounds(mesh, leaves, view);
+    const int n = m_settings.shadow_map;
+    const float texel = std::max({b.hi.x - b.lo.x, b.hi.y - b.lo.y, 1e-3f}) / static_cast<float>(n);
+    const Vec3f lo = b.lo - Vec3f(texel), hi = b.hi + Vec3f(texel);  // a texel of margin
+    // The viewport: the casters' rectangle at that texel size (n texels along its long side).
+    const int vw = std::min(n, static_cast<int>(std::ceil((hi.x - lo.x) / texel)));
+    const int vh = std::min(n, static_cast<int>(std::ceil((hi.y - lo.y) / texel)));
+    const float right = lo.x + texel * static_cast<float>(vw);
+    const float top = lo.y + texel * static_cast<float>(vh);
+    const float z_margin = 0.01f * (hi.z - lo.z) + texel;  // view space looks down -z
+    const Mat4f proj = glm::ortho(lo.x, right, lo.y, top, -hi.z - z_margin, -lo.z + z_margin);
     const Mat4f clip = proj * view;
-    const Mat4f bias =
-        glm::translate(Mat4f(1.0f), Vec3f(0.5f)) * glm::scale(Mat4f(1.0f), Vec3f(0.5f));
-    to_light = bias * clip;
+    // NDC [-1,1]² -> the viewport's share of the map's [0,1]² texture coordinates.
+    const float sx = static_cast<float>(vw) / static_cast<float>(n);
+    const float sy = static_cast<float>(vh) / static_cast<float>(n);
+    to_light = glm::translate(Mat4f(1.0f), Vec3f(0.5f * sx, 0.5f * sy, 0.5f)) *
+               glm::scale(Mat4f(1.0f), Vec3f(0.5f * sx, 0.5f * sy, 0.5f)) * clip;
 
     gl.BindFramebuffer(GL_FRAMEBUFFER, m_shadow_fbo);
-    gl.Viewport(0, 0, m_settings.shadow_map, m_settings.shadow_map);
+    gl.Viewport(0, 0, vw, vh);
     const float one = 1.0f;
-    gl.ClearBufferfv(GL_DEPTH, 0, &one);
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);  // all of it: lookups outside the viewport are lit
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
@@ -346,26 +380,38 @@ void GlFrame::upload(const RasterMesh& mesh, const RasterLeaves& leaves) {
     }
 }
 
-void GlFrame::draw_sky(const scene::Scene& scene, const Lights& lights) {
+void GlFrame::resolve(const scene::Scene& scene, const Lights& lights) {
     const gl::Api& gl = m_gl;
     const int w = m_settings.width, h = m_settings.height;
-    // Drawn after the surfaces, at the far plane, so only the samples nothing covers are shaded.
     const scene::CameraFrame cam = scene::camera_frame(scene.camera);
     const float tan_half = static_cast<float>(std::tan(glm::radians(scene.camera.fov_deg) * 0.5));
     const float aspect = static_cast<float>(w) / static_cast<float>(h);
-    gl.DepthFunc(GL_LEQUAL);
-    gl.DepthMask(GL_FALSE);
-    gl.UseProgram(m_sky);
-    uniform(gl, m_sky, "u_forward", Vec3f(cam.forward));
-    uniform(gl, m_sky, "u_right", Vec3f(cam.right) * (tan_half * aspect));
-    uniform(gl, m_sky, "u_up", Vec3f(cam.up) * tan_half);
-    uniform(gl, m_sky, "u_sky_kind", lights.gradient ? 1 : 0);
-    uniform(gl, m_sky, "u_zenith", lights.zenith);
-    uniform(gl, m_sky, "u_horizon", lights.horizon);
-    uniform(gl, m_sky, "u_ground", lights.ground);
-    uniform(gl, m_sky, "u_constant", lights.constant);
+    const GLenum target = m_settings.msaa > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+    gl.BindFramebuffer(GL_FRAMEBUFFER, m_resolve_fbo);
+    gl.Viewport(0, 0, w, h);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.UseProgram(m_resolve);
+    for (int i = 0; i < 2; ++i) {  // units 2, 3: the surfaces use 0 (masks) and 1 (shadows)
+        gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE2 + i));
+        gl.BindTexture(target, m_beauty_tex[i]);
+    }
+    uniform(gl, m_resolve, "u_beauty", 2);
+    uniform(gl, m_resolve, "u_depth", 3);
+    uniform(gl, m_resolve, "u_forward", Vec3f(cam.forward));
+    uniform(gl, m_resolve, "u_right", Vec3f(cam.right) * (tan_half * aspect));
+    uniform(gl, m_resolve, "u_up", Vec3f(cam.up) * tan_half);
+    uniform(gl, m_resolve, "u_sky_kind", lights.gradient ? 1 : 0);
+    uniform(gl, m_resolve, "u_zenith", lights.zenith);
+    uniform(gl, m_resolve, "u_horizon", lights.horizon);
+    uniform(gl, m_resolve, "u_ground", lights.ground);
+    uniform(gl, m_resolve, "u_constant", lights.constant);
     gl.BindVertexArray(m_empty_vao);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.BindVertexArray(0);
+    for (int i = 0; i < 2; ++i) {  // never sampled while drawn into
+        gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE2 + i));
+        gl.BindTexture(target, 0);
+    }
 }
 
 void GlFrame::draw_surfaces(const unsigned (&programs)[2], const scene::Scene& scene,
@@ -378,19 +424,26 @@ void GlFrame::draw_surfaces(const unsigned (&programs)[2], const scene::Scene& s
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
-    for (int k = 0; k < 2; ++k) {
+    // Front to back, for llvmpipe's early depth test: the leaves (nearest first), the bark
+    // they hide, then the ground everything stands on.
+    const auto bark = static_cast<GLsizei>(mesh.bark_index_count);
+    const auto ground = static_cast<GLsizei>(mesh.indices.size() - mesh.bark_index_count);
+    for (int k : {1, 0}) {
         const unsigned p = programs[k];
         gl.UseProgram(p);
         set_lighting(p, scene, lights, to_light);
         uniform(gl, p, "u_world_to_clip", to_ndc);
         uniform(gl, p, "u_world_to_camera", to_camera);
-        if (k == 0) {
-            gl.BindVertexArray(m_mesh_vao);
-            gl.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()),
-                            GL_UNSIGNED_INT, nullptr);
-        } else {
+        if (k == 1) {
             draw_leaves(p, leaves);
+            continue;
         }
+        gl.BindVertexArray(m_mesh_vao);
+        if (bark > 0) gl.DrawElements(GL_TRIANGLES, bark, GL_UNSIGNED_INT, nullptr);
+        if (ground > 0)
+            gl.DrawElements(
+                GL_TRIANGLES, ground, GL_UNSIGNED_INT,
+                reinterpret_cast<const void*>(mesh.bark_index_count * sizeof(std::uint32_t)));
     }
 }
 
@@ -410,25 +463,27 @@ FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const 
     const float one = 1.0f;
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
 
-    // Beauty, multisampled: surfaces, then the sky behind them.
+    // Beauty, multisampled: the surfaces (A = 1); the resolve puts the sky behind them.
     gl.BindFramebuffer(GL_FRAMEBUFFER, m_beauty_fbo);
     gl.DepthMask(GL_TRUE);
-    gl.ClearBufferfv(GL_DEPTH, 0, &one);
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);  // no colour clear: the resolve takes the sky there
     draw_surfaces(m_beauty_programs, scene, lights, light, mesh, leaves);
-    draw_sky(scene, lights);
 
     // AOVs, one sample at each pixel centre (0 where nothing is hit).
-    gl.BindFramebuffer(GL_FRAMEBUFFER, m_aov_fbo);
-    gl.DepthMask(GL_TRUE);
-    gl.ClearBufferfv(GL_COLOR, 0, zero);
-    gl.ClearBufferfv(GL_COLOR, 1, zero);
-    gl.ClearBufferfv(GL_DEPTH, 0, &one);
-    draw_surfaces(m_aov_programs, scene, lights, light, mesh, leaves);
+    if (m_settings.aovs) {
+        gl.BindFramebuffer(GL_FRAMEBUFFER, m_aov_fbo);
+        gl.DepthMask(GL_TRUE);
+        gl.ClearBufferfv(GL_COLOR, 0, zero);
+        gl.ClearBufferfv(GL_COLOR, 1, zero);
+        gl.ClearBufferfv(GL_DEPTH, 0, &one);
+        draw_surfaces(m_aov_programs, scene, lights, light, mesh, leaves);
+    }
     gl.BindVertexArray(0);
     gl::check_error(gl, "raster draw");
 
     gl.Finish();  // the draw calls above are queued: wait for them, so readback_ms is the copy
     const auto t0 = std::chrono::steady_clock::now();
+    resolve(scene, lights);
     read_back(film);
     FrameTimes times;
     times.readback_ms =
@@ -439,11 +494,7 @@ FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const 
 void GlFrame::read_back(image::Film& film) {
     const gl::Api& gl = m_gl;
     const int w = m_settings.width, h = m_settings.height;
-    if (m_resolve_fbo != m_beauty_fbo) {  // resolve: the average of each pixel's samples
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_beauty_fbo);
-        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolve_fbo);
-        gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
+
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
     auto read = [&](GLuint fbo, GLenum attachment, std::vector<float>& out) {
@@ -453,8 +504,10 @@ void GlFrame::read_back(image::Film& film) {
         gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, out.data());
     };
     read(m_resolve_fbo, GL_COLOR_ATTACHMENT0, m_beauty);
-    read(m_aov_fbo, GL_COLOR_ATTACHMENT0, m_normal_depth);
-    read(m_aov_fbo, GL_COLOR_ATTACHMENT1, m_albedo);
+    if (m_settings.aovs) {
+        read(m_aov_fbo, GL_COLOR_ATTACHMENT0, m_normal_depth);
+        read(m_aov_fbo, GL_COLOR_ATTACHMENT1, m_albedo);
+    }
     gl::check_error(gl, "raster readback");
 
     // Every channel of every pixel is written below, so a film of the right size is not cleared.
@@ -472,7 +525,7 @@ void GlFrame::read_back(image::Film& film) {
             film.sample_count[d] = samples;
             // AOVs only where the pixel centre hit a surface and some sample is covered, so
             // the sky (coverage 0) has Z = +inf and no normal, as in the path tracer.
-            if (coverage <= 0.0f || m_albedo[s + 3] <= 0.0f) {
+            if (!m_settings.aovs || coverage <= 0.0f || m_albedo[s + 3] <= 0.0f) {
                 film.depth[d] = inf;
                 film.normal[d] = Vec3f(0.0f);
                 film.albedo[d] = Vec3f(0.0f);

@@ -17,6 +17,7 @@ struct FrameSettings {
     int width = 0, height = 0;
     int msaa = 4;
     int shadow_map = 0;  // edge in texels; 0 = off
+    bool aovs = true;    // the single-sampled N + Z and albedo pass
 };
 
 struct FrameTimes {
@@ -42,7 +43,8 @@ private:
     // there is nothing to shadow.
     bool draw_shadow_map(const RasterMesh& mesh, const RasterLeaves& leaves, const Lights& lights,
                          Mat4f& to_light);
-    void draw_sky(const scene::Scene& scene, const Lights& lights);
+    // The beauty's samples averaged into the single-sampled target, the sky behind them.
+    void resolve(const scene::Scene& scene, const Lights& lights);
     // Bark/ground mesh then leaves with the programs of one pass, lit as `lights` say.
     void draw_surfaces(const unsigned (&programs)[2], const scene::Scene& scene,
                        const Lights& lights, const Mat4f* to_light, const RasterMesh& mesh,
@@ -54,10 +56,11 @@ private:
     const gl::Api& m_gl;
     FrameSettings m_settings;
     const RasterMaterials& m_materials;
-    unsigned m_sky = 0, m_mesh_shadow = 0, m_leaf_shadow = 0;
+    unsigned m_resolve = 0, m_mesh_shadow = 0, m_leaf_shadow = 0;
     unsigned m_beauty_programs[2] = {0, 0}, m_aov_programs[2] = {0, 0};  // {mesh, leaf}
-    // beauty: msaa samples (one when msaa = 1, then it is also the resolve target)
+    // beauty: msaa samples of colour and depth (textures); resolve: one RGBA32F sample
     unsigned m_beauty_fbo = 0, m_resolve_fbo = 0, m_aov_fbo = 0, m_shadow_fbo = 0;
+    unsigned m_beauty_tex[2] = {0, 0};  // colour, depth
     std::vector<unsigned> m_renderbuffers;
     unsigned m_shadow_tex = 0;
     std::vector<unsigned> m_mask_tex;

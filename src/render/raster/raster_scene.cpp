@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
+#include "scene/camera_projection.h"
 #include "scene/part_materials.h"
 #include "scene/performer_mesh.h"
 #include "scene/tessellate.h"
@@ -26,7 +28,9 @@ ShadingMaterial shading_material(const scene::Material& m) {
 }
 
 MaskTexture mask_texture(const image::FloatImage& img) {
-    return {img.width, img.height, image::opacity_bits(img)};
+    MaskTexture m{img.width, img.height, image::opacity_bits(img), {}};
+    m.bounds = image::opacity_uv_bounds(m.texels, m.width, m.height);
+    return m;
 }
 
 RasterMaterials raster_materials(const scene::Scene& scene) {
@@ -98,6 +102,7 @@ RasterMesh raster_mesh(const scene::Scene& scene, const scene::FrameGeometry& ge
         append(mesh, per_tree(materials.performer, static_cast<int>(p)), out);
     }
     out.bark_vertex_count = out.vertices.size();
+    out.bark_index_count = out.indices.size();
     if (scene.ground.enabled) {
         const auto h = static_cast<float>(scene.ground.height);
         const auto s = static_cast<float>(scene.ground.size);
@@ -113,31 +118,42 @@ RasterMesh raster_mesh(const scene::Scene& scene, const scene::FrameGeometry& ge
 RasterLeaves raster_leaves(const scene::Scene& scene, const scene::FrameGeometry& geometry,
                            const RasterMaterials& materials) {
     RasterLeaves out;
-    std::vector<int> masks;  // per instance
-    out.instances.reserve(geometry.leaves.size());
+    const scene::CameraFrame cam = scene::camera_frame(scene.camera);
+    const Vec3f eye(cam.position), forward(cam.forward);
+    struct Key {
+        int mask;
+        float depth;  // of the quad's centre along the view axis
+    };
+    std::vector<Key> keys;
+    std::vector<LeafInstance> unsorted;
+    unsorted.reserve(geometry.leaves.size());
+    keys.reserve(geometry.leaves.size());
     for (const auto& leaf : geometry.leaves) {
         if (leaf.tree < 0) throw_internal_error("leaf with a negative tree index");
         const scene::LeafQuad q = scene::leaf_quad(leaf, scene.camera);
         const int material = per_tree(materials.leaf, leaf.tree);
-        const float weight = materials.table[static_cast<std::size_t>(material)].base_weight;
-        out.instances.push_back({q.corners[0], q.corners[1] - q.corners[0],
-                                 q.corners[3] - q.corners[0], leaf.albedo * weight, material});
-        masks.push_back(materials.table[static_cast<std::size_t>(material)].mask);
+        const ShadingMaterial& m = materials.table[static_cast<std::size_t>(material)];
+        unsorted.push_back({q.corners[0], q.corners[1] - q.corners[0], q.corners[3] - q.corners[0],
+                            leaf.albedo * m.base_weight, material});
+        const Vec3f centre = 0.5f * (q.corners[0] + q.corners[2]);
+        const float depth = glm::dot(centre - eye, forward);
+        keys.push_back({m.mask, std::isfinite(depth) ? depth : std::numeric_limits<float>::max()});
     }
-    // Group by mask, keeping the frame's order inside each group (one draw call per mask).
-    std::vector<std::size_t> order(out.instances.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return masks[a] < masks[b]; });
-    std::vector<LeafInstance> sorted;
-    sorted.reserve(order.size());
-    for (std::size_t i : order) {
-        if (out.batches.empty() || out.batches.back().mask != masks[i])
-            out.batches.push_back({masks[i], sorted.size(), 0});
+    // By mask (one draw call each), then nearest first; ties keep the frame's order, so the
+    // order (and the image) does not depend on anything but the frame.
+    out.source.resize(unsorted.size());
+    for (std::size_t i = 0; i < out.source.size(); ++i) out.source[i] = i;
+    std::stable_sort(out.source.begin(), out.source.end(), [&](std::size_t a, std::size_t b) {
+        if (keys[a].mask != keys[b].mask) return keys[a].mask < keys[b].mask;
+        return keys[a].depth < keys[b].depth;
+    });
+    out.instances.reserve(unsorted.size());
+    for (std::size_t i : out.source) {
+        if (out.batches.empty() || out.batches.back().mask != keys[i].mask)
+            out.batches.push_back({keys[i].mask, out.instances.size(), 0});
         ++out.batches.back().count;
-        sorted.push_back(out.instances[i]);
+        out.instances.push_back(unsorted[i]);
     }
-    out.instances = std::move(sorted);
     return out;
 }
 
@@ -177,9 +193,11 @@ Lights raster_lights(const scene::Scene& scene) {
     return l;
 }
 
-Bounds shadow_caster_bounds(const RasterMesh& mesh, const RasterLeaves& leaves) {
+Bounds shadow_caster_bounds(const RasterMesh& mesh, const RasterLeaves& leaves,
+                            const Mat4f& to_frame) {
     Bounds b;
-    auto add = [&](const Vec3f& p) {
+    auto add = [&](const Vec3f& world) {
+        const Vec3f p(to_frame * Vec4f(world, 1.0f));
         b.lo = glm::min(b.lo, p);
         b.hi = glm::max(b.hi, p);
     };

@@ -34,7 +34,11 @@ ShadingMaterial shading_material(const scene::Material& m);
 struct MaskTexture {
     int width = 0, height = 0;
     std::vector<std::uint8_t> texels;
+    image::UvRect bounds;  // of the inside texels: the billboard is cropped to it
 };
+// The analytic outline's uv bounds: all of v, |2u - 1| <= 0.8584 (the half-width
+// 3.4 s(1-s)(1.2-0.4s) peaks at s = 0.4514), with a margin.
+inline constexpr image::UvRect kAnalyticLeafBounds{0.07f, 0.93f, 0.0f, 1.0f};
 MaskTexture mask_texture(const image::FloatImage& image);
 
 struct RasterMaterials {
@@ -57,6 +61,7 @@ struct RasterMesh {
     std::vector<MeshVertex> vertices;
     std::vector<std::uint32_t> indices;
     std::size_t bark_vertex_count = 0;  // trees and performers; the ground's come after these
+    std::size_t bark_index_count = 0;   // likewise for the indices
 };
 RasterMesh raster_mesh(const scene::Scene& scene, const scene::FrameGeometry& geometry,
                        const RasterMaterials& materials);
@@ -68,13 +73,15 @@ struct LeafInstance {
     Vec3f albedo;
     std::int32_t material;
 };
-// Leaves grouped by mask (stable within a group): draw `count` instances from `first`.
+// Leaves grouped by mask, nearest first within a group (front to back, so llvmpipe's early
+// depth test skips the shading of hidden leaves): draw `count` instances from `first`.
 struct LeafBatch {
     int mask = -1;
     std::size_t first = 0, count = 0;
 };
 struct RasterLeaves {
     std::vector<LeafInstance> instances;
+    std::vector<std::size_t> source;  // per instance: its index in FrameGeometry::leaves
     std::vector<LeafBatch> batches;
 };
 RasterLeaves raster_leaves(const scene::Scene& scene, const scene::FrameGeometry& geometry,
@@ -94,11 +101,13 @@ struct Lights {
 // Throws an input error for a zero sun direction or a negative / non-finite sky value.
 Lights raster_lights(const scene::Scene& scene);
 
-// Bounding box of everything that casts a shadow (trunks, branches, leaves); empty if none.
+// Bounding box of everything that casts a shadow (trunks, branches, leaves), in the frame of
+// `to_frame` (world by default); empty if none.
 struct Bounds {
     Vec3f lo{1e30f}, hi{-1e30f};
     bool empty() const { return lo.x > hi.x; }
 };
-Bounds shadow_caster_bounds(const RasterMesh& mesh, const RasterLeaves& leaves);
+Bounds shadow_caster_bounds(const RasterMesh& mesh, const RasterLeaves& leaves,
+                            const Mat4f& to_frame = Mat4f(1.0f));
 
 }  // namespace iamatree::render::raster

@@ -59,7 +59,8 @@ struct RasterRenderer::Impl {
           materials(raster::raster_materials(s)),
           lights(raster::raster_lights(s)),
           context(make_context(options, s.render.threads)),
-          frame(context.api(), {s.render.width, s.render.height, options.msaa, options.shadow_map},
+          frame(context.api(),
+                {s.render.width, s.render.height, options.msaa, options.shadow_map, options.aovs},
                 materials) {
         scene::camera_frame(s.camera);  // validates the camera now, not at frame 1
     }

@@ -21,6 +21,9 @@ struct RasterOptions {
     scene::GlDevice gl_device = scene::GlDevice::Llvmpipe;  // pin Mesa's CPU rasterizer, or any
     int msaa = 4;           // samples per pixel of the colour buffers (1, 2, 4, 8)
     int shadow_map = 2048;  // sun shadow map edge in texels; 0 = no shadows
+    // Draw the N, Z and albedo AOVs (a second, single-sampled pass). Off when only a PNG/TIFF
+    // is written: the film's AOVs are then "nothing hit" (Z = +inf, N = albedo = 0).
+    bool aovs = true;
 };
 
 // Options from the scene (render.gl_backend, render.gl_device, render.msaa, render.shadow_map).

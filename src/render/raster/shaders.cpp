@@ -27,7 +27,10 @@ uniform mat4 u_world_to_light;  // to [0,1]³ shadow-map coordinates
 float sun_visibility(vec3 p) {
     if (u_shadows == 0) return 1.0;
     vec4 s = u_world_to_light * vec4(p, 1.0);
-    if (any(lessThan(s.xyz, vec3(0.0))) || any(greaterThan(s.xyz, vec3(1.0)))) return 1.0;
+    // Outside the casters' rectangle: lit. Beyond the farthest caster (the ground below): at
+    // the far plane, so any caster in front of it shadows it.
+    if (any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0)))) return 1.0;
+    s.z = min(s.z, 1.0);
     // One hardware-PCF lookup (linear compare: a 2×2-texel soft edge); texture lookups are
     // among the costliest operations on llvmpipe, and the ground fills half the frame.
     return texture(u_shadow_map, s.xyz);
@@ -147,26 +150,44 @@ void main() {
 std::string sky_vertex_shader() {
     return std::string(kVersion) + R"glsl(
 out vec2 v_ndc;
-void main() {  // one triangle covering the screen, at the far plane (drawn where nothing is)
+void main() {  // one triangle covering the screen
     vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
     v_ndc = p;
-    gl_Position = vec4(p, 1.0, 1.0);
+    gl_Position = vec4(p, 0.0, 1.0);
 }
 )glsl";
 }
 
-std::string sky_fragment_shader() {
-    return std::string(kVersion) + R"glsl(
+// Reads the beauty's samples and depths (texelFetch: no filtering) and writes their mean, the
+// sky's radiance (A = 0) counting for each sample nothing covered (depth = the cleared 1.0).
+// Equal to drawing the sky into every uncovered sample (the sky shader ran once per pixel, at
+// its centre, either way) without a colour clear, a blit and a sky pass over the samples.
+std::string resolve_fragment_shader(int samples) {
+    const bool ms = samples > 1;
+    return std::string(kVersion) + "const int kSamples = " + std::to_string(samples) + ";\n" +
+           (ms ? "uniform sampler2DMS u_beauty, u_depth;\n"
+               : "uniform sampler2D u_beauty, u_depth;\n") +
+           R"glsl(
 in vec2 v_ndc;
 uniform vec3 u_forward, u_right, u_up;  // right and up scaled by the half-extent at distance 1
 uniform int u_sky_kind;                 // 0 constant, 1 gradient
 uniform vec3 u_zenith, u_horizon, u_ground, u_constant;
 layout(location = 0) out vec4 o_beauty;
-void main() {
+vec3 sky() {
     vec3 w = normalize(u_forward + v_ndc.x * u_right + v_ndc.y * u_up);
-    vec3 L = u_constant;
-    if (u_sky_kind == 1) L = w.z < 0.0 ? u_ground : u_horizon + (u_zenith - u_horizon) * w.z;
-    o_beauty = vec4(L, 0.0);
+    if (u_sky_kind == 0) return u_constant;
+    return w.z < 0.0 ? u_ground : u_horizon + (u_zenith - u_horizon) * w.z;
+}
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    vec4 sum = vec4(0.0);
+    int open = 0;  // samples that see the sky
+    for (int s = 0; s < kSamples; ++s) {
+        if (texelFetch(u_depth, p, s).r < 1.0) sum += texelFetch(u_beauty, p, s);
+        else ++open;
+    }
+    if (open > 0) sum.rgb += float(open) * sky();
+    o_beauty = sum / float(kSamples);
 }
 )glsl";
 }
@@ -199,14 +220,15 @@ layout(location = 3) in vec3 i_albedo;
 layout(location = 4) in int i_material;
 uniform mat4 u_world_to_clip;
 uniform mat4 u_world_to_camera;
+uniform vec4 u_uv_box;  // the outline's uv bounds: (u0, v0, u1 - u0, v1 - v0)
 out vec3 v_position;
 out vec2 v_uv;
 out float v_depth;
 flat out vec3 v_normal;
 flat out vec3 v_albedo;
 flat out int v_material;
-void main() {  // triangle strip (0,0) (1,0) (0,1) (1,1)
-    vec2 uv = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
+void main() {  // triangle strip (0,0) (1,0) (0,1) (1,1) of the cropped uv box
+    vec2 uv = u_uv_box.xy + vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * u_uv_box.zw;
     vec3 p = i_corner0 + uv.x * i_edge_u + uv.y * i_edge_v;
     v_position = p;
     v_uv = uv;
