@@ -5,9 +5,9 @@ namespace {
 
 constexpr const char* kVersion = "#version 430 core\n";
 
-// Sun + hemispheric sky, Blinn-Phong with Schlick Fresnel, sun visibility from the shadow map.
-constexpr const char* kLighting = R"glsl(
-const float kPi = 3.14159265358979;
+// The material table, looked up once per vertex (flat outputs): an index into uniform arrays
+// per fragment is a gather per lane on llvmpipe.
+constexpr const char* kMaterialTable = R"glsl(
 const int kMaxMaterials = 16;
 uniform vec3 u_albedo[kMaxMaterials];
 uniform vec3 u_specular[kMaxMaterials];
@@ -15,6 +15,22 @@ uniform float u_f0[kMaxMaterials];
 uniform float u_shininess[kMaxMaterials];
 uniform float u_transmission[kMaxMaterials];
 uniform vec3 u_transmission_color[kMaxMaterials];
+flat out vec4 v_specular_f0;      // specular colour, Schlick F0
+flat out vec4 v_transmission;     // transmission colour, transmission weight
+flat out float v_shininess;
+void pass_material(int m) {
+    v_specular_f0 = vec4(u_specular[m], u_f0[m]);
+    v_transmission = vec4(u_transmission_color[m], u_transmission[m]);
+    v_shininess = u_shininess[m];
+}
+)glsl";
+
+// Sun + hemispheric sky, Blinn-Phong with Schlick Fresnel, sun visibility from the shadow map.
+constexpr const char* kLighting = R"glsl(
+const float kPi = 3.14159265358979;
+flat in vec4 v_specular_f0;
+flat in vec4 v_transmission;
+flat in float v_shininess;
 uniform vec3 u_camera_position;
 uniform vec3 u_sun_direction;   // towards the sun, unit
 uniform vec3 u_sun_irradiance;  // on a plane facing the sun; 0 when the sun is off
@@ -37,22 +53,23 @@ float sun_visibility(vec3 p) {
 }
 
 // n: unit normal facing the camera. Thin-walled materials light from both sides.
-vec3 shade(vec3 p, vec3 n, vec3 albedo, int m) {
+vec3 shade(vec3 p, vec3 n, vec3 albedo) {
     vec3 v = normalize(u_camera_position - p);
     vec3 l = u_sun_direction;
     float nl = dot(n, l);
     vec3 ambient = albedo * mix(u_sky_down, u_sky_up, 0.5 + 0.5 * n.z);
-    float t = u_transmission[m];
+    float t = v_transmission.w;
     vec3 direct = vec3(0.0);
     if (nl > 0.0) {
         direct = (1.0 - t) * albedo / kPi * nl;
         vec3 h = normalize(l + v);
-        float s = u_shininess[m];
-        float fresnel = u_f0[m] + (1.0 - u_f0[m]) * pow(1.0 - max(dot(v, h), 0.0), 5.0);
-        direct += u_specular[m] * fresnel * (s + 8.0) / (8.0 * kPi) *
+        float s = v_shininess, f0 = v_specular_f0.w;
+        float c = 1.0 - max(dot(v, h), 0.0), c2 = c * c;  // (1 - v·h)^5 by products, not pow
+        float fresnel = f0 + (1.0 - f0) * (c2 * c2 * c);
+        direct += v_specular_f0.rgb * fresnel * (s + 8.0) / (8.0 * kPi) *
                   pow(max(dot(n, h), 0.0), s) * nl;
     } else if (t > 0.0) {
-        direct = t * albedo * u_transmission_color[m] / kPi * (-nl);
+        direct = t * albedo * v_transmission.rgb / kPi * (-nl);
     }
     return ambient + u_sun_irradiance * sun_visibility(p) * direct;
 }
@@ -82,12 +99,11 @@ constexpr const char* kMeshSurface = R"glsl(
 in vec3 v_position;
 in vec3 v_normal;
 in float v_depth;
-flat in int v_material;
-void surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth) {
+flat in vec3 v_albedo;
+void surface(out vec3 p, out vec3 n, out vec3 albedo, out float depth) {
     p = v_position;
     n = normalize(v_normal);
-    albedo = u_albedo[v_material];
-    m = v_material;
+    albedo = v_albedo;
     depth = v_depth;
 }
 )glsl";
@@ -101,13 +117,11 @@ in vec2 v_uv;
 in float v_depth;
 flat in vec3 v_normal;
 flat in vec3 v_albedo;
-flat in int v_material;
-void surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth) {
+void surface(out vec3 p, out vec3 n, out vec3 albedo, out float depth) {
     if (!leaf_inside(v_uv)) discard;
     p = v_position;
     n = v_normal;
     albedo = v_albedo;
-    m = v_material;
     depth = v_depth;
 }
 )glsl";
@@ -115,8 +129,8 @@ void surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth
 // The surface with its normal turned towards the camera; then one main per pass, for both
 // surfaces: the lit colour (beauty) or the AOVs.
 constexpr const char* kFacingSurface = R"glsl(
-void facing_surface(out vec3 p, out vec3 n, out vec3 albedo, out int m, out float depth) {
-    surface(p, n, albedo, m, depth);
+void facing_surface(out vec3 p, out vec3 n, out vec3 albedo, out float depth) {
+    surface(p, n, albedo, depth);
     if (dot(n, u_camera_position - p) < 0.0) n = -n;
 }
 )glsl";
@@ -125,10 +139,9 @@ constexpr const char* kBeautyMain = R"glsl(
 layout(location = 0) out vec4 o_beauty;
 void main() {
     vec3 p, n, albedo;
-    int m;
     float depth;
-    facing_surface(p, n, albedo, m, depth);
-    o_beauty = vec4(shade(p, n, albedo, m), 1.0);
+    facing_surface(p, n, albedo, depth);
+    o_beauty = vec4(shade(p, n, albedo), 1.0);
 }
 )glsl";
 
@@ -137,9 +150,8 @@ layout(location = 0) out vec4 o_normal_depth;
 layout(location = 1) out vec4 o_albedo;
 void main() {
     vec3 p, n, albedo;
-    int m;
     float depth;
-    facing_surface(p, n, albedo, m, depth);
+    facing_surface(p, n, albedo, depth);
     o_normal_depth = vec4(n, depth);
     o_albedo = vec4(albedo, 1.0);
 }
@@ -194,7 +206,7 @@ void main() {
 
 std::string surface_vertex_shader(Surface surface) {
     if (surface == Surface::Mesh)
-        return std::string(kVersion) + R"glsl(
+        return std::string(kVersion) + kMaterialTable + R"glsl(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in int a_material;
@@ -203,16 +215,17 @@ uniform mat4 u_world_to_camera;
 out vec3 v_position;
 out vec3 v_normal;
 out float v_depth;
-flat out int v_material;
+flat out vec3 v_albedo;
 void main() {
     v_position = a_position;
     v_normal = a_normal;
-    v_material = a_material;
+    v_albedo = u_albedo[a_material];
+    pass_material(a_material);
     v_depth = -(u_world_to_camera * vec4(a_position, 1.0)).z;
     gl_Position = u_world_to_clip * vec4(a_position, 1.0);
 }
 )glsl";
-    return std::string(kVersion) + R"glsl(
+    return std::string(kVersion) + kMaterialTable + R"glsl(
 layout(location = 0) in vec3 i_corner0;
 layout(location = 1) in vec3 i_edge_u;
 layout(location = 2) in vec3 i_edge_v;
@@ -226,7 +239,6 @@ out vec2 v_uv;
 out float v_depth;
 flat out vec3 v_normal;
 flat out vec3 v_albedo;
-flat out int v_material;
 void main() {  // triangle strip (0,0) (1,0) (0,1) (1,1) of the cropped uv box
     vec2 uv = u_uv_box.xy + vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * u_uv_box.zw;
     vec3 p = i_corner0 + uv.x * i_edge_u + uv.y * i_edge_v;
@@ -234,7 +246,7 @@ void main() {  // triangle strip (0,0) (1,0) (0,1) (1,1) of the cropped uv box
     v_uv = uv;
     v_normal = normalize(cross(i_edge_u, i_edge_v));  // towards the camera (ccw corners)
     v_albedo = i_albedo;
-    v_material = i_material;
+    pass_material(i_material);
     v_depth = -(u_world_to_camera * vec4(p, 1.0)).z;
     gl_Position = u_world_to_clip * vec4(p, 1.0);
 }
