@@ -82,7 +82,6 @@ namespace iamatree::render::gl {
     X(void, ActiveTexture, (GLenum))                                                       \
     X(void, TexImage2D,                                                                    \
       (GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void*))        \
-    X(void, TexImage2DMultisample, (GLenum, GLsizei, GLenum, GLsizei, GLsizei, GLboolean)) \
     X(void, TexParameteri, (GLenum, GLenum, GLint))
 
 struct Api {

@@ -111,7 +111,6 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
         throw_input_error(SourceLoc{}, "render.msaa = " + std::to_string(settings.msaa) +
                                            " is more than this GL device allows (" +
                                            std::to_string(max_samples) + ")");
-    m_resolve = program(gl, sky_vertex_shader(), resolve_fragment_shader(settings.msaa), "resolve");
     const Surface surfaces[2] = {Surface::Mesh, Surface::Leaf};
     for (int k = 0; k < 2; ++k) {
         const std::string vs = surface_vertex_shader(surfaces[k]);
@@ -126,31 +125,15 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
                             shadow_fragment_shader(Surface::Leaf), "leaf shadow");
 
     const int w = settings.width, h = settings.height;
-    // The beauty's colour and depth are textures: the resolve pass reads both, sample by sample.
-    const bool ms = settings.msaa > 1;
-    const GLenum target = ms ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-    gl.GenFramebuffers(1, &m_beauty_fbo);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, m_beauty_fbo);
-    gl.GenTextures(2, m_beauty_tex);
-    const GLenum formats[2] = {ms ? kBeautyFormat : kReadbackFormat, GL_DEPTH_COMPONENT32F};
-    const GLenum attachments[2] = {GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT};
-    for (int i = 0; i < 2; ++i) {
-        gl.BindTexture(target, m_beauty_tex[i]);
-        if (ms) {
-            gl.TexImage2DMultisample(target, settings.msaa, formats[i], w, h, GL_TRUE);
-        } else {
-            gl.TexImage2D(target, 0, static_cast<GLint>(formats[i]), w, h, 0,
-                          i == 0 ? GL_RGBA : GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
-            gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-            gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        }
-        gl.FramebufferTexture2D(GL_FRAMEBUFFER, attachments[i], target, m_beauty_tex[i], 0);
+    if (settings.msaa > 1) {
+        m_beauty_fbo = make_framebuffer(gl, w, h, settings.msaa, {kBeautyFormat}, true,
+                                        m_renderbuffers, "msaa");
+        m_resolve_fbo =
+            make_framebuffer(gl, w, h, 0, {kReadbackFormat}, false, m_renderbuffers, "resolve");
+    } else {
+        m_beauty_fbo = m_resolve_fbo =
+            make_framebuffer(gl, w, h, 0, {kReadbackFormat}, true, m_renderbuffers, "beauty");
     }
-    gl.BindTexture(target, 0);
-    gl.DrawBuffers(1, kDrawBuffers);
-    check_fbo(gl, ms ? "msaa" : "beauty");
-    m_resolve_fbo =
-        make_framebuffer(gl, w, h, 0, {kReadbackFormat}, false, m_renderbuffers, "resolve");
     if (settings.aovs)
         m_aov_fbo = make_framebuffer(gl, w, h, 0, {kReadbackFormat, kReadbackFormat}, true,
                                      m_renderbuffers, "aov");
@@ -185,7 +168,6 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
         m_mask_tex.push_back(t);
     }
 
-    gl.GenVertexArrays(1, &m_empty_vao);
     gl.GenVertexArrays(1, &m_mesh_vao);
     gl.GenVertexArrays(1, &m_leaf_vao);
     gl.GenBuffers(1, &m_mesh_vbo);
@@ -222,23 +204,22 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
 
 GlFrame::~GlFrame() {
     const gl::Api& gl = m_gl;
-    const unsigned programs[] = {m_resolve,         m_beauty_programs[0], m_beauty_programs[1],
-                                 m_aov_programs[0], m_aov_programs[1],    m_mesh_shadow,
-                                 m_leaf_shadow};
+    const unsigned programs[] = {m_beauty_programs[0], m_beauty_programs[1], m_aov_programs[0],
+                                 m_aov_programs[1],    m_mesh_shadow,        m_leaf_shadow};
     for (unsigned p : programs)
         if (p) gl.DeleteProgram(p);
-    const unsigned fbos[] = {m_beauty_fbo, m_resolve_fbo, m_aov_fbo, m_shadow_fbo};
+    const unsigned fbos[] = {m_beauty_fbo, m_resolve_fbo != m_beauty_fbo ? m_resolve_fbo : 0,
+                             m_aov_fbo, m_shadow_fbo};
     for (unsigned f : fbos)
         if (f) gl.DeleteFramebuffers(1, &f);
     if (!m_renderbuffers.empty())
         gl.DeleteRenderbuffers(static_cast<GLsizei>(m_renderbuffers.size()),
                                m_renderbuffers.data());
     if (m_shadow_tex) gl.DeleteTextures(1, &m_shadow_tex);
-    gl.DeleteTextures(2, m_beauty_tex);
     if (!m_mask_tex.empty())
         gl.DeleteTextures(static_cast<GLsizei>(m_mask_tex.size()), m_mask_tex.data());
-    const unsigned vaos[] = {m_empty_vao, m_mesh_vao, m_leaf_vao};
-    gl.DeleteVertexArrays(3, vaos);
+    const unsigned vaos[] = {m_mesh_vao, m_leaf_vao};
+    gl.DeleteVertexArrays(2, vaos);
     const unsigned buffers[] = {m_mesh_vbo, m_mesh_ibo, m_leaf_vbo};
     gl.DeleteBuffers(3, buffers);
 }
@@ -380,40 +361,6 @@ void GlFrame::upload(const RasterMesh& mesh, const RasterLeaves& leaves) {
     }
 }
 
-void GlFrame::resolve(const scene::Scene& scene, const Lights& lights) {
-    const gl::Api& gl = m_gl;
-    const int w = m_settings.width, h = m_settings.height;
-    const scene::CameraFrame cam = scene::camera_frame(scene.camera);
-    const float tan_half = static_cast<float>(std::tan(glm::radians(scene.camera.fov_deg) * 0.5));
-    const float aspect = static_cast<float>(w) / static_cast<float>(h);
-    const GLenum target = m_settings.msaa > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-    gl.BindFramebuffer(GL_FRAMEBUFFER, m_resolve_fbo);
-    gl.Viewport(0, 0, w, h);
-    gl.Disable(GL_DEPTH_TEST);
-    gl.UseProgram(m_resolve);
-    for (int i = 0; i < 2; ++i) {  // units 2, 3: the surfaces use 0 (masks) and 1 (shadows)
-        gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE2 + i));
-        gl.BindTexture(target, m_beauty_tex[i]);
-    }
-    uniform(gl, m_resolve, "u_beauty", 2);
-    uniform(gl, m_resolve, "u_depth", 3);
-    uniform(gl, m_resolve, "u_forward", Vec3f(cam.forward));
-    uniform(gl, m_resolve, "u_right", Vec3f(cam.right) * (tan_half * aspect));
-    uniform(gl, m_resolve, "u_up", Vec3f(cam.up) * tan_half);
-    uniform(gl, m_resolve, "u_sky_kind", lights.gradient ? 1 : 0);
-    uniform(gl, m_resolve, "u_zenith", lights.zenith);
-    uniform(gl, m_resolve, "u_horizon", lights.horizon);
-    uniform(gl, m_resolve, "u_ground", lights.ground);
-    uniform(gl, m_resolve, "u_constant", lights.constant);
-    gl.BindVertexArray(m_empty_vao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    gl.BindVertexArray(0);
-    for (int i = 0; i < 2; ++i) {  // never sampled while drawn into
-        gl.ActiveTexture(static_cast<GLenum>(GL_TEXTURE2 + i));
-        gl.BindTexture(target, 0);
-    }
-}
-
 void GlFrame::draw_surfaces(const unsigned (&programs)[2], const scene::Scene& scene,
                             const Lights& lights, const Mat4f* to_light, const RasterMesh& mesh,
                             const RasterLeaves& leaves) {
@@ -463,10 +410,12 @@ FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const 
     const float one = 1.0f;
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
 
-    // Beauty, multisampled: the surfaces (A = 1); the resolve puts the sky behind them.
+    // Beauty, multisampled: the surfaces (A = 1) over transparent black; the sky is added
+    // behind them in the readback.
     gl.BindFramebuffer(GL_FRAMEBUFFER, m_beauty_fbo);
     gl.DepthMask(GL_TRUE);
-    gl.ClearBufferfv(GL_DEPTH, 0, &one);  // no colour clear: the resolve takes the sky there
+    gl.ClearBufferfv(GL_COLOR, 0, zero);
+    gl.ClearBufferfv(GL_DEPTH, 0, &one);
     draw_surfaces(m_beauty_programs, scene, lights, light, mesh, leaves);
 
     // AOVs, one sample at each pixel centre (0 where nothing is hit).
@@ -483,17 +432,21 @@ FrameTimes GlFrame::draw(const scene::Scene& scene, const Lights& lights, const 
 
     gl.Finish();  // the draw calls above are queued: wait for them, so readback_ms is the copy
     const auto t0 = std::chrono::steady_clock::now();
-    resolve(scene, lights);
-    read_back(film);
+    read_back(scene, lights, film);
     FrameTimes times;
     times.readback_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return times;
 }
 
-void GlFrame::read_back(image::Film& film) {
+void GlFrame::read_back(const scene::Scene& scene, const Lights& lights, image::Film& film) {
     const gl::Api& gl = m_gl;
     const int w = m_settings.width, h = m_settings.height;
+    if (m_resolve_fbo != m_beauty_fbo) {  // resolve: the average of each pixel's samples
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, m_beauty_fbo);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, m_resolve_fbo);
+        gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
 
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
@@ -514,14 +467,28 @@ void GlFrame::read_back(image::Film& film) {
     if (film.width != w || film.height != h || film.pixel_count() != n) film.reset(w, h);
     const float inf = std::numeric_limits<float>::infinity();
     const float samples = static_cast<float>(std::max(1, m_settings.msaa));
+    // The sky behind the surfaces: colour += (1 - coverage) · sky(pixel centre's direction),
+    // what the sky drawn into every uncovered sample (shaded once, at the pixel centre) gave,
+    // without a pass over the samples; most pixels are covered and skip it.
+    const scene::CameraFrame cam = scene::camera_frame(scene.camera);
+    const double tan_half = std::tan(glm::radians(scene.camera.fov_deg) * 0.5);
+    const Vec3f forward(cam.forward), right(cam.right * (tan_half * w / h)), up(cam.up * tan_half);
     for (int y = 0; y < h; ++y) {
         const std::size_t src_row =
             static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w);
+        const float ndc_y = 1.0f - 2.0f * (static_cast<float>(y) + 0.5f) / static_cast<float>(h);
         for (int x = 0; x < w; ++x) {
             const std::size_t s = (src_row + static_cast<std::size_t>(x)) * 4;
             const std::size_t d = film.index(x, y);
             const float coverage = m_beauty[s + 3];
-            film.beauty[d] = Vec4f(m_beauty[s], m_beauty[s + 1], m_beauty[s + 2], coverage);
+            Vec3f c(m_beauty[s], m_beauty[s + 1], m_beauty[s + 2]);
+            if (coverage < 1.0f) {
+                const float ndc_x =
+                    2.0f * (static_cast<float>(x) + 0.5f) / static_cast<float>(w) - 1.0f;
+                c += (1.0f - coverage) *
+                     sky_radiance(lights, glm::normalize(forward + ndc_x * right + ndc_y * up));
+            }
+            film.beauty[d] = Vec4f(c, coverage);
             film.sample_count[d] = samples;
             // AOVs only where the pixel centre hit a surface and some sample is covered, so
             // the sky (coverage 0) has Z = +inf and no normal, as in the path tracer.

@@ -43,28 +43,26 @@ private:
     // there is nothing to shadow.
     bool draw_shadow_map(const RasterMesh& mesh, const RasterLeaves& leaves, const Lights& lights,
                          Mat4f& to_light);
-    // The beauty's samples averaged into the single-sampled target, the sky behind them.
-    void resolve(const scene::Scene& scene, const Lights& lights);
     // Bark/ground mesh then leaves with the programs of one pass, lit as `lights` say.
     void draw_surfaces(const unsigned (&programs)[2], const scene::Scene& scene,
                        const Lights& lights, const Mat4f* to_light, const RasterMesh& mesh,
                        const RasterLeaves& leaves);
     void draw_leaves(unsigned program, const RasterLeaves& leaves);
     void upload(const RasterMesh& mesh, const RasterLeaves& leaves);
-    void read_back(image::Film& film);
+    // MSAA resolve, glReadPixels, and the film filled with the sky behind the surfaces.
+    void read_back(const scene::Scene& scene, const Lights& lights, image::Film& film);
 
     const gl::Api& m_gl;
     FrameSettings m_settings;
     const RasterMaterials& m_materials;
-    unsigned m_resolve = 0, m_mesh_shadow = 0, m_leaf_shadow = 0;
+    unsigned m_mesh_shadow = 0, m_leaf_shadow = 0;
     unsigned m_beauty_programs[2] = {0, 0}, m_aov_programs[2] = {0, 0};  // {mesh, leaf}
-    // beauty: msaa samples of colour and depth (textures); resolve: one RGBA32F sample
+    // beauty: msaa samples (one when msaa = 1, then it is also the resolve target)
     unsigned m_beauty_fbo = 0, m_resolve_fbo = 0, m_aov_fbo = 0, m_shadow_fbo = 0;
-    unsigned m_beauty_tex[2] = {0, 0};  // colour, depth
     std::vector<unsigned> m_renderbuffers;
     unsigned m_shadow_tex = 0;
     std::vector<unsigned> m_mask_tex;
-    unsigned m_empty_vao = 0, m_mesh_vao = 0, m_leaf_vao = 0;
+    unsigned m_mesh_vao = 0, m_leaf_vao = 0;
     unsigned m_mesh_vbo = 0, m_mesh_ibo = 0, m_leaf_vbo = 0;
     std::size_t m_vbo_bytes[3] = {0, 0, 0};  // capacity of the three buffers (grown, never shrunk)
     std::vector<float> m_beauty, m_normal_depth, m_albedo;  // readback scratch, RGBA32F

@@ -100,6 +100,12 @@ struct Lights {
 };
 // Throws an input error for a zero sun direction or a negative / non-finite sky value.
 Lights raster_lights(const scene::Scene& scene);
+// The background radiance along the unit direction `w`: the constant, or the gradient
+// horizon + (zenith - horizon)·w.z above the horizon and `ground` below it.
+inline Vec3f sky_radiance(const Lights& l, const Vec3f& w) {
+    if (!l.gradient) return l.constant;
+    return w.z < 0.0f ? l.ground : l.horizon + (l.zenith - l.horizon) * w.z;
+}
 
 // Bounding box of everything that casts a shadow (trunks, branches, leaves), in the frame of
 // `to_frame` (world by default); empty if none.

@@ -159,51 +159,6 @@ void main() {
 
 }  // namespace
 
-std::string sky_vertex_shader() {
-    return std::string(kVersion) + R"glsl(
-out vec2 v_ndc;
-void main() {  // one triangle covering the screen
-    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
-    v_ndc = p;
-    gl_Position = vec4(p, 0.0, 1.0);
-}
-)glsl";
-}
-
-// Reads the beauty's samples and depths (texelFetch: no filtering) and writes their mean, the
-// sky's radiance (A = 0) counting for each sample nothing covered (depth = the cleared 1.0).
-// Equal to drawing the sky into every uncovered sample (the sky shader ran once per pixel, at
-// its centre, either way) without a colour clear, a blit and a sky pass over the samples.
-std::string resolve_fragment_shader(int samples) {
-    const bool ms = samples > 1;
-    return std::string(kVersion) + "const int kSamples = " + std::to_string(samples) + ";\n" +
-           (ms ? "uniform sampler2DMS u_beauty, u_depth;\n"
-               : "uniform sampler2D u_beauty, u_depth;\n") +
-           R"glsl(
-in vec2 v_ndc;
-uniform vec3 u_forward, u_right, u_up;  // right and up scaled by the half-extent at distance 1
-uniform int u_sky_kind;                 // 0 constant, 1 gradient
-uniform vec3 u_zenith, u_horizon, u_ground, u_constant;
-layout(location = 0) out vec4 o_beauty;
-vec3 sky() {
-    vec3 w = normalize(u_forward + v_ndc.x * u_right + v_ndc.y * u_up);
-    if (u_sky_kind == 0) return u_constant;
-    return w.z < 0.0 ? u_ground : u_horizon + (u_zenith - u_horizon) * w.z;
-}
-void main() {
-    ivec2 p = ivec2(gl_FragCoord.xy);
-    vec4 sum = vec4(0.0);
-    int open = 0;  // samples that see the sky
-    for (int s = 0; s < kSamples; ++s) {
-        if (texelFetch(u_depth, p, s).r < 1.0) sum += texelFetch(u_beauty, p, s);
-        else ++open;
-    }
-    if (open > 0) sum.rgb += float(open) * sky();
-    o_beauty = sum / float(kSamples);
-}
-)glsl";
-}
-
 std::string surface_vertex_shader(Surface surface) {
     if (surface == Surface::Mesh)
         return std::string(kVersion) + kMaterialTable + R"glsl(
