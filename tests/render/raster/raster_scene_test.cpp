@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.h"
@@ -108,6 +109,23 @@ TEST(RasterScene, MaskBoundsCropTheBillboardToTheInsideTexels) {
         EXPECT_LE(0.5f * (1.0f + half), kAnalyticLeafBounds.u1);
         EXPECT_GE(0.5f * (1.0f - half), kAnalyticLeafBounds.u0);
     }
+}
+
+TEST(RasterScene, SkyBehindTheSurfacesIsThePathTracersGradient) {
+    Lights l;
+    l.gradient = true;
+    l.zenith = Vec3f(0.2f, 0.4f, 0.8f);
+    l.horizon = Vec3f(0.8f);
+    l.ground = Vec3f(0.3f, 0.2f, 0.1f);
+    EXPECT_EQ(sky_radiance(l, Vec3f(0.0f, 0.0f, 1.0f)), l.zenith);
+    EXPECT_EQ(sky_radiance(l, Vec3f(1.0f, 0.0f, 0.0f)), l.horizon);
+    EXPECT_EQ(sky_radiance(l, glm::normalize(Vec3f(1.0f, 0.0f, -0.1f))), l.ground);
+    const Vec3f half = sky_radiance(l, Vec3f(0.0f, std::sqrt(0.75f), 0.5f));
+    EXPECT_NEAR(half.z, 0.8f, 1e-6f);  // horizon + (zenith - horizon)·½ in blue: 0.8 + 0·½
+    EXPECT_NEAR(half.x, 0.5f, 1e-6f);
+    l.gradient = false;
+    l.constant = Vec3f(0.5f);
+    EXPECT_EQ(sky_radiance(l, Vec3f(0.0f, 0.0f, -1.0f)), l.constant);
 }
 
 }  // namespace
