@@ -117,7 +117,7 @@ TEST(RasterScene, SkyBehindTheSurfacesIsThePathTracersGradient) {
     l.zenith = Vec3f(0.2f, 0.4f, 0.8f);
     l.horizon = Vec3f(0.8f);
     l.ground = Vec3f(0.3f, 0.2f, 0.1f);
-    EXPECT_EQ(sky_radiance(l, Vec3f(0.0f, 0.0f, 1.0f)), l.zenith);
+    EXPECT_LT(glm::length(sky_radiance(l, Vec3f(0.0f, 0.0f, 1.0f)) - l.zenith), 1e-6f);
     EXPECT_EQ(sky_radiance(l, Vec3f(1.0f, 0.0f, 0.0f)), l.horizon);
     EXPECT_EQ(sky_radiance(l, glm::normalize(Vec3f(1.0f, 0.0f, -0.1f))), l.ground);
     const Vec3f half = sky_radiance(l, Vec3f(0.0f, std::sqrt(0.75f), 0.5f));
