@@ -1,5 +1,6 @@
 // `iamatree render --renderer raster` end to end, in child processes: frames byte-identical for
-// 1 and 2 llvmpipe threads and for EGL and OSMesa; bad options exit 2; a missing GL stack
+// 1 and 2 llvmpipe threads, for EGL and OSMesa, and with or without the AOV pass (PNG-only
+// output); bad options exit 2; a missing GL stack
 // exits 1 with an iamatree error, never a crash.
 #include <gtest/gtest.h>
 
@@ -97,6 +98,14 @@ TEST(RasterCli, FramesAreByteIdenticalAcrossThreadsAndBackends) {
     EXPECT_TRUE(one.png == two.png) << "PNG differs between 1 and 2 threads";
     EXPECT_TRUE(one.exr.pixels == osmesa.exr.pixels) << "EXR differs between EGL and OSMesa";
     EXPECT_TRUE(one.png == osmesa.png) << "PNG differs between EGL and OSMesa";
+    {  // a PNG-only render skips the AOV pass: the same picture, byte for byte
+        ScopedEnv t("LP_NUM_THREADS", "2");
+        const test::CliResult png_only = test::run_cli(
+            {"render", scene.string(), "-o", (dir / "only.png").string(), "--progress", "none"});
+        ASSERT_EQ(png_only.exit_code, 0) << png_only.err;
+        EXPECT_FALSE(fs::exists(dir / "only.exr"));
+    }
+    EXPECT_TRUE(read_file(dir / "only.png") == one.png) << "PNG differs without the AOV pass";
     // Something was drawn: some pixels covered, some not.
     int covered = 0;
     for (int y = 0; y < one.exr.height; ++y)
