@@ -1,7 +1,6 @@
 // `iamatree render --renderer raster` end to end, in child processes: frames byte-identical for
 // 1 and 2 llvmpipe threads, for EGL and OSMesa, and with or without the AOV pass (PNG-only
-// output); bad options exit 2; a missing GL stack
-// exits 1 with an iamatree error, never a crash.
+// output); bad options exit 2; a missing GL stack exits 1 with an iamatree error, never a crash.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
