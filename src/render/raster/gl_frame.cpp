@@ -283,7 +283,7 @@ bool GlFrame::draw_shadow_map(const RasterMesh& mesh, const RasterLeaves& leaves
     const gl::Api& gl = m_gl;
     // Orthographic view along the sun direction, fitted to the casters' bounds as the sun sees
     // them: square texels of (longest side / shadow_map), so the map's texels all fall on the
-    // casters' footprint (a fit to their bounding sphere wasted most of them).
+    // casters' footprint (a fit to their bounding sphere left part of the map empty).
     const Vec3f centre = 0.5f * (sphere.lo + sphere.hi);
     const float radius = std::max(0.5f * glm::length(sphere.hi - sphere.lo), 1e-3f);
     const Vec3f d = lights.sun_direction;
