@@ -76,24 +76,6 @@ FrameScene::UvRect analytic_leaf_bounds() {
     return {0.5f * (1.0f - w), 0.5f * (1.0f + w), 0.0f, 1.0f};
 }
 
-// Bounds of the inside texels (texel x spans u in [x/w, (x+1)/w), row y spans
-// v in (1 - (y+1)/h, 1 - y/h]); the full square if nothing is inside.
-FrameScene::UvRect mask_bounds(const FrameScene::LeafMask& m) {
-    int x0 = m.width, x1 = -1, y0 = m.height, y1 = -1;
-    for (int y = 0; y < m.height; ++y)
-        for (int x = 0; x < m.width; ++x)
-            if (m.inside[static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) +
-                         static_cast<std::size_t>(x)]) {
-                x0 = std::min(x0, x);
-                x1 = std::max(x1, x);
-                y0 = std::min(y0, y);
-                y1 = std::max(y1, y);
-            }
-    if (x1 < 0) return {};
-    const float w = static_cast<float>(m.width), h = static_cast<float>(m.height);
-    return {static_cast<float>(x0) / w, static_cast<float>(x1 + 1) / w,
-            1.0f - static_cast<float>(y1 + 1) / h, 1.0f - static_cast<float>(y0) / h};
-}
 }  // namespace
 
 bool analytic_leaf_inside(float x, float y) {
@@ -111,7 +93,7 @@ FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage
         m.width = img.width;
         m.height = img.height;
         m.inside = image::opacity_bits(img);
-        m.bounds = mask_bounds(m);
+        m.bounds = image::opacity_uv_bounds(m.inside, m.width, m.height);
         m_masks.push_back(std::move(m));
     }
     m_crops.push_back(analytic_leaf_bounds());

@@ -66,9 +66,7 @@ public:
     // The part of a leaf quad's uv square [0,1]² that the outline can cover: the Embree quad is
     // cropped to it, so fewer rays hit a leaf's quad only to be rejected by the filter (a mask
     // covering 35 % of its square had 65 % of its hits rejected).
-    struct UvRect {
-        float u0 = 0.0f, u1 = 1.0f, v0 = 0.0f, v1 = 1.0f;
-    };
+    using UvRect = image::UvRect;
     struct LeafMask {
         int width = 0, height = 0;
         std::vector<std::uint8_t> inside;  // row 0 = leaf tip
