@@ -148,6 +148,11 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry,
     }
     build_leaves(geometry, camera, materials);
     build_performers(geometry, materials);
+    const std::size_t quads = geometry.leaves.size() + m_bark.quads.size();
+    rtcSetSceneBuildQuality(m_scene,
+                            m_leaf_quality == kLeafBuildQuality && quads <= kHighQualityMaxQuads
+                                ? RTC_BUILD_QUALITY_HIGH
+                                : m_leaf_quality);
     rtcCommitScene(m_scene);  // Embree keeps one BVH per primitive type and rebuilds both
     m_device.check("building the BVH");
     times.build_ms = ms_since(t0);

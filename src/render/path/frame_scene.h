@@ -60,6 +60,10 @@ bool analytic_leaf_inside(float x, float y);
 // Leaf BVH build quality: MEDIUM (binned SAH) traces clearly faster than LOW (Morton) and still
 // builds 10k leaves in a few ms (docs/PERFORMANCE.md).
 inline constexpr RTCBuildQuality kLeafBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
+// With the default quality, the scene's quad BVH (bark + leaves) is built at HIGH (spatial
+// splits) while it has at most this many quads: on the anchor frame HIGH traces ~11 % faster for
+// ~8 ms more build, and gives the same hits bit for bit; beyond it the build would dominate.
+inline constexpr std::size_t kHighQualityMaxQuads = 100000;
 
 class FrameScene {
 public:
