@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 iat_add_module(render_raster
-  SOURCES gl_api.cpp gl_context.cpp shaders.cpp raster_scene.cpp gl_frame.cpp renderer.cpp
+  SOURCES gl_api.cpp gl_context.cpp gl_program.cpp shaders.cpp raster_scene.cpp gl_frame.cpp renderer.cpp
   DEPS iamatree::scene iamatree::image iamatree::color iamatree::core
   PRIVATE_DEPS ${CMAKE_DL_LIBS})
 target_include_directories(iat_render_raster PRIVATE ${EGL_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})

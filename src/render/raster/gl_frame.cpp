@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/raster/gl_program.h"
 #include "render/raster/shaders.h"
 #include "scene/camera_projection.h"
 
@@ -22,42 +23,6 @@ namespace {
 // (glReadPixels GL_FLOAT from a half-float target converts texel by texel: ~40 ms a frame).
 constexpr GLenum kBeautyFormat = GL_RGBA16F, kReadbackFormat = GL_RGBA32F;
 constexpr GLenum kDrawBuffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-
-GLuint compile(const gl::Api& gl, GLenum kind, const std::string& source, const char* name) {
-    const GLuint s = gl.CreateShader(kind);
-    const char* text = source.c_str();
-    gl.ShaderSource(s, 1, &text, nullptr);
-    gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-        gl.DeleteShader(s);
-        throw_internal_error(std::string("raster shader '") + name + "' does not compile: " + log);
-    }
-    return s;
-}
-
-GLuint program(const gl::Api& gl, const std::string& vs, const std::string& fs, const char* name) {
-    const GLuint v = compile(gl, GL_VERTEX_SHADER, vs, name);
-    const GLuint f = compile(gl, GL_FRAGMENT_SHADER, fs, name);
-    const GLuint p = gl.CreateProgram();
-    gl.AttachShader(p, v);
-    gl.AttachShader(p, f);
-    gl.LinkProgram(p);
-    gl.DeleteShader(v);
-    gl.DeleteShader(f);
-    GLint ok = 0;
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
-        gl.DeleteProgram(p);
-        throw_internal_error(std::string("raster program '") + name + "' does not link: " + log);
-    }
-    return p;
-}
 
 void uniform(const gl::Api& gl, GLuint p, const char* name, const Mat4f& m) {
     gl.UniformMatrix4fv(gl.GetUniformLocation(p, name), 1, GL_FALSE, glm::value_ptr(m));
@@ -116,13 +81,14 @@ GlFrame::GlFrame(const gl::Api& gl, const FrameSettings& settings, const RasterM
         const std::string vs = surface_vertex_shader(surfaces[k]);
         const char* name = k == 0 ? "mesh" : "leaf";
         m_beauty_programs[k] =
-            program(gl, vs, surface_fragment_shader(surfaces[k], Pass::Beauty), name);
-        m_aov_programs[k] = program(gl, vs, surface_fragment_shader(surfaces[k], Pass::Aovs), name);
+            gl::link_program(gl, vs, surface_fragment_shader(surfaces[k], Pass::Beauty), name);
+        m_aov_programs[k] =
+            gl::link_program(gl, vs, surface_fragment_shader(surfaces[k], Pass::Aovs), name);
     }
-    m_mesh_shadow = program(gl, surface_vertex_shader(Surface::Mesh),
-                            shadow_fragment_shader(Surface::Mesh), "shadow");
-    m_leaf_shadow = program(gl, surface_vertex_shader(Surface::Leaf),
-                            shadow_fragment_shader(Surface::Leaf), "leaf shadow");
+    m_mesh_shadow = gl::link_program(gl, surface_vertex_shader(Surface::Mesh),
+                                     shadow_fragment_shader(Surface::Mesh), "shadow");
+    m_leaf_shadow = gl::link_program(gl, surface_vertex_shader(Surface::Leaf),
+                                     shadow_fragment_shader(Surface::Leaf), "leaf shadow");
 
     const int w = settings.width, h = settings.height;
     if (settings.msaa > 1) {
