@@ -214,7 +214,7 @@ int run_figure(const FigureOptions& o) {
             renderer.render(g, pf.frame, film, [](double) {});
             const fs::path panel_png =
                 fs::path(out).replace_extension("").string() + "." + fig.panels[i].tree + ".png";
-            image::write_png(film, panel_png, {one.render.view, one.render.exposure_ev},
+            image::write_png(film, panel_png, scene::view_transform(one.render),
                              std::string("iamatree ") + kVersion, one.hash);
             std::printf("Saved: '%s'\n", panel_png.c_str());
             tiles.push_back({image::read_display_rgb(panel_png), labels[i]});

@@ -42,6 +42,22 @@ std::string figure_text(const std::string& at = "grabbing_the_box:end",
            extra;
 }
 
+// The panels go through the scene's own display transform, an OpenColorIO view included (they
+// were written with the built-in curve whatever render.view said).
+TEST(FigureCli, PanelsUseTheScenesOcioView) {
+    const fs::path dir = test::temp_dir();
+    const fs::path scene = make_scene(dir);
+    const std::string config = (test::source_dir() / "tests/data/ocio/config.ocio").string();
+    test::write_text(
+        scene, read_file(scene) + "view = \"ocio:Standard\"\nocio_config = \"" + config + "\"\n");
+    test::write_text(dir / "fig.toml", figure_text());
+    const fs::path out = dir / "fig.png";
+    const auto r = test::run_cli({"figure", (dir / "fig.toml").string(), "-o", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(read_file(dir / "fig.happy.png").find("ocio:Standard (display sRGB"),
+              std::string::npos);
+}
+
 TEST(FigureCli, PanelsAtTheirPerformersMomentsWithNumbers) {
     const fs::path dir = test::temp_dir();
     make_scene(dir);
