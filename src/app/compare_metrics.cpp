@@ -34,7 +34,7 @@ const image::ViewTransform& default_view() {
 // LDR-FLIP needs display-encoded input: linear values clamped to [0,1] and sRGB-encoded, with no
 // tone curve, so the linear FLIP sees the renderer's values rather than a look.
 image::FloatImage plain_srgb(const image::FloatImage& linear) {
-    return image::to_display(linear, image::ViewTransform{image::ViewKind::Srgb, 0.0});
+    return image::to_display(linear, image::ViewTransform{image::ViewKind::Srgb, 0.0, nullptr});
 }
 
 }  // namespace

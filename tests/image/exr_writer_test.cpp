@@ -87,7 +87,7 @@ TEST(ExrWriter, ChannelsTypesAndMetadataReadBack) {
 TEST(PngWriter, WritesAnSrgbImageBesideTheExr) {
     const Film f = test_film();
     const auto path = test::temp_dir() / "out.png";
-    write_png(f, path, ViewTransform{ViewKind::Srgb, 0.0});
+    write_png(f, path, ViewTransform{ViewKind::Srgb, 0.0, nullptr});
     const FloatImage img = read_float_image(path.string());
     EXPECT_EQ(img.width, 8);
     EXPECT_EQ(img.channels, 3);

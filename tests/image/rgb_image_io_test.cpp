@@ -62,7 +62,7 @@ TEST(RgbImageIo, PngIsReadAsDisplayRgbAndLinearised) {
 
 TEST(RgbImageIo, ToDisplayAppliesTheViewTransform) {
     FloatImage lin{1, 1, 3, {0.18f, 0.5f, 2.0f}};
-    const ViewTransform view{ViewKind::Srgb, 0.0};
+    const ViewTransform view{ViewKind::Srgb, 0.0, nullptr};
     const FloatImage d = to_display(lin, view);
     EXPECT_NEAR(d.pixels[0], srgb_oetf(0.18f), 1e-6f);
     EXPECT_NEAR(d.pixels[2], 1.0f, 1e-6f);
