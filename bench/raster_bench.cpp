@@ -39,6 +39,7 @@
 #include "render/raster/gl_program.h"
 #include "render/raster/raster_scene.h"
 #include "render/raster/renderer.h"
+#include "render/raster/shaders.h"
 #include "scene/camera_projection.h"
 #include "scene/scene.h"
 #include "scene/tessellate.h"
@@ -125,33 +126,13 @@ BENCHMARK(BM_RasterEmptyFrame)
     ->UseRealTime()
     ->MinTime(2.0);
 
-// The load anchor (see the top of the file). Minimal shaders: what infra.md §4 timed.
-constexpr const char* kAnchorMeshVs = R"glsl(#version 330 core
-layout(location = 0) in vec3 a_position;
-uniform mat4 u_world_to_clip;
-void main() { gl_Position = u_world_to_clip * vec4(a_position, 1.0); }
-)glsl";
-constexpr const char* kAnchorMeshFs = R"glsl(#version 330 core
+// The load anchor (see the top of the file): the renderer's own vertex shaders (the same
+// vertices), minimal fragment shaders: what infra.md §4 timed.
+constexpr const char* kAnchorMeshFs = R"glsl(#version 430 core
 out vec4 o_colour;
 void main() { o_colour = vec4(0.35, 0.3, 0.25, 1.0); }
 )glsl";
-constexpr const char* kAnchorLeafVs = R"glsl(#version 330 core
-layout(location = 0) in vec3 i_corner0;
-layout(location = 1) in vec3 i_edge_u;
-layout(location = 2) in vec3 i_edge_v;
-layout(location = 3) in vec3 i_albedo;
-uniform mat4 u_world_to_clip;
-uniform vec4 u_uv_box;
-out vec2 v_uv;
-flat out vec3 v_albedo;
-void main() {
-    vec2 uv = u_uv_box.xy + vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1)) * u_uv_box.zw;
-    v_uv = uv;
-    v_albedo = i_albedo;
-    gl_Position = u_world_to_clip * vec4(i_corner0 + uv.x * i_edge_u + uv.y * i_edge_v, 1.0);
-}
-)glsl";
-constexpr const char* kAnchorLeafFs = R"glsl(#version 330 core
+constexpr const char* kAnchorLeafFs = R"glsl(#version 430 core
 uniform sampler2D u_mask;
 in vec2 v_uv;
 flat in vec3 v_albedo;
@@ -176,10 +157,12 @@ void BM_RasterInfraLoad(benchmark::State& state) {
     auto mesh = render::raster::raster_mesh(s, f.geometry, materials);
     auto leaves = render::raster::raster_leaves(s, f.geometry, materials);
 
-    const GLuint mesh_program =
-        render::gl::link_program(gl, kAnchorMeshVs, kAnchorMeshFs, "anchor mesh");
-    const GLuint leaf_program =
-        render::gl::link_program(gl, kAnchorLeafVs, kAnchorLeafFs, "anchor leaf");
+    const GLuint mesh_program = render::gl::link_program(
+        gl, render::raster::surface_vertex_shader(render::raster::Surface::Mesh), kAnchorMeshFs,
+        "anchor mesh");
+    const GLuint leaf_program = render::gl::link_program(
+        gl, render::raster::surface_vertex_shader(render::raster::Surface::Leaf), kAnchorLeafFs,
+        "anchor leaf");
     GLuint fbo[2], rb[3], vao[2], vbo[3], mask = 0;
     gl.GenFramebuffers(2, fbo);
     gl.GenRenderbuffers(3, rb);

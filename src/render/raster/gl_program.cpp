@@ -3,20 +3,34 @@
 #include "core/error.h"
 
 namespace iamatree::render::gl {
+namespace {
+
+// Shaders and programs report their status, log and deletion through entry points of the same
+// signatures (glGetShaderiv / glGetProgramiv, ...): one check for both.
+using GetivFn = void(APIENTRY*)(GLuint, GLenum, GLint*);
+using GetLogFn = void(APIENTRY*)(GLuint, GLsizei, GLsizei*, GLchar*);
+using DeleteFn = void(APIENTRY*)(GLuint);
+
+void require_status(GLuint object, GLenum status, GetivFn getiv, GetLogFn get_log, DeleteFn destroy,
+                    const std::string& failure) {
+    GLint ok = 0;
+    getiv(object, status, &ok);
+    if (ok) return;
+    char log[4096] = {};
+    get_log(object, sizeof log, nullptr, log);
+    destroy(object);
+    throw_internal_error(failure + ": " + log);
+}
+
+}  // namespace
 
 GLuint compile_shader(const Api& gl, GLenum kind, const std::string& source, const char* name) {
     const GLuint s = gl.CreateShader(kind);
     const char* text = source.c_str();
     gl.ShaderSource(s, 1, &text, nullptr);
     gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-        gl.DeleteShader(s);
-        throw_internal_error(std::string("raster shader '") + name + "' does not compile: " + log);
-    }
+    require_status(s, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog, gl.DeleteShader,
+                   std::string("raster shader '") + name + "' does not compile");
     return s;
 }
 
@@ -29,14 +43,8 @@ GLuint link_program(const Api& gl, const std::string& vs, const std::string& fs,
     gl.LinkProgram(p);
     gl.DeleteShader(v);
     gl.DeleteShader(f);
-    GLint ok = 0;
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = {};
-        gl.GetProgramInfoLog(p, sizeof log, nullptr, log);
-        gl.DeleteProgram(p);
-        throw_internal_error(std::string("raster program '") + name + "' does not link: " + log);
-    }
+    require_status(p, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog, gl.DeleteProgram,
+                   std::string("raster program '") + name + "' does not link");
     return p;
 }
 
