@@ -142,10 +142,52 @@ float Bsdf::metal_albedo_ss(float mu) const {
     return ggx_albedo(ggx_albedo_table(), m_ms_row, m_ms_w, mu);
 }
 
-Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kind(m.kind), m_n(n) {
+Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kind(m.kind) {
+    set_frame(n);
+    set_material(m);
+    set_albedo(m, albedo);
+}
+
+Bsdf::Bsdf(const MaterialParams& m) : m_kind(m.kind) {
+    set_material(m);
+    set_albedo(m, m.base_color);
+}
+
+void Bsdf::set_frame(const Vec3f& n) {
+    m_n = n;
     orthonormal_basis(n, m_t, m_b);
+}
+
+void Bsdf::set_material(const MaterialParams& m) {
+    m_kind = m.kind;
+    const float metal = std::clamp(m.metalness, 0.0f, 1.0f);
+    if (metal > 0.0f) {
+        m_metal = metal;
+        m_has_spec = true;
+    }
+    m_alpha = std::max(m.alpha, 1e-3f);
+    if (metal > 0.0f) {  // the E(μ, r) table row pair and blend for this α
+        const float x = std::sqrt(m_alpha) * (kTableN - 1);
+        m_ms_row = std::min(static_cast<int>(x), kTableN - 2);
+        m_ms_w = std::min(x - static_cast<float>(m_ms_row), 1.0f);
+    }
+    if (m.specular_weight > 0.0f && m_kind != BsdfKind::Diffuse) {
+        m_spec_weight = std::min(m.specular_weight, 1.0f);
+        m_spec_color = m.specular_color * (m_spec_weight * (1.0f - metal));
+        m_f0 = m.f0;
+        m_has_spec = true;
+    }
+    if (m.diffuse_roughness > 0.0f) {
+        m_rough = true;
+        m_sigma = std::min(m.diffuse_roughness, 1.0f);
+        m_on_a = 1.0f / (1.0f + kFon1 * m_sigma);
+    }
+}
+
+void Bsdf::set_albedo(const MaterialParams& m, const Vec3f& albedo) {
     Vec3f base = glm::clamp(albedo * m.base_weight, Vec3f(0.0f), Vec3f(1.0f));
     const float ss = std::clamp(m.subsurface, 0.0f, 1.0f);
+    const float metal = m_metal;  // clamp(metalness, 0, 1), or 0
     if (m_kind == BsdfKind::Leaf) {
         const float t = std::clamp(m.transmission, 0.0f, 1.0f);
         m_diffuse = base * (1.0f - t);
@@ -158,10 +200,9 @@ Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kin
         // Solid subsurface: no volume transport; its albedo is subsurface_color, so the diffuse
         // limit (zero radius) is a Lambertian lobe of that colour.
         m_diffuse = ss > 0.0f ? base * (1.0f - ss) + ss * m.subsurface_color : base;
+        m_transmit = Vec3f(0.0f);
     }
-    const float metal = std::clamp(m.metalness, 0.0f, 1.0f);
     if (metal > 0.0f) {
-        m_metal = metal;
         m_metal_f0 = base;  // F0 = base_weight·base_color
         const Vec3f fs_bar = base + (Vec3f(1.0f) - base) * pow5(1.0f - kMuBar);
         m_metal_b = fs_bar *
@@ -169,17 +210,10 @@ Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kin
                     (kMuBar * pow5(1.0f - kMuBar) * (1.0f - kMuBar));
         m_diffuse *= 1.0f - metal;
         m_transmit *= 1.0f - metal;
-        m_has_spec = true;
-    }
-    m_alpha = std::max(m.alpha, 1e-3f);
-    if (metal > 0.0f) {
         // Multiple scattering between the metal's microfacets (Kulla & Conty 2017):
         // f_ms = F_ms (1 - E(μo)) (1 - E(μi)) / (π (1 - Ē)), F_ms = F̄² Ē / (1 - F̄ (1 - Ē)),
         // F̄ the cosine-weighted average of the F82-tint Schlick F (F0 + (1-F0)/21 - b/126).
         const GgxAlbedoTable& t = ggx_albedo_table();
-        const float x = std::sqrt(m_alpha) * (kTableN - 1);
-        m_ms_row = std::min(static_cast<int>(x), kTableN - 2);
-        m_ms_w = std::min(x - static_cast<float>(m_ms_row), 1.0f);
         const float e_avg = t.avg[m_ms_row] + (t.avg[m_ms_row + 1] - t.avg[m_ms_row]) * m_ms_w;
         const Vec3f f_avg = glm::clamp(
             m_metal_f0 + (Vec3f(1.0f) - m_metal_f0) * (1.0f / 21.0f) - m_metal_b * (1.0f / 126.0f),
@@ -188,16 +222,7 @@ Bsdf::Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n) : m_kin
         m_metal_ms = f_ms * (metal * kInvPi / std::max(1.0f - e_avg, 1e-4f));
         m_metal_ms_albedo = luminance(f_ms) * metal;
     }
-    if (m.specular_weight > 0.0f && m_kind != BsdfKind::Diffuse) {
-        m_spec_weight = std::min(m.specular_weight, 1.0f);
-        m_spec_color = m.specular_color * (m_spec_weight * (1.0f - metal));
-        m_f0 = m.f0;
-        m_has_spec = true;
-    }
-    if (m.diffuse_roughness > 0.0f) {
-        m_rough = true;
-        m_sigma = std::min(m.diffuse_roughness, 1.0f);
-        m_on_a = 1.0f / (1.0f + kFon1 * m_sigma);
+    if (m_rough) {
         const float avg = m_on_a * (1.0f + kFon2 * m_sigma);
         // ρ_ms = ρ² Ē / (1 - ρ(1 - Ē)), on the reflectance before the (1 - M) metal split.
         const Vec3f rho = metal < 1.0f ? m_diffuse / (1.0f - metal) : Vec3f(0.0f);

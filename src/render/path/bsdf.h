@@ -71,6 +71,13 @@ class Bsdf {
 public:
     // n: unit shading normal facing wo (the direction back towards the previous vertex).
     Bsdf(const MaterialParams& m, const Vec3f& albedo, const Vec3f& n);
+    // The same in steps, for the path loop: a material's lobes with albedo = base_color and no
+    // frame yet, made once per material; at a vertex, a copy of it gets the shading frame and,
+    // for a per-leaf albedo, its albedo. Every field gets the bits the constructor above gives
+    // it (the same expressions), for a fraction of its cost per vertex.
+    explicit Bsdf(const MaterialParams& m);
+    void set_frame(const Vec3f& n);
+    void set_albedo(const MaterialParams& m, const Vec3f& albedo);  // m: the one it was made from
     BsdfOutgoing outgoing(const Vec3f& wo) const;
     // f·|cosθi| for world directions wo, wi.
     Vec3f eval(const BsdfOutgoing& wo, const Vec3f& wi) const;
@@ -112,6 +119,7 @@ private:
     int m_ms_row = 0;                // E(μ, r) table row and blend for this α
     float m_ms_w = 0.0f;
     float metal_albedo_ss(float mu) const;  // E(μ) of the GGX lobe at F = 1
+    void set_material(const MaterialParams& m);  // the terms that do not depend on the albedo
 };
 
 // Builds the GGX albedo table the metal's multiple-scattering lobe uses (once per process; the

@@ -76,8 +76,12 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         auto consistent = [&](const Vec3f& wi) {
             return !smooth || ((glm::dot(wi, n) > 0.0f) == (glm::dot(wi, ns) > 0.0f));
         };
-        const MaterialParams& mat = m_materials[static_cast<std::size_t>(hit.material)];
-        const Bsdf bsdf(mat, hit.part == HitPart::Leaf ? hit.albedo : mat.base_color, ns);
+        // The material's prepared lobes (the constructor's work, but per frame, not per vertex)
+        // with this vertex's frame and, on a leaf, its own albedo.
+        const auto material = static_cast<std::size_t>(hit.material);
+        Bsdf bsdf = m_lobes[material];
+        bsdf.set_frame(ns);
+        if (hit.part == HitPart::Leaf) bsdf.set_albedo(m_materials[material], hit.albedo);
         if (depth == 0) {
             out.hit = true;
             out.albedo = bsdf.albedo();

@@ -40,7 +40,10 @@ class Integrator {
 public:
     Integrator(const FrameScene& scene, const Sun& sun, const Sky& sky,
                const std::vector<MaterialParams>& materials, const IntegratorSettings& settings)
-        : m_scene(scene), m_sun(sun), m_sky(sky), m_materials(materials), m_settings(settings) {}
+        : m_scene(scene), m_sun(sun), m_sky(sky), m_materials(materials), m_settings(settings) {
+        m_lobes.reserve(materials.size());
+        for (const MaterialParams& m : materials) m_lobes.emplace_back(m);
+    }
 
     // The path of a camera ray the caller has already intersected (first_hit/first_found, from
     // FrameScene::intersect_packet). Allocates nothing, takes no locks.
@@ -55,6 +58,7 @@ private:
     const Sky& m_sky;
     const std::vector<MaterialParams>& m_materials;
     IntegratorSettings m_settings;
+    std::vector<Bsdf> m_lobes;  // per material, no frame yet (Bsdf::set_frame at each vertex)
 };
 
 }  // namespace iamatree::render
