@@ -118,7 +118,7 @@ private:
     float m_metal_ms_albedo = 0.0f;  // M lum(F_ms), for the lobe choice
     int m_ms_row = 0;                // E(μ, r) table row and blend for this α
     float m_ms_w = 0.0f;
-    float metal_albedo_ss(float mu) const;  // E(μ) of the GGX lobe at F = 1
+    float metal_albedo_ss(float mu) const;       // E(μ) of the GGX lobe at F = 1
     void set_material(const MaterialParams& m);  // the terms that do not depend on the albedo
 };
 

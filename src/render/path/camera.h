@@ -21,6 +21,10 @@ public:
     // the returned ray went through memory and its copy into the packet stalled on store
     // forwarding.
     CameraRay generate(Vec2f film_xy, Vec2f lens_uv) const;
+    // The same ray written straight into the caller's arrays (the pixel loop's packet): no
+    // CameraRay assembled on the stack and copied out in 16-byte pieces, which stalled on store
+    // forwarding. time is the caller's.
+    void generate(Vec2f film_xy, Vec2f lens_uv, Vec3f& origin, Vec3f& direction) const;
     // A thin lens (aperture > 0): only then does generate() read lens_uv.
     bool has_lens() const { return m_lens_radius > 0.0f; }
 
@@ -39,20 +43,31 @@ private:
 };
 
 inline CameraRay Camera::generate(Vec2f film_xy, Vec2f lens_uv) const {
+    CameraRay ray;
+    generate(film_xy, lens_uv, ray.origin, ray.direction);
+    return ray;
+}
+
+inline void Camera::generate(Vec2f film_xy, Vec2f lens_uv, Vec3f& origin, Vec3f& direction) const {
     // Screen point on the plane at distance 1: sx, sy in [-1,1] scaled by tan(fov/2) (and aspect).
     const float sx =
         (2.0f * film_xy.x / static_cast<float>(m_width) - 1.0f) * m_tan_half_fov * m_aspect;
     const float sy = (1.0f - 2.0f * film_xy.y / static_cast<float>(m_height)) * m_tan_half_fov;
     Vec3f dir = m_forward + sx * m_right + sy * m_up;
-    if (m_lens_radius <= 0.0f) return {m_position, glm::normalize(dir)};
+    if (m_lens_radius <= 0.0f) {
+        origin = m_position;
+        direction = glm::normalize(dir);
+        return;
+    }
     // Thin lens: aim at the point where the pinhole ray meets the focal plane (distance along
     // the view axis = focus distance), from a uniformly sampled point on the lens disc.
     const Vec3f focus = m_position + dir * m_focus_distance;  // dir has unit forward component
     const float r = m_lens_radius * std::sqrt(lens_uv.x);
     float sin_p, cos_p;
     sincos_turns(lens_uv.y, sin_p, cos_p);
-    const Vec3f origin = m_position + r * cos_p * m_right + r * sin_p * m_up;
-    return {origin, glm::normalize(focus - origin)};
+    const Vec3f o = m_position + r * cos_p * m_right + r * sin_p * m_up;
+    origin = o;
+    direction = glm::normalize(focus - o);
 }
 
 }  // namespace iamatree::render

@@ -23,14 +23,15 @@ inline void sincos_turns(float turns, float& s, float& c) {
     const float v = t + 0.5f;
     float q;
     std::uint32_t quadrant;
-    if (std::fabs(v) < 0x1p23f) {  // always, for sampling angles
-        const int i = static_cast<int>(v);                             // towards zero
+    if (std::fabs(v) < 0x1p23f) {           // always, for sampling angles
+        const int i = static_cast<int>(v);  // towards zero
         const int fl = i - static_cast<int>(static_cast<float>(i) > v);  // floor
         q = static_cast<float>(fl);
         quadrant = static_cast<std::uint32_t>(fl) & 3u;
     } else {  // v is already an integer; from 2^30 on a multiple of 4 (and NaN: quadrant 0)
         q = v;
-        quadrant = std::fabs(v) < 0x1p30f ? static_cast<std::uint32_t>(static_cast<int>(v)) & 3u : 0u;
+        quadrant =
+            std::fabs(v) < 0x1p30f ? static_cast<std::uint32_t>(static_cast<int>(v)) & 3u : 0u;
     }
     const float x = (t - q) * 1.57079632679489662f;
     const float x2 = x * x;

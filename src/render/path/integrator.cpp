@@ -23,15 +23,18 @@ Vec3f clamp_max(const Vec3f& c, float limit) {
 }
 
 // Ray origin lifted off the surface on the side of `dir`, so the new ray cannot re-hit it.
-Vec3f offset_origin(const Vec3f& p, const Vec3f& n, const Vec3f& dir) {
+// Inlined (GCC made it a call with its arguments on the stack, 1.3 calls per camera sample).
+[[gnu::always_inline]] inline Vec3f offset_origin(const Vec3f& p, const Vec3f& n,
+                                                  const Vec3f& dir) {
     const float scale =
         1e-4f * (1.0f + std::max(std::fabs(p.x), std::max(std::fabs(p.y), std::fabs(p.z))));
     return p + (glm::dot(dir, n) >= 0.0f ? n : -n) * scale;
 }
 }  // namespace
 
-PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, bool first_found,
-                             Sampler& sampler, const Vec3f& view_axis) const {
+PathResult Integrator::trace(const Vec3f& origin, const Vec3f& direction, float time,
+                             const Hit& first_hit, bool first_found, Sampler& sampler,
+                             const Vec3f& view_axis) const {
     PathResult out;
     const LightSampling mode = m_settings.light_sampling;
     const bool use_nee = mode != LightSampling::BsdfOnly;
@@ -39,14 +42,14 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
     const bool sky_nee = !m_sky.black() && (mode == LightSampling::NeeOnly ||
                                             (mode == LightSampling::Mis && m_settings.sky_nee));
     Vec3f beta(1.0f);
-    Vec3f org = camera_ray.origin, dir = camera_ray.direction;  // every ray at camera_ray.time
+    Vec3f org = origin, dir = direction;  // every ray of the path at the camera ray's time
     float prev_bsdf_pdf = 0.0f;
 
     for (int depth = 0;; ++depth) {
         Hit hit;
         ++out.rays;
         const bool found = depth == 0 ? (hit = first_hit, first_found)
-                                      : m_scene.intersect(org, dir, kInf, hit, camera_ray.time);
+                                      : m_scene.intersect(org, dir, kInf, hit, time);
         if (!found) {
             // Escaped: the sky and (inside the disc) the sun. Seen directly from the camera they
             // have no competing strategy; after a bounce, NEE sampled them too, so weight by MIS.
@@ -115,8 +118,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
                 const Vec3f f = bsdf.eval(bsdf_wo, ls.wi);
                 if (f.r <= 0.0f && f.g <= 0.0f && f.b <= 0.0f) return;
                 ++out.rays;
-                if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf, camera_ray.time))
-                    return;
+                if (m_scene.occluded(offset_origin(p, n, ls.wi), ls.wi, kInf, time)) return;
                 float w = 1.0f;
                 if (mode == LightSampling::Mis && !last)
                     w = power_heuristic(ls.pdf, bsdf.pdf(bsdf_wo, ls.wi));
@@ -142,7 +144,7 @@ PathResult Integrator::trace(const CameraRay& camera_ray, const Hit& first_hit, 
         if (last) {  // BSDF-only estimator: the final bounce may still escape to a light
             Hit h2;
             ++out.rays;
-            if (!m_scene.intersect(org, dir, kInf, h2, camera_ray.time))
+            if (!m_scene.intersect(org, dir, kInf, h2, time))
                 out.radiance += clamp_max(beta * (m_sky.radiance(dir) + m_sun.radiance(dir)),
                                           m_settings.indirect_clamp);
             break;

@@ -48,7 +48,13 @@ public:
     // The path of a camera ray the caller has already intersected (first_hit/first_found, from
     // FrameScene::intersect_packet). Allocates nothing, takes no locks.
     PathResult trace(const CameraRay& ray, const Hit& first_hit, bool first_found, Sampler& sampler,
-                     const Vec3f& view_axis) const;
+                     const Vec3f& view_axis) const {
+        return trace(ray.origin, ray.direction, ray.time, first_hit, first_found, sampler,
+                     view_axis);
+    }
+    // The same, the camera ray as the pixel loop's packet arrays hold it.
+    PathResult trace(const Vec3f& origin, const Vec3f& direction, float time, const Hit& first_hit,
+                     bool first_found, Sampler& sampler, const Vec3f& view_axis) const;
 
     const FrameScene& scene() const { return m_scene; }
 

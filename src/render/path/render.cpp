@@ -26,8 +26,20 @@ bool finite3(const Vec3f& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
 }
 
+// One packet's per-sample state, made once per tile task rather than per pixel (value-initialised
+// arrays cost two `rep stos` per pixel). Every entry a pixel reads it has written first.
+struct PacketScratch {
+    static constexpr int kPacket = FrameScene::kPacket;
+    Sampler samplers[kPacket];
+    Vec3f org[kPacket], dir[kPacket];
+    float time[kPacket];
+    Hit first[kPacket];
+    bool found[kPacket];
+};
+
 void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s,
-                  const FilterSampler& filter, int x, int y, image::Film& film, TileStats& stats) {
+                  const FilterSampler& filter, int x, int y, image::Film& film, TileStats& stats,
+                  PacketScratch& scratch) {
     const std::size_t index = film.index(x, y);
     glm::dvec3 sum(0.0);
     Vec3f albedo(0.0f), normal(0.0f);
@@ -44,12 +56,13 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         static_cast<std::size_t>(fx);
     const std::uint64_t pixel_key = Sampler::pixel_key(s.seed, s.frame_key, full_index);
     const SobolSeeds seeds(pixel_key);
-    Sampler samplers[kPacket];
-    CameraRay rays[kPacket];
-    Vec3f org[kPacket], dir[kPacket];
-    float time[kPacket];
-    Hit first[kPacket];
-    bool found[kPacket];
+    Sampler* const samplers = scratch.samplers;
+    Vec3f* const org = scratch.org;
+    Vec3f* const dir = scratch.dir;
+    float* const time = scratch.time;
+    Hit* const first = scratch.first;
+    bool* const found = scratch.found;
+    const Vec3f view_axis = camera.forward();
     // Adaptive sampling: checks at the end of the first packet that reaches min_spp, then after
     // every packet. The packets stay those of the fixed-spp loop (Embree's packet traversal
     // does not promise the same bits for a ray in another packet), so a pixel that never stops
@@ -69,12 +82,10 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             // A pinhole ignores the lens pair: not drawn (the path's dimensions are fixed by
             // set_dimension, so skipping it moves nothing).
             const Vec2f lens = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
-            rays[j] = camera.generate(
-                {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy}, lens);
-            if (s.motion_blur) rays[j].time = shutter_instant(s.shutter_curve, sampler.time());
-            org[j] = rays[j].origin;
-            dir[j] = rays[j].direction;
-            time[j] = rays[j].time;
+            camera.generate(
+                {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy}, lens,
+                org[j], dir[j]);
+            time[j] = s.motion_blur ? shutter_instant(s.shutter_curve, sampler.time()) : 0.0f;
         }
         integrator.scene().intersect_packet(org, dir, count, first, found, time);
         for (int j = 0; j < count; ++j) {
@@ -82,11 +93,11 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             // stalled on store forwarding).
             const bool caught = s.catcher && ShadowCatcher::takes(first[j], found[j]);
             PathResult res = caught ? PathResult{}
-                                    : integrator.trace(rays[j], first[j], found[j], samplers[j],
-                                                       camera.forward());
+                                    : integrator.trace(org[j], dir[j], time[j], first[j], found[j],
+                                                       samplers[j], view_axis);
             if (caught)
-                res.catcher_alpha =
-                    s.catcher->alpha(rays[j], first[j], found[j], samplers[j], res.rays);
+                res.catcher_alpha = s.catcher->alpha(CameraRay{org[j], dir[j], time[j]}, first[j],
+                                                     found[j], samplers[j], res.rays);
             stats.rays += res.rays;
             if (!finite3(res.radiance)) {
                 ++stats.nonfinite;
@@ -136,12 +147,13 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
     std::atomic<int> done{0};
     std::mutex progress_mutex;
     auto body = [&](const tbb::blocked_range<int>& range) {
+        PacketScratch scratch;
         for (int t = range.begin(); t != range.end(); ++t) {
             const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
             TileStats& st = per_tile[static_cast<std::size_t>(t)];
             for (int y = y0; y < std::min(y0 + kTileSize, s.height); ++y)
                 for (int x = x0; x < std::min(x0 + kTileSize, s.width); ++x)
-                    render_pixel(integrator, camera, s, filter, x, y, film, st);
+                    render_pixel(integrator, camera, s, filter, x, y, film, st, scratch);
             const int finished = ++done;
             if (progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);  // per tile, never per sample
