@@ -37,10 +37,12 @@ TEST(FastTrig, ReductionIsTheFloorReductionBitForBit) {
         const float x = (t - q) * 1.57079632679489662f;
         const float x2 = x * x;
         const float sx =
-            x * (1.0f + x2 * (-1.0f / 6.0f + x2 * (1.0f / 120.0f +
-                                                   x2 * (-1.0f / 5040.0f + x2 * (1.0f / 362880.0f)))));
-        const float cx = 1.0f + x2 * (-0.5f + x2 * (1.0f / 24.0f +
-                                                    x2 * (-1.0f / 720.0f + x2 * (1.0f / 40320.0f))));
+            x *
+            (1.0f + x2 * (-1.0f / 6.0f +
+                          x2 * (1.0f / 120.0f + x2 * (-1.0f / 5040.0f + x2 * (1.0f / 362880.0f)))));
+        const float cx =
+            1.0f +
+            x2 * (-0.5f + x2 * (1.0f / 24.0f + x2 * (-1.0f / 720.0f + x2 * (1.0f / 40320.0f))));
         const auto quadrant =
             static_cast<std::uint32_t>(static_cast<int>(q - 4.0f * std::floor(q * 0.25f)));
         const float values[4][2] = {{sx, cx}, {cx, -sx}, {-sx, -cx}, {-cx, sx}};
