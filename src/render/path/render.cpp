@@ -33,6 +33,7 @@ struct PacketScratch {
     Sampler samplers[kPacket];
     Vec3f org[kPacket], dir[kPacket];
     float time[kPacket];
+    Vec2f film_xy[kPacket], lens[kPacket];
     Hit first[kPacket];
     bool found[kPacket];
 };
@@ -62,6 +63,8 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     float* const time = scratch.time;
     Hit* const first = scratch.first;
     bool* const found = scratch.found;
+    Vec2f* const film_xy = scratch.film_xy;
+    Vec2f* const lens = scratch.lens;
     const Vec3f view_axis = camera.forward();
     // Adaptive sampling: checks at the end of the first packet that reaches min_spp, then after
     // every packet. The packets stay those of the fixed-spp loop (Embree's packet traversal
@@ -81,12 +84,13 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
             const float dx = filter.sample(u.x), dy = filter.sample(u.y);
             // A pinhole ignores the lens pair: not drawn (the path's dimensions are fixed by
             // set_dimension, so skipping it moves nothing).
-            const Vec2f lens = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
-            camera.generate(
-                {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy}, lens,
-                org[j], dir[j]);
+            lens[j] = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
+            film_xy[j] = {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy};
             time[j] = s.motion_blur ? shutter_instant(s.shutter_curve, sampler.time()) : 0.0f;
         }
+        // The rays in a loop of their own: each ends in a sqrt → divide chain (normalize) that
+        // the next sample's long hash chain kept from overlapping; here eight are in flight.
+        for (int j = 0; j < count; ++j) camera.generate(film_xy[j], lens[j], org[j], dir[j]);
         integrator.scene().intersect_packet(org, dir, count, first, found, time);
         for (int j = 0; j < count; ++j) {
             // trace's result initialises res in place (no copy of a just-stored struct, which
