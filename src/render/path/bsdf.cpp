@@ -153,6 +153,7 @@ Bsdf::Bsdf(const MaterialParams& m) : m_kind(m.kind) {
     set_albedo(m, m.base_color);
 }
 
+// Out of line: inlined, trace's extra live values cost more spills than the call.
 void Bsdf::set_frame(const Vec3f& n) {
     m_n = n;
     orthonormal_basis(n, m_t, m_b);

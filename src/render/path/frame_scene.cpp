@@ -1,6 +1,7 @@
 #include "render/path/frame_scene.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -39,8 +40,14 @@ bool mask_inside(const FrameScene::LeafMask& m, float u, float v) {
 // Embree filter: rejects hits outside the leaf outline, so the ray continues behind it.
 void leaf_filter(const RTCFilterFunctionNArguments* args) {
     const auto* data = static_cast<const FrameScene::FilterData*>(args->geometryUserPtr);
-    for (unsigned i = 0; i < args->N; ++i) {
-        if (args->valid[i] != -1) continue;
+    // The valid lanes as a bit mask (N <= 16), then one iteration per valid lane: in a packet's
+    // call (N = 8) which lanes hit this quad is random, and a test per lane was a mispredicted
+    // branch each.
+    std::uint32_t lanes = 0;
+    for (unsigned i = 0; i < args->N; ++i)
+        lanes |= static_cast<std::uint32_t>(args->valid[i] == -1) << i;
+    for (; lanes != 0; lanes &= lanes - 1) {
+        const auto i = static_cast<unsigned>(std::countr_zero(lanes));
         const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
         const FrameScene::LeafRecord& rec = data->leaves[prim];
         const int mask = rec.mask;
@@ -61,7 +68,7 @@ void leaf_filter(const RTCFilterFunctionNArguments* args) {
             for (float f : o) h = mix64(h ^ float_bits(f));
             if (static_cast<float>(h >> 40) * 0x1p-24f >= rec.opacity) inside = false;
         }
-        if (!inside) args->valid[i] = 0;
+        args->valid[i] = inside ? -1 : 0;  // -1 as it was, or rejected: no random branch
     }
 }
 

@@ -46,10 +46,10 @@ PathResult Integrator::trace(const Vec3f& origin, const Vec3f& direction, float 
     float prev_bsdf_pdf = 0.0f;
 
     for (int depth = 0;; ++depth) {
-        Hit hit;
+        Hit next;  // the camera ray's hit is the caller's: read in place, not copied
         ++out.rays;
-        const bool found = depth == 0 ? (hit = first_hit, first_found)
-                                      : m_scene.intersect(org, dir, kInf, hit, time);
+        const bool found = depth == 0 ? first_found : m_scene.intersect(org, dir, kInf, next, time);
+        const Hit& hit = depth == 0 ? first_hit : next;
         if (!found) {
             // Escaped: the sky and (inside the disc) the sun. Seen directly from the camera they
             // have no competing strategy; after a bounce, NEE sampled them too, so weight by MIS.
