@@ -64,6 +64,31 @@ TEST(Sampler, PerPixelSeedTableGivesTheSameValues) {
     }
 }
 
+TEST(Sampler, FourPairsAtOnceAreTheSamplersPairs) {
+    int checked = 0;
+    for (std::uint64_t pixel : {0ull, 3ull, 1234567ull})
+        for (std::uint64_t frame : {0ull, 7ull}) {
+            const std::uint64_t key = Sampler::pixel_key(42, frame, pixel);
+            const SobolSeeds seeds(key);
+            // Up to the end of the 32-bit sequence and across it (the scalar fallback there).
+            for (std::uint64_t first :
+                 {0ull, 4ull, 13ull, 1000ull, 0xFFFFFFF0ull, 0xFFFFFFFDull, 0x100000000ull})
+                for (std::uint32_t pair = 0; pair < SobolSeeds::kPairs; ++pair) {
+                    Vec2f four[4];
+                    sobol_pairs4(key, seeds, pair, first, four);
+                    for (std::uint64_t j = 0; j < 4; ++j) {
+                        Sampler s(key, first + j, &seeds);
+                        s.set_dimension(2 * pair);
+                        const Vec2f v = s.next2();
+                        ASSERT_EQ(four[j].x, v.x) << first << " " << pair << " " << j;
+                        ASSERT_EQ(four[j].y, v.y) << first << " " << pair << " " << j;
+                        ++checked;
+                    }
+                }
+        }
+    EXPECT_EQ(checked, 3 * 2 * 7 * static_cast<int>(SobolSeeds::kPairs) * 4);
+}
+
 TEST(Sampler, ValuesAreInTheUnitInterval) {
     for (std::uint64_t px = 0; px < 50; ++px)
         for (std::uint64_t k = 0; k < 64; ++k) {

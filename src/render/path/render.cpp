@@ -30,10 +30,11 @@ bool finite3(const Vec3f& c) {
 // arrays cost two `rep stos` per pixel). Every entry a pixel reads it has written first.
 struct PacketScratch {
     static constexpr int kPacket = FrameScene::kPacket;
+    static_assert(kPacket % 4 == 0, "film pairs come four at a time (sobol_pairs4)");
     Sampler samplers[kPacket];
     Vec3f org[kPacket], dir[kPacket];
     float time[kPacket];
-    Vec2f film_xy[kPacket], lens[kPacket];
+    Vec2f film_u[kPacket], film_xy[kPacket], lens[kPacket];
     Hit first[kPacket];
     bool found[kPacket];
 };
@@ -63,6 +64,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     float* const time = scratch.time;
     Hit* const first = scratch.first;
     bool* const found = scratch.found;
+    Vec2f* const film_u = scratch.film_u;
     Vec2f* const film_xy = scratch.film_xy;
     Vec2f* const lens = scratch.lens;
     const Vec3f view_axis = camera.forward();
@@ -77,10 +79,14 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     int k0 = 0;
     while (k0 < s.spp) {
         const int count = std::min(kPacket, next_check - k0);
+        // The film pair (dimensions 0, 1) of the packet's samples, four at a time.
+        for (int j = 0; j < count; j += 4)
+            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j), film_u + j);
         for (int j = 0; j < count; ++j) {
             Sampler& sampler = samplers[j];
             sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds);
-            const Vec2f u = sampler.next2();
+            sampler.set_dimension(2);
+            const Vec2f u = film_u[j];
             const float dx = filter.sample(u.x), dy = filter.sample(u.y);
             // A pinhole ignores the lens pair: not drawn (the path's dimensions are fixed by
             // set_dimension, so skipping it moves nothing).
