@@ -82,6 +82,45 @@ inline std::uint32_t reversed_second_dimension(std::uint32_t i) {
 inline constexpr float to_unit(std::uint32_t x) {
     return static_cast<float>(x >> 8) * 0x1p-24f;
 }  // [0,1), 24 bits
+
+#if defined(__SSE2__)
+// The same operations on four 32-bit lanes (integer arithmetic and exact conversions, so the
+// same bits as the scalar ones). SSE2 has no 32-bit multiply: two pmuludq per product.
+namespace sse2 {
+inline __m128i mul(__m128i a, __m128i c) {  // lane-wise a·c mod 2^32; c: one constant in all lanes
+    const __m128i even = _mm_mul_epu32(a, c), odd = _mm_mul_epu32(_mm_srli_epi64(a, 32), c);
+    return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, _MM_SHUFFLE(0, 0, 2, 0)),
+                              _mm_shuffle_epi32(odd, _MM_SHUFFLE(0, 0, 2, 0)));
+}
+inline __m128i laine_karras(__m128i x, __m128i seed) {
+    x = _mm_add_epi32(x, seed);
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(0x6c50b47c)));
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0xb82f1e52u))));
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0xc7afe638u))));
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0x8d22f6e6u))));
+    return x;
+}
+inline __m128i swap_bits(__m128i x, int shift, int mask) {
+    const __m128i m = _mm_set1_epi32(mask);
+    return _mm_or_si128(_mm_and_si128(_mm_srli_epi32(x, shift), m),
+                        _mm_slli_epi32(_mm_and_si128(x, m), shift));
+}
+inline __m128i reverse_bits(__m128i x) {
+    x = swap_bits(x, 1, 0x55555555);
+    x = swap_bits(x, 2, 0x33333333);
+    x = swap_bits(x, 4, 0x0F0F0F0F);
+    x = _mm_or_si128(_mm_slli_epi32(x, 16), _mm_srli_epi32(x, 16));  // the halves, then the bytes
+    return _mm_or_si128(_mm_slli_epi16(x, 8), _mm_srli_epi16(x, 8));
+}
+inline __m128 to_unit(__m128i x) {
+    return _mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(x, 8)), _mm_set1_ps(0x1p-24f));
+}
+inline __m128i lanes(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    return _mm_set_epi32(static_cast<int>(d), static_cast<int>(c), static_cast<int>(b),
+                         static_cast<int>(a));
+}
+}  // namespace sse2
+#endif
 }  // namespace sobol
 
 // The per-(pixel, pair) scramble seeds: they do not depend on the sample, so the pixel loop
@@ -217,51 +256,20 @@ inline void sobol_pairs4(std::uint64_t pixel_key, const SobolSeeds& seeds, std::
                          std::uint64_t first, Vec2f out[4]) {
 #if defined(__SSE2__)
     if (first + 3 <= 0xFFFFFFFFu && pair < SobolSeeds::kPairs) {
-        using sobol::kSecondDimension;
-        auto mul = [](__m128i a, __m128i c) {  // 32-bit lanes times the constant c, mod 2^32
-            const __m128i even = _mm_mul_epu32(a, c), odd = _mm_mul_epu32(_mm_srli_epi64(a, 32), c);
-            return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, _MM_SHUFFLE(0, 0, 2, 0)),
-                                      _mm_shuffle_epi32(odd, _MM_SHUFFLE(0, 0, 2, 0)));
-        };
-        auto laine_karras = [&](__m128i x, __m128i seed) {
-            x = _mm_add_epi32(x, seed);
-            x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(0x6c50b47c)));
-            x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0xb82f1e52u))));
-            x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0xc7afe638u))));
-            x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0x8d22f6e6u))));
-            return x;
-        };
-        auto swap_bits = [](__m128i x, int shift, int mask) {
-            const __m128i m = _mm_set1_epi32(mask);
-            return _mm_or_si128(_mm_and_si128(_mm_srli_epi32(x, shift), m),
-                                _mm_slli_epi32(_mm_and_si128(x, m), shift));
-        };
-        auto reverse = [&](__m128i x) {
-            x = swap_bits(x, 1, 0x55555555);
-            x = swap_bits(x, 2, 0x33333333);
-            x = swap_bits(x, 4, 0x0F0F0F0F);
-            x = _mm_or_si128(_mm_slli_epi32(x, 16), _mm_srli_epi32(x, 16));  // halves, then bytes
-            return _mm_or_si128(_mm_slli_epi16(x, 8), _mm_srli_epi16(x, 8));
-        };
-        auto to_unit = [](__m128i x) {
-            return _mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(x, 8)), _mm_set1_ps(0x1p-24f));
-        };
-        const auto k = static_cast<int>(static_cast<std::uint32_t>(first));
-        const __m128i samples = _mm_add_epi32(_mm_set1_epi32(k), _mm_set_epi32(3, 2, 1, 0));
-        const __m128i index = reverse(
-            laine_karras(reverse(samples), _mm_set1_epi32(static_cast<int>(seeds.index[pair]))));
+        namespace v = sobol::sse2;
+        const auto k = static_cast<std::uint32_t>(first);
+        const __m128i index =
+            v::reverse_bits(v::laine_karras(v::reverse_bits(v::lanes(k, k + 1, k + 2, k + 3)),
+                                            _mm_set1_epi32(static_cast<int>(seeds.index[pair]))));
         alignas(16) std::uint32_t i[4];
         _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
-        const __m128i second =
-            _mm_set_epi32(static_cast<int>(sobol::reversed_second_dimension(i[3])),
-                          static_cast<int>(sobol::reversed_second_dimension(i[2])),
-                          static_cast<int>(sobol::reversed_second_dimension(i[1])),
-                          static_cast<int>(sobol::reversed_second_dimension(i[0])));
+        const __m128i second = v::lanes(
+            sobol::reversed_second_dimension(i[0]), sobol::reversed_second_dimension(i[1]),
+            sobol::reversed_second_dimension(i[2]), sobol::reversed_second_dimension(i[3]));
         alignas(16) float x[4], y[4];
-        _mm_store_ps(
-            x,
-            to_unit(reverse(laine_karras(index, _mm_set1_epi32(static_cast<int>(seeds.x[pair]))))));
-        _mm_store_ps(y, to_unit(reverse(laine_karras(
+        _mm_store_ps(x, v::to_unit(v::reverse_bits(v::laine_karras(
+                            index, _mm_set1_epi32(static_cast<int>(seeds.x[pair]))))));
+        _mm_store_ps(y, v::to_unit(v::reverse_bits(v::laine_karras(
                             second, _mm_set1_epi32(static_cast<int>(seeds.y[pair]))))));
         for (int j = 0; j < 4; ++j) out[j] = {x[j], y[j]};
         return;
