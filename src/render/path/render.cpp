@@ -35,6 +35,7 @@ struct PacketScratch {
     Vec3f org[kPacket], dir[kPacket];
     float time[kPacket];
     Vec2f film_u[kPacket], film_xy[kPacket], lens[kPacket];
+    std::uint32_t reversed[kPacket];  // bit-reversed sample indices
     Hit first[kPacket];
     bool found[kPacket];
 };
@@ -65,6 +66,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     Hit* const first = scratch.first;
     bool* const found = scratch.found;
     Vec2f* const film_u = scratch.film_u;
+    std::uint32_t* const reversed = scratch.reversed;
     Vec2f* const film_xy = scratch.film_xy;
     Vec2f* const lens = scratch.lens;
     const Vec3f view_axis = camera.forward();
@@ -81,10 +83,11 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         const int count = std::min(kPacket, next_check - k0);
         // The film pair (dimensions 0, 1) of the packet's samples, four at a time.
         for (int j = 0; j < count; j += 4)
-            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j), film_u + j);
+            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j), film_u + j,
+                         reversed + j);
         for (int j = 0; j < count; ++j) {
             Sampler& sampler = samplers[j];
-            sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds);
+            sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds, reversed[j]);
             sampler.set_dimension(2);
             const Vec2f u = film_u[j];
             const float dx = filter.sample(u.x), dy = filter.sample(u.y);

@@ -157,6 +157,13 @@ public:
           m_sample(sample),
           m_seeds(seeds),
           m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
+    // The same, with reverse_bits(sample) already at hand (sobol_pairs4 computes it).
+    Sampler(std::uint64_t pixel_key, std::uint64_t sample, const SobolSeeds* seeds,
+            std::uint32_t reversed_sample)
+        : m_pixel_key(pixel_key),
+          m_sample(sample),
+          m_seeds(seeds),
+          m_reversed_sample(reversed_sample) {}
 
     // The sample's shutter time (motion blur), uniform in [0,1): a 1D Owen-scrambled, shuffled
     // Sobol (van der Corput) point with its own seeds (those of pair kTimePair, which no path
@@ -252,15 +259,17 @@ private:
 // reversals cost about half of four scalar pairs (SSE2 has no 32-bit multiply: two pmuludq
 // instead); only the second dimension's table lookups stay scalar. Integer operations and
 // exact conversions: the same bits as the scalar sampler (sampler_test).
+// reversed: if given, also sobol::reverse_bits of the four (32-bit) sample indices.
 inline void sobol_pairs4(std::uint64_t pixel_key, const SobolSeeds& seeds, std::uint32_t pair,
-                         std::uint64_t first, Vec2f out[4]) {
+                         std::uint64_t first, Vec2f out[4], std::uint32_t* reversed = nullptr) {
 #if defined(__SSE2__)
     if (first + 3 <= 0xFFFFFFFFu && pair < SobolSeeds::kPairs) {
         namespace v = sobol::sse2;
         const auto k = static_cast<std::uint32_t>(first);
-        const __m128i index =
-            v::reverse_bits(v::laine_karras(v::reverse_bits(v::lanes(k, k + 1, k + 2, k + 3)),
-                                            _mm_set1_epi32(static_cast<int>(seeds.index[pair]))));
+        const __m128i reversed_samples = v::reverse_bits(v::lanes(k, k + 1, k + 2, k + 3));
+        if (reversed) _mm_storeu_si128(reinterpret_cast<__m128i*>(reversed), reversed_samples);
+        const __m128i index = v::reverse_bits(
+            v::laine_karras(reversed_samples, _mm_set1_epi32(static_cast<int>(seeds.index[pair]))));
         alignas(16) std::uint32_t i[4];
         _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
         const __m128i second = v::lanes(
@@ -279,6 +288,7 @@ inline void sobol_pairs4(std::uint64_t pixel_key, const SobolSeeds& seeds, std::
         Sampler sampler(pixel_key, first + j, &seeds);
         sampler.set_dimension(2 * pair);
         out[j] = sampler.next2();
+        if (reversed) reversed[j] = sobol::reverse_bits(static_cast<std::uint32_t>(first + j));
     }
 }
 
