@@ -32,6 +32,32 @@ TEST(Camera, PinholeCentreAndEdges) {
     EXPECT_NEAR(p.x, 0.0f, 1e-5f);
 }
 
+TEST(Camera, FourRaysAtOnceAreTheRaysOneByOne) {
+    for (double aperture : {0.0, 0.1}) {  // pinhole (SSE2 lanes), thin lens (one by one)
+        scene::Camera d = desc();
+        d.aperture_radius = aperture;
+        const Camera cam(d, 640, 480);
+        for (int i = 0; i < 400; i += 4) {
+            float fx[4], fy[4];
+            Vec2f lens[4];
+            for (int j = 0; j < 4; ++j) {
+                fx[j] = 0.37f + 1.61f * static_cast<float>(i + j);
+                fy[j] = 479.9f - 1.19f * static_cast<float>(i + j);
+                lens[j] = {0.01f * static_cast<float>(j + 1), 0.7f};
+            }
+            Vec3f org[4], dir[4];
+            cam.generate4(fx, fy, lens, org, dir);
+            for (int j = 0; j < 4; ++j) {
+                const CameraRay r = cam.generate({fx[j], fy[j]}, lens[j]);
+                for (int c = 0; c < 3; ++c) {
+                    ASSERT_EQ(org[j][c], r.origin[c]) << i + j;
+                    ASSERT_EQ(dir[j][c], r.direction[c]) << i + j;
+                }
+            }
+        }
+    }
+}
+
 TEST(Camera, ThinLensRaysMeetOnTheFocalPlane) {
     scene::Camera d = desc();
     d.aperture_radius = 0.1;

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace iamatree::render {
@@ -47,6 +49,28 @@ TEST(FilterSampler, OffsetsAreDistributedLikeTheFilter) {
     expect_histogram_follows_filter(image::FilterKind::Gaussian, 1.5f);
     expect_histogram_follows_filter(image::FilterKind::Triangle, 1.0f);
     expect_histogram_follows_filter(image::FilterKind::Box, 0.5f);
+}
+
+TEST(FilterSampler, FourAtOnceGiveTheSameBits) {
+    for (image::FilterKind kind : {image::FilterKind::BlackmanHarris, image::FilterKind::Box}) {
+        image::Filter f;
+        f.kind = kind;
+        const FilterSampler sampler(f);
+        std::vector<float> u;
+        for (int i = 0; i < (1 << 14); ++i) u.push_back(static_cast<float>(i) / (1 << 14));
+        u.push_back(0.5f);
+        u.push_back(std::nextafter(0.5f, 0.0f));
+        u.push_back(std::nextafter(1.0f, 0.0f));
+        while (u.size() % 4) u.push_back(0.0f);
+        for (std::size_t i = 0; i < u.size(); i += 4) {
+            float out[4];
+            sampler.sample4(&u[i], out);
+            for (std::size_t j = 0; j < 4; ++j)
+                ASSERT_EQ(std::bit_cast<std::uint32_t>(out[j]),
+                          std::bit_cast<std::uint32_t>(sampler.sample(u[i + j])))
+                    << u[i + j];
+        }
+    }
 }
 
 TEST(FilterSampler, IsMonotoneAndSymmetric) {

@@ -74,17 +74,17 @@ TEST(Sampler, FourPairsAtOnceAreTheSamplersPairs) {
             for (std::uint64_t first :
                  {0ull, 4ull, 13ull, 1000ull, 0xFFFFFFF0ull, 0xFFFFFFFDull, 0x100000000ull})
                 for (std::uint32_t pair = 0; pair < SobolSeeds::kPairs; ++pair) {
-                    Vec2f four[4];
+                    float x[4], y[4];
                     std::uint32_t reversed[4];
-                    sobol_pairs4(key, seeds, pair, first, four, reversed);
+                    sobol_pairs4(key, seeds, pair, first, x, y, reversed);
                     for (std::uint64_t j = 0; j < 4; ++j) {
                         ASSERT_EQ(reversed[j],
                                   sobol::reverse_bits(static_cast<std::uint32_t>(first + j)));
                         Sampler s(key, first + j, &seeds);
                         s.set_dimension(2 * pair);
                         const Vec2f v = s.next2();
-                        ASSERT_EQ(four[j].x, v.x) << first << " " << pair << " " << j;
-                        ASSERT_EQ(four[j].y, v.y) << first << " " << pair << " " << j;
+                        ASSERT_EQ(x[j], v.x) << first << " " << pair << " " << j;
+                        ASSERT_EQ(y[j], v.y) << first << " " << pair << " " << j;
                         ++checked;
                     }
                 }

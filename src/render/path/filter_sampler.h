@@ -9,6 +9,9 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "image/filter.h"
 #include "render/path/shading_math.h"
@@ -34,6 +37,33 @@ public:
             m_inverse[j] + (m_inverse[j + 1] - m_inverse[j]) * (t - static_cast<float>(j));
         return std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) ^
                                     (static_cast<std::uint32_t>(negative) << 31));  // ±x
+    }
+
+    // sample() of four values at once: the same operations in SSE2 lanes, so the same bits; the
+    // table lookups stay scalar.
+    void sample4(const float u[4], float out[4]) const {
+#if defined(__SSE2__)
+        const __m128 uu = _mm_loadu_ps(u), one = _mm_set1_ps(1.0f), two = _mm_set1_ps(2.0f);
+        const __m128 negative = _mm_cmplt_ps(uu, _mm_set1_ps(0.5f));
+        const __m128 v = _mm_or_ps(_mm_and_ps(negative, _mm_sub_ps(one, _mm_mul_ps(two, uu))),
+                                   _mm_andnot_ps(negative, _mm_sub_ps(_mm_mul_ps(two, uu), one)));
+        const __m128 t = _mm_mul_ps(v, _mm_set1_ps(static_cast<float>(kInverse)));
+        const __m128i last = _mm_set1_epi32(kInverse - 1), truncated = _mm_cvttps_epi32(t);
+        const __m128i over = _mm_cmpgt_epi32(truncated, last);
+        const __m128i j =
+            _mm_or_si128(_mm_and_si128(over, last), _mm_andnot_si128(over, truncated));
+        alignas(16) int k[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(k), j);
+        const __m128 lo =
+            _mm_set_ps(m_inverse[k[3]], m_inverse[k[2]], m_inverse[k[1]], m_inverse[k[0]]);
+        const __m128 hi = _mm_set_ps(m_inverse[k[3] + 1], m_inverse[k[2] + 1], m_inverse[k[1] + 1],
+                                     m_inverse[k[0] + 1]);
+        const __m128 x =
+            _mm_add_ps(lo, _mm_mul_ps(_mm_sub_ps(hi, lo), _mm_sub_ps(t, _mm_cvtepi32_ps(j))));
+        _mm_storeu_ps(out, _mm_xor_ps(x, _mm_and_ps(negative, _mm_set1_ps(-0.0f))));  // ±x
+#else
+        for (int i = 0; i < 4; ++i) out[i] = sample(u[i]);
+#endif
     }
 
 private:

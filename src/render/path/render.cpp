@@ -34,7 +34,10 @@ struct PacketScratch {
     Sampler samplers[kPacket];
     Vec3f org[kPacket], dir[kPacket];
     float time[kPacket];
-    Vec2f film_u[kPacket], film_xy[kPacket], lens[kPacket];
+    float film_ux[kPacket], film_uy[kPacket];    // the film pair
+    float offset_x[kPacket], offset_y[kPacket];  // filter offsets, pixels
+    float film_x[kPacket], film_y[kPacket];
+    Vec2f lens[kPacket];
     std::uint32_t reversed[kPacket];  // bit-reversed sample indices
     Hit first[kPacket];
     bool found[kPacket];
@@ -65,9 +68,13 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     float* const time = scratch.time;
     Hit* const first = scratch.first;
     bool* const found = scratch.found;
-    Vec2f* const film_u = scratch.film_u;
+    float* const film_ux = scratch.film_ux;
+    float* const film_uy = scratch.film_uy;
+    float* const offset_x = scratch.offset_x;
+    float* const offset_y = scratch.offset_y;
+    float* const film_x = scratch.film_x;
+    float* const film_y = scratch.film_y;
     std::uint32_t* const reversed = scratch.reversed;
-    Vec2f* const film_xy = scratch.film_xy;
     Vec2f* const lens = scratch.lens;
     const Vec3f view_axis = camera.forward();
     // Adaptive sampling: checks at the end of the first packet that reaches min_spp, then after
@@ -81,25 +88,30 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     int k0 = 0;
     while (k0 < s.spp) {
         const int count = std::min(kPacket, next_check - k0);
-        // The film pair (dimensions 0, 1) of the packet's samples, four at a time.
-        for (int j = 0; j < count; j += 4)
-            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j), film_u + j,
-                         reversed + j);
+        // The film pair (dimensions 0, 1) of the packet's samples and their filter offsets, four
+        // at a time (the same bits as one by one).
+        for (int j = 0; j < count; j += 4) {
+            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j), film_ux + j,
+                         film_uy + j, reversed + j);
+            filter.sample4(film_ux + j, offset_x + j);
+            filter.sample4(film_uy + j, offset_y + j);
+        }
         for (int j = 0; j < count; ++j) {
             Sampler& sampler = samplers[j];
             sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds, reversed[j]);
             sampler.set_dimension(2);
-            const Vec2f u = film_u[j];
-            const float dx = filter.sample(u.x), dy = filter.sample(u.y);
             // A pinhole ignores the lens pair: not drawn (the path's dimensions are fixed by
             // set_dimension, so skipping it moves nothing).
             lens[j] = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
-            film_xy[j] = {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy};
+            film_x[j] = static_cast<float>(fx) + 0.5f + offset_x[j];
+            film_y[j] = static_cast<float>(fy) + 0.5f + offset_y[j];
             time[j] = s.motion_blur ? shutter_instant(s.shutter_curve, sampler.time()) : 0.0f;
         }
-        // The rays in a loop of their own: each ends in a sqrt → divide chain (normalize) that
-        // the next sample's long hash chain kept from overlapping; here eight are in flight.
-        for (int j = 0; j < count; ++j) camera.generate(film_xy[j], lens[j], org[j], dir[j]);
+        // The rays four at a time (a pinhole's in SSE2 lanes): each ends in a sqrt → divide
+        // chain (normalize), which one by one after the sample's long hash chain did not
+        // overlap. Lanes past count (adaptive sampling's last packet) are computed and ignored.
+        for (int j = 0; j < count; j += 4)
+            camera.generate4(film_x + j, film_y + j, lens + j, org + j, dir + j);
         integrator.scene().intersect_packet(org, dir, count, first, found, time);
         for (int j = 0; j < count; ++j) {
             // trace's result initialises res in place (no copy of a just-stored struct, which

@@ -254,14 +254,15 @@ private:
 };
 
 // Pair `pair` (dimensions 2·pair, 2·pair + 1 < kSobolDims) of samples first, ..., first + 3 of
-// a pixel: out[j] = Sampler(pixel_key, first + j, &seeds) at dimension 2·pair, next2(). The pixel
-// loop's camera pair, four samples at a time: in SSE2 lanes the Laine–Karras rounds and bit
-// reversals cost about half of four scalar pairs (SSE2 has no 32-bit multiply: two pmuludq
+// a pixel: (x[j], y[j]) = Sampler(pixel_key, first + j, &seeds) at dimension 2·pair, next2().
+// The pixel loop's film pair, four samples at a time: in SSE2 lanes the Laine–Karras rounds and
+// bit reversals cost less than four scalar pairs (SSE2 has no 32-bit multiply: two pmuludq
 // instead); only the second dimension's table lookups stay scalar. Integer operations and
-// exact conversions: the same bits as the scalar sampler (sampler_test).
-// reversed: if given, also sobol::reverse_bits of the four (32-bit) sample indices.
+// exact conversions: the same bits as the scalar sampler (sampler_test). reversed: if given,
+// also sobol::reverse_bits of the four (32-bit) sample indices.
 inline void sobol_pairs4(std::uint64_t pixel_key, const SobolSeeds& seeds, std::uint32_t pair,
-                         std::uint64_t first, Vec2f out[4], std::uint32_t* reversed = nullptr) {
+                         std::uint64_t first, float x[4], float y[4],
+                         std::uint32_t* reversed = nullptr) {
 #if defined(__SSE2__)
     if (first + 3 <= 0xFFFFFFFFu && pair < SobolSeeds::kPairs) {
         namespace v = sobol::sse2;
@@ -275,19 +276,19 @@ inline void sobol_pairs4(std::uint64_t pixel_key, const SobolSeeds& seeds, std::
         const __m128i second = v::lanes(
             sobol::reversed_second_dimension(i[0]), sobol::reversed_second_dimension(i[1]),
             sobol::reversed_second_dimension(i[2]), sobol::reversed_second_dimension(i[3]));
-        alignas(16) float x[4], y[4];
-        _mm_store_ps(x, v::to_unit(v::reverse_bits(v::laine_karras(
-                            index, _mm_set1_epi32(static_cast<int>(seeds.x[pair]))))));
-        _mm_store_ps(y, v::to_unit(v::reverse_bits(v::laine_karras(
-                            second, _mm_set1_epi32(static_cast<int>(seeds.y[pair]))))));
-        for (int j = 0; j < 4; ++j) out[j] = {x[j], y[j]};
+        _mm_storeu_ps(x, v::to_unit(v::reverse_bits(v::laine_karras(
+                             index, _mm_set1_epi32(static_cast<int>(seeds.x[pair]))))));
+        _mm_storeu_ps(y, v::to_unit(v::reverse_bits(v::laine_karras(
+                             second, _mm_set1_epi32(static_cast<int>(seeds.y[pair]))))));
         return;
     }
 #endif
     for (std::uint64_t j = 0; j < 4; ++j) {
         Sampler sampler(pixel_key, first + j, &seeds);
         sampler.set_dimension(2 * pair);
-        out[j] = sampler.next2();
+        const Vec2f u = sampler.next2();
+        x[j] = u.x;
+        y[j] = u.y;
         if (reversed) reversed[j] = sobol::reverse_bits(static_cast<std::uint32_t>(first + j));
     }
 }
