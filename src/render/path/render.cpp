@@ -27,7 +27,8 @@ bool finite3(const Vec3f& c) {
 }
 
 // One packet's per-sample state, made once per tile task rather than per pixel (value-initialised
-// arrays cost two `rep stos` per pixel). Every entry a pixel reads it has written first.
+// arrays cost two `rep stos` per pixel). Every entry a pixel uses it has written first (the lanes
+// past count of a short packet are computed from stale values and never used).
 struct PacketScratch {
     static constexpr int kPacket = FrameScene::kPacket;
     static_assert(kPacket % 4 == 0, "film pairs come four at a time (sobol_pairs4)");
@@ -45,7 +46,7 @@ struct PacketScratch {
 
 void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s,
                   const FilterSampler& filter, int x, int y, image::Film& film, TileStats& stats,
-                  PacketScratch& scratch) {
+                  PacketScratch& packet) {
     const std::size_t index = film.index(x, y);
     glm::dvec3 sum(0.0);
     Vec3f albedo(0.0f), normal(0.0f);
@@ -62,20 +63,6 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         static_cast<std::size_t>(fx);
     const std::uint64_t pixel_key = Sampler::pixel_key(s.seed, s.frame_key, full_index);
     const SobolSeeds seeds(pixel_key);
-    Sampler* const samplers = scratch.samplers;
-    Vec3f* const org = scratch.org;
-    Vec3f* const dir = scratch.dir;
-    float* const time = scratch.time;
-    Hit* const first = scratch.first;
-    bool* const found = scratch.found;
-    float* const film_ux = scratch.film_ux;
-    float* const film_uy = scratch.film_uy;
-    float* const offset_x = scratch.offset_x;
-    float* const offset_y = scratch.offset_y;
-    float* const film_x = scratch.film_x;
-    float* const film_y = scratch.film_y;
-    std::uint32_t* const reversed = scratch.reversed;
-    Vec2f* const lens = scratch.lens;
     const Vec3f view_axis = camera.forward();
     // Adaptive sampling: checks at the end of the first packet that reaches min_spp, then after
     // every packet. The packets stay those of the fixed-spp loop (Embree's packet traversal
@@ -91,38 +78,44 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         // The film pair (dimensions 0, 1) of the packet's samples and their filter offsets, four
         // at a time (the same bits as one by one).
         for (int j = 0; j < count; j += 4) {
-            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j), film_ux + j,
-                         film_uy + j, reversed + j);
-            filter.sample4(film_ux + j, offset_x + j);
-            filter.sample4(film_uy + j, offset_y + j);
+            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j),
+                         packet.film_ux + j, packet.film_uy + j, packet.reversed + j);
+            filter.sample4(packet.film_ux + j, packet.offset_x + j);
+            filter.sample4(packet.film_uy + j, packet.offset_y + j);
         }
         for (int j = 0; j < count; ++j) {
-            Sampler& sampler = samplers[j];
-            sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds, reversed[j]);
+            Sampler& sampler = packet.samplers[j];
+            sampler =
+                Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds, packet.reversed[j]);
             sampler.set_dimension(2);
             // A pinhole ignores the lens pair: not drawn (the path's dimensions are fixed by
             // set_dimension, so skipping it moves nothing).
-            lens[j] = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
-            film_x[j] = static_cast<float>(fx) + 0.5f + offset_x[j];
-            film_y[j] = static_cast<float>(fy) + 0.5f + offset_y[j];
-            time[j] = s.motion_blur ? shutter_instant(s.shutter_curve, sampler.time()) : 0.0f;
+            packet.lens[j] = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
+            packet.film_x[j] = static_cast<float>(fx) + 0.5f + packet.offset_x[j];
+            packet.film_y[j] = static_cast<float>(fy) + 0.5f + packet.offset_y[j];
+            packet.time[j] =
+                s.motion_blur ? shutter_instant(s.shutter_curve, sampler.time()) : 0.0f;
         }
         // The rays four at a time (a pinhole's in SSE2 lanes): each ends in a sqrt → divide
         // chain (normalize), which one by one after the sample's long hash chain did not
         // overlap. Lanes past count (adaptive sampling's last packet) are computed and ignored.
         for (int j = 0; j < count; j += 4)
-            camera.generate4(film_x + j, film_y + j, lens + j, org + j, dir + j);
-        integrator.scene().intersect_packet(org, dir, count, first, found, time);
+            camera.generate4(packet.film_x + j, packet.film_y + j, packet.lens + j, packet.org + j,
+                             packet.dir + j);
+        integrator.scene().intersect_packet(packet.org, packet.dir, count, packet.first,
+                                            packet.found, packet.time);
         for (int j = 0; j < count; ++j) {
             // trace's result initialises res in place (no copy of a just-stored struct, which
             // stalled on store forwarding).
-            const bool caught = s.catcher && ShadowCatcher::takes(first[j], found[j]);
+            const bool caught = s.catcher && ShadowCatcher::takes(packet.first[j], packet.found[j]);
             PathResult res = caught ? PathResult{}
-                                    : integrator.trace(org[j], dir[j], time[j], first[j], found[j],
-                                                       samplers[j], view_axis);
+                                    : integrator.trace(packet.org[j], packet.dir[j], packet.time[j],
+                                                       packet.first[j], packet.found[j],
+                                                       packet.samplers[j], view_axis);
             if (caught)
-                res.catcher_alpha = s.catcher->alpha(CameraRay{org[j], dir[j], time[j]}, first[j],
-                                                     found[j], samplers[j], res.rays);
+                res.catcher_alpha = s.catcher->alpha(
+                    CameraRay{packet.org[j], packet.dir[j], packet.time[j]}, packet.first[j],
+                    packet.found[j], packet.samplers[j], res.rays);
             stats.rays += res.rays;
             if (!finite3(res.radiance)) {
                 ++stats.nonfinite;
