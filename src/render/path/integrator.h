@@ -40,12 +40,21 @@ class Integrator {
 public:
     Integrator(const FrameScene& scene, const Sun& sun, const Sky& sky,
                const std::vector<MaterialParams>& materials, const IntegratorSettings& settings)
-        : m_scene(scene), m_sun(sun), m_sky(sky), m_materials(materials), m_settings(settings) {}
+        : m_scene(scene), m_sun(sun), m_sky(sky), m_materials(materials), m_settings(settings) {
+        m_lobes.reserve(materials.size());
+        for (const MaterialParams& m : materials) m_lobes.emplace_back(m);
+    }
 
     // The path of a camera ray the caller has already intersected (first_hit/first_found, from
     // FrameScene::intersect_packet). Allocates nothing, takes no locks.
     PathResult trace(const CameraRay& ray, const Hit& first_hit, bool first_found, Sampler& sampler,
-                     const Vec3f& view_axis) const;
+                     const Vec3f& view_axis) const {
+        return trace(ray.origin, ray.direction, ray.time, first_hit, first_found, sampler,
+                     view_axis);
+    }
+    // The same, the camera ray as the pixel loop's packet arrays hold it.
+    PathResult trace(const Vec3f& origin, const Vec3f& direction, float time, const Hit& first_hit,
+                     bool first_found, Sampler& sampler, const Vec3f& view_axis) const;
 
     const FrameScene& scene() const { return m_scene; }
 
@@ -55,6 +64,7 @@ private:
     const Sky& m_sky;
     const std::vector<MaterialParams>& m_materials;
     IntegratorSettings m_settings;
+    std::vector<Bsdf> m_lobes;  // per material, no frame yet (Bsdf::set_frame at each vertex)
 };
 
 }  // namespace iamatree::render

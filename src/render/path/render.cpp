@@ -26,8 +26,27 @@ bool finite3(const Vec3f& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
 }
 
+// One packet's per-sample state, made once per tile task rather than per pixel (value-initialised
+// arrays cost two `rep stos` per pixel). Every entry a pixel uses it has written first (the lanes
+// past count of a short packet are computed from stale values and never used).
+struct PacketScratch {
+    static constexpr int kPacket = FrameScene::kPacket;
+    static_assert(kPacket % 4 == 0, "film pairs come four at a time (sobol_pairs4)");
+    Sampler samplers[kPacket];
+    Vec3f org[kPacket], dir[kPacket];
+    float time[kPacket];
+    float film_ux[kPacket], film_uy[kPacket];    // the film pair
+    float offset_x[kPacket], offset_y[kPacket];  // filter offsets, pixels
+    float film_x[kPacket], film_y[kPacket];
+    Vec2f lens[kPacket];
+    std::uint32_t reversed[kPacket];  // bit-reversed sample indices
+    Hit first[kPacket];
+    bool found[kPacket];
+};
+
 void render_pixel(const Integrator& integrator, const Camera& camera, const TileSettings& s,
-                  const FilterSampler& filter, int x, int y, image::Film& film, TileStats& stats) {
+                  const FilterSampler& filter, int x, int y, image::Film& film, TileStats& stats,
+                  PacketScratch& packet) {
     const std::size_t index = film.index(x, y);
     glm::dvec3 sum(0.0);
     Vec3f albedo(0.0f), normal(0.0f);
@@ -44,12 +63,7 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
         static_cast<std::size_t>(fx);
     const std::uint64_t pixel_key = Sampler::pixel_key(s.seed, s.frame_key, full_index);
     const SobolSeeds seeds(pixel_key);
-    Sampler samplers[kPacket];
-    CameraRay rays[kPacket];
-    Vec3f org[kPacket], dir[kPacket];
-    float time[kPacket];
-    Hit first[kPacket];
-    bool found[kPacket];
+    const Vec3f view_axis = camera.forward();
     // Adaptive sampling: checks at the end of the first packet that reaches min_spp, then after
     // every packet. The packets stay those of the fixed-spp loop (Embree's packet traversal
     // does not promise the same bits for a ray in another packet), so a pixel that never stops
@@ -61,32 +75,47 @@ void render_pixel(const Integrator& integrator, const Camera& camera, const Tile
     int k0 = 0;
     while (k0 < s.spp) {
         const int count = std::min(kPacket, next_check - k0);
+        // The film pair (dimensions 0, 1) of the packet's samples and their filter offsets, four
+        // at a time (the same bits as one by one).
+        for (int j = 0; j < count; j += 4) {
+            sobol_pairs4(pixel_key, seeds, 0, static_cast<std::uint64_t>(k0 + j),
+                         packet.film_ux + j, packet.film_uy + j, packet.reversed + j);
+            filter.sample4(packet.film_ux + j, packet.offset_x + j);
+            filter.sample4(packet.film_uy + j, packet.offset_y + j);
+        }
         for (int j = 0; j < count; ++j) {
-            Sampler& sampler = samplers[j];
-            sampler = Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds);
-            const Vec2f u = sampler.next2();
-            const float dx = filter.sample(u.x), dy = filter.sample(u.y);
+            Sampler& sampler = packet.samplers[j];
+            sampler =
+                Sampler(pixel_key, static_cast<std::uint64_t>(k0 + j), &seeds, packet.reversed[j]);
+            sampler.set_dimension(2);
             // A pinhole ignores the lens pair: not drawn (the path's dimensions are fixed by
             // set_dimension, so skipping it moves nothing).
-            const Vec2f lens = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
-            rays[j] = camera.generate(
-                {static_cast<float>(fx) + 0.5f + dx, static_cast<float>(fy) + 0.5f + dy}, lens);
-            if (s.motion_blur) rays[j].time = shutter_instant(s.shutter_curve, sampler.time());
-            org[j] = rays[j].origin;
-            dir[j] = rays[j].direction;
-            time[j] = rays[j].time;
+            packet.lens[j] = camera.has_lens() ? sampler.next2() : Vec2f(0.0f);
+            packet.film_x[j] = static_cast<float>(fx) + 0.5f + packet.offset_x[j];
+            packet.film_y[j] = static_cast<float>(fy) + 0.5f + packet.offset_y[j];
+            packet.time[j] =
+                s.motion_blur ? shutter_instant(s.shutter_curve, sampler.time()) : 0.0f;
         }
-        integrator.scene().intersect_packet(org, dir, count, first, found, time);
+        // The rays four at a time (a pinhole's in SSE2 lanes): each ends in a sqrt → divide
+        // chain (normalize), which one by one after the sample's long hash chain did not
+        // overlap. Lanes past count (adaptive sampling's last packet) are computed and ignored.
+        for (int j = 0; j < count; j += 4)
+            camera.generate4(packet.film_x + j, packet.film_y + j, packet.lens + j, packet.org + j,
+                             packet.dir + j);
+        integrator.scene().intersect_packet(packet.org, packet.dir, count, packet.first,
+                                            packet.found, packet.time);
         for (int j = 0; j < count; ++j) {
             // trace's result initialises res in place (no copy of a just-stored struct, which
             // stalled on store forwarding).
-            const bool caught = s.catcher && ShadowCatcher::takes(first[j], found[j]);
+            const bool caught = s.catcher && ShadowCatcher::takes(packet.first[j], packet.found[j]);
             PathResult res = caught ? PathResult{}
-                                    : integrator.trace(rays[j], first[j], found[j], samplers[j],
-                                                       camera.forward());
+                                    : integrator.trace(packet.org[j], packet.dir[j], packet.time[j],
+                                                       packet.first[j], packet.found[j],
+                                                       packet.samplers[j], view_axis);
             if (caught)
-                res.catcher_alpha =
-                    s.catcher->alpha(rays[j], first[j], found[j], samplers[j], res.rays);
+                res.catcher_alpha = s.catcher->alpha(
+                    CameraRay{packet.org[j], packet.dir[j], packet.time[j]}, packet.first[j],
+                    packet.found[j], packet.samplers[j], res.rays);
             stats.rays += res.rays;
             if (!finite3(res.radiance)) {
                 ++stats.nonfinite;
@@ -136,12 +165,13 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
     std::atomic<int> done{0};
     std::mutex progress_mutex;
     auto body = [&](const tbb::blocked_range<int>& range) {
+        PacketScratch scratch;
         for (int t = range.begin(); t != range.end(); ++t) {
             const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
             TileStats& st = per_tile[static_cast<std::size_t>(t)];
             for (int y = y0; y < std::min(y0 + kTileSize, s.height); ++y)
                 for (int x = x0; x < std::min(x0 + kTileSize, s.width); ++x)
-                    render_pixel(integrator, camera, s, filter, x, y, film, st);
+                    render_pixel(integrator, camera, s, filter, x, y, film, st, scratch);
             const int finished = ++done;
             if (progress) {
                 std::lock_guard<std::mutex> lock(progress_mutex);  // per tile, never per sample

@@ -11,6 +11,9 @@
 // every elementary interval), independent scrambles per (pixel, pair) decorrelate the pairs.
 // Deeper dimensions are plain hashes (white noise), where stratification gains little.
 #include <cstdint>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/math.h"
 #include "core/rng.h"
@@ -79,6 +82,45 @@ inline std::uint32_t reversed_second_dimension(std::uint32_t i) {
 inline constexpr float to_unit(std::uint32_t x) {
     return static_cast<float>(x >> 8) * 0x1p-24f;
 }  // [0,1), 24 bits
+
+#if defined(__SSE2__)
+// The same operations on four 32-bit lanes (integer arithmetic and exact conversions, so the
+// same bits as the scalar ones). SSE2 has no 32-bit multiply: two pmuludq per product.
+namespace sse2 {
+inline __m128i mul(__m128i a, __m128i c) {  // lane-wise a·c mod 2^32; c: one constant in all lanes
+    const __m128i even = _mm_mul_epu32(a, c), odd = _mm_mul_epu32(_mm_srli_epi64(a, 32), c);
+    return _mm_unpacklo_epi32(_mm_shuffle_epi32(even, _MM_SHUFFLE(0, 0, 2, 0)),
+                              _mm_shuffle_epi32(odd, _MM_SHUFFLE(0, 0, 2, 0)));
+}
+inline __m128i laine_karras(__m128i x, __m128i seed) {
+    x = _mm_add_epi32(x, seed);
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(0x6c50b47c)));
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0xb82f1e52u))));
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0xc7afe638u))));
+    x = _mm_xor_si128(x, mul(x, _mm_set1_epi32(static_cast<int>(0x8d22f6e6u))));
+    return x;
+}
+inline __m128i swap_bits(__m128i x, int shift, int mask) {
+    const __m128i m = _mm_set1_epi32(mask);
+    return _mm_or_si128(_mm_and_si128(_mm_srli_epi32(x, shift), m),
+                        _mm_slli_epi32(_mm_and_si128(x, m), shift));
+}
+inline __m128i reverse_bits(__m128i x) {
+    x = swap_bits(x, 1, 0x55555555);
+    x = swap_bits(x, 2, 0x33333333);
+    x = swap_bits(x, 4, 0x0F0F0F0F);
+    x = _mm_or_si128(_mm_slli_epi32(x, 16), _mm_srli_epi32(x, 16));  // the halves, then the bytes
+    return _mm_or_si128(_mm_slli_epi16(x, 8), _mm_srli_epi16(x, 8));
+}
+inline __m128 to_unit(__m128i x) {
+    return _mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(x, 8)), _mm_set1_ps(0x1p-24f));
+}
+inline __m128i lanes(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+    return _mm_set_epi32(static_cast<int>(d), static_cast<int>(c), static_cast<int>(b),
+                         static_cast<int>(a));
+}
+}  // namespace sse2
+#endif
 }  // namespace sobol
 
 // The per-(pixel, pair) scramble seeds: they do not depend on the sample, so the pixel loop
@@ -115,6 +157,13 @@ public:
           m_sample(sample),
           m_seeds(seeds),
           m_reversed_sample(sobol::reverse_bits(static_cast<std::uint32_t>(sample))) {}
+    // The same, with reverse_bits(sample) already at hand (sobol_pairs4 computes it).
+    Sampler(std::uint64_t pixel_key, std::uint64_t sample, const SobolSeeds* seeds,
+            std::uint32_t reversed_sample)
+        : m_pixel_key(pixel_key),
+          m_sample(sample),
+          m_seeds(seeds),
+          m_reversed_sample(reversed_sample) {}
 
     // The sample's shutter time (motion blur), uniform in [0,1): a 1D Owen-scrambled, shuffled
     // Sobol (van der Corput) point with its own seeds (those of pair kTimePair, which no path
@@ -203,5 +252,45 @@ private:
     std::uint32_t m_reversed_sample = 0;
     std::uint32_t m_dim = 0;
 };
+
+// Pair `pair` (dimensions 2·pair, 2·pair + 1 < kSobolDims) of samples first, ..., first + 3 of
+// a pixel: (x[j], y[j]) = Sampler(pixel_key, first + j, &seeds) at dimension 2·pair, next2().
+// The pixel loop's film pair, four samples at a time: in SSE2 lanes the Laine–Karras rounds and
+// bit reversals cost less than four scalar pairs (SSE2 has no 32-bit multiply: two pmuludq
+// instead); only the second dimension's table lookups stay scalar. Integer operations and
+// exact conversions: the same bits as the scalar sampler (sampler_test). reversed: if given,
+// also sobol::reverse_bits of the four (32-bit) sample indices.
+inline void sobol_pairs4(std::uint64_t pixel_key, const SobolSeeds& seeds, std::uint32_t pair,
+                         std::uint64_t first, float x[4], float y[4],
+                         std::uint32_t* reversed = nullptr) {
+#if defined(__SSE2__)
+    if (first + 3 <= 0xFFFFFFFFu && pair < SobolSeeds::kPairs) {
+        namespace v = sobol::sse2;
+        const auto k = static_cast<std::uint32_t>(first);
+        const __m128i reversed_samples = v::reverse_bits(v::lanes(k, k + 1, k + 2, k + 3));
+        if (reversed) _mm_storeu_si128(reinterpret_cast<__m128i*>(reversed), reversed_samples);
+        const __m128i index = v::reverse_bits(
+            v::laine_karras(reversed_samples, _mm_set1_epi32(static_cast<int>(seeds.index[pair]))));
+        alignas(16) std::uint32_t i[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
+        const __m128i second = v::lanes(
+            sobol::reversed_second_dimension(i[0]), sobol::reversed_second_dimension(i[1]),
+            sobol::reversed_second_dimension(i[2]), sobol::reversed_second_dimension(i[3]));
+        _mm_storeu_ps(x, v::to_unit(v::reverse_bits(v::laine_karras(
+                             index, _mm_set1_epi32(static_cast<int>(seeds.x[pair]))))));
+        _mm_storeu_ps(y, v::to_unit(v::reverse_bits(v::laine_karras(
+                             second, _mm_set1_epi32(static_cast<int>(seeds.y[pair]))))));
+        return;
+    }
+#endif
+    for (std::uint64_t j = 0; j < 4; ++j) {
+        Sampler sampler(pixel_key, first + j, &seeds);
+        sampler.set_dimension(2 * pair);
+        const Vec2f u = sampler.next2();
+        x[j] = u.x;
+        y[j] = u.y;
+        if (reversed) reversed[j] = sobol::reverse_bits(static_cast<std::uint32_t>(first + j));
+    }
+}
 
 }  // namespace iamatree::render
