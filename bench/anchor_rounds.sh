@@ -17,9 +17,9 @@ while [ "$i" -le "$rounds" ]; do
   tut=$(echo "$out" | sed -n 's/^embree pathtracer CPU per frame: \([0-9.]*\) s/\1/p')
   echo "round $i load $load iamatree $ours tutorial $tut"
   i=$((i + 1))
-done | tee /dev/stderr | awk '
+done | awk '
   { ours[NR] = $6; tut[NR] = $8; r[NR] = $6 / $8; so += $6; st += $8
-    printf "  round %d: ours/tutorial %.3f\n", NR, r[NR] }
+    printf "%s: ours/tutorial %.3f\n", $0, r[NR]; fflush() }
   END {
     n = NR; for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (r[j] < r[i]) { t = r[i]; r[i] = r[j]; r[j] = t }
     med = n % 2 ? r[(n + 1) / 2] : (r[n / 2] + r[n / 2 + 1]) / 2
