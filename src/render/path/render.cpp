@@ -28,7 +28,7 @@ bool finite3(const Vec3f& c) {
 
 // One packet's per-sample state, made once per tile task rather than per pixel (value-initialised
 // arrays cost two `rep stos` per pixel). Every entry a pixel uses it has written first (the lanes
-// past count of a short packet are computed from stale values and never used).
+// past count of a short packet are computed from an earlier pixel's values and never used).
 struct PacketScratch {
     static constexpr int kPacket = FrameScene::kPacket;
     static_assert(kPacket % 4 == 0, "film pairs come four at a time (sobol_pairs4)");
@@ -165,7 +165,9 @@ TileStats render_tiles(const Integrator& integrator, const Camera& camera, const
     std::atomic<int> done{0};
     std::mutex progress_mutex;
     auto body = [&](const tbb::blocked_range<int>& range) {
-        PacketScratch scratch;
+        // Zeroed once per task: a short packet's unused lanes (spp not a multiple of 4) are
+        // computed from whatever an earlier pixel left, never from indeterminate memory.
+        PacketScratch scratch{};
         for (int t = range.begin(); t != range.end(); ++t) {
             const int x0 = (t % tiles_x) * kTileSize, y0 = (t / tiles_x) * kTileSize;
             TileStats& st = per_tile[static_cast<std::size_t>(t)];
