@@ -269,9 +269,6 @@ void BM_RasterInfraLoad(benchmark::State& state) {
     state.counters["process_cpu_ms"] =
         1e3 * (bench::process_cpu_seconds() - cpu0) / static_cast<double>(state.iterations());
     state.counters["leaves"] = static_cast<double>(leaves.instances.size());
-    std::size_t covered = 0;  // pixels that are not the clear colour: how much was drawn
-    for (std::size_t i = 0; i < image.size(); i += 4) covered += image[i + 2] != 204;
-    state.counters["covered_fraction"] = static_cast<double>(covered) / (image.size() / 4.0);
     gl.DeleteProgram(mesh_program);
     gl.DeleteProgram(leaf_program);
     gl.DeleteFramebuffers(2, fbo);

@@ -1,5 +1,6 @@
 // Path tracer micro/macro benchmarks (docs/PERFORMANCE.md, "Path tracer"):
-//   BM_LeafBvhBuild/N/Q  per-frame leaf BVH rebuild of N leaves at quality Q (0 LOW, 1 MEDIUM)
+//   BM_LeafBvhBuild/N/Q  per-frame leaf BVH rebuild of N leaves at quality Q (0 LOW, 1 MEDIUM,
+//                      2 the renderer's automatic choice: HIGH up to kHighQualityMaxQuads)
 //   BM_AnchorFrame     the anchor frame, 640×480, 16 spp, 2 threads; counter Mrays/s
 //   BM_AnchorFrameMotionBlur/M  the anchor frame sharp and with a 180° shutter (branches at three
 //                      instants, leaves moving), alternated; counter cpu_ratio = blurred / sharp.
@@ -8,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <ctime>
+#include <optional>
 
 #include "image/film.h"
 #include "process_cpu.h"
@@ -22,8 +24,9 @@ static void BM_LeafBvhBuild(benchmark::State& state) {
     const scene::Scene s = bench::anchor_scene();
     scene::FrameGeometry g = bench::anchor_frame(static_cast<int>(state.range(0)));
     render::Device device;
-    render::FrameScene fs(device, {},
-                          state.range(1) ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_LOW);
+    const std::optional<RTCBuildQuality> quality[3] = {RTC_BUILD_QUALITY_LOW,
+                                                       RTC_BUILD_QUALITY_MEDIUM, std::nullopt};
+    render::FrameScene fs(device, {}, quality[state.range(1)]);
     render::PartMaterials pm;
     pm.bark = {0};
     pm.leaf = {0};
@@ -47,6 +50,7 @@ BENCHMARK(BM_LeafBvhBuild)
     ->Args({5000, 1})
     ->Args({10000, 0})
     ->Args({10000, 1})
+    ->Args({10000, 2})
     ->Unit(benchmark::kMillisecond);
 
 static void BM_AnchorFrame(benchmark::State& state) {

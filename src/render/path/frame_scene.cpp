@@ -91,8 +91,8 @@ bool analytic_leaf_inside(float x, float y) {
 }
 
 FrameScene::FrameScene(const Device& device, const std::vector<image::FloatImage>& masks,
-                       RTCBuildQuality leaf_quality)
-    : m_device(device), m_leaf_quality(leaf_quality) {
+                       std::optional<RTCBuildQuality> quality)
+    : m_device(device), m_quality(quality), m_leaf_quality(quality.value_or(kLeafBuildQuality)) {
     // Masks as one byte per texel (opacity >= 0.5; alpha channel if there is one): 64 KiB for
     // a 256² mask, so the filter's lookups stay in cache.
     for (const auto& img : masks) {
@@ -156,10 +156,9 @@ FrameScene::BuildTimes FrameScene::update(const scene::FrameGeometry& geometry,
     build_leaves(geometry, camera, materials);
     build_performers(geometry, materials);
     const std::size_t quads = geometry.leaves.size() + m_bark.quads.size();
-    rtcSetSceneBuildQuality(m_scene,
-                            m_leaf_quality == kLeafBuildQuality && quads <= kHighQualityMaxQuads
-                                ? RTC_BUILD_QUALITY_HIGH
-                                : m_leaf_quality);
+    rtcSetSceneBuildQuality(m_scene, m_quality                       ? *m_quality
+                                     : quads <= kHighQualityMaxQuads ? RTC_BUILD_QUALITY_HIGH
+                                                                     : kLeafBuildQuality);
     rtcCommitScene(m_scene);  // Embree keeps one BVH per primitive type and rebuilds both
     m_device.check("building the BVH");
     times.build_ms = ms_since(t0);

@@ -19,6 +19,7 @@
 #include <embree3/rtcore.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/math.h"
@@ -60,9 +61,10 @@ bool analytic_leaf_inside(float x, float y);
 // Leaf BVH build quality: MEDIUM (binned SAH) traces clearly faster than LOW (Morton) and still
 // builds 10k leaves in a few ms (docs/PERFORMANCE.md).
 inline constexpr RTCBuildQuality kLeafBuildQuality = RTC_BUILD_QUALITY_MEDIUM;
-// With the default quality, the scene's quad BVH (bark + leaves) is built at HIGH (spatial
-// splits) while it has at most this many quads: on the anchor frame HIGH traces ~11 % faster for
-// ~8 ms more build, and gives the same hits bit for bit; beyond it the build would dominate.
+// Without an explicit quality (the renderer's case), the scene's quad BVH (bark + leaves) is
+// built at HIGH (spatial splits) while it has at most this many quads: on the anchor frame HIGH
+// traces ~11 % faster for ~8 ms more build, and gives the same hits bit for bit; beyond it the
+// build would dominate, so kLeafBuildQuality. An explicit quality is used as given (benchmarks).
 inline constexpr std::size_t kHighQualityMaxQuads = 100000;
 
 class FrameScene {
@@ -77,7 +79,7 @@ public:
         UvRect bounds;                     // of the inside texels
     };
     FrameScene(const Device& device, const std::vector<image::FloatImage>& masks,
-               RTCBuildQuality leaf_quality = kLeafBuildQuality);
+               std::optional<RTCBuildQuality> quality = std::nullopt);
     ~FrameScene();
     FrameScene(const FrameScene&) = delete;
     FrameScene& operator=(const FrameScene&) = delete;
@@ -150,7 +152,8 @@ private:
     std::vector<unsigned> m_leaf_indices;
     std::vector<LeafMask> m_masks;
     std::vector<UvRect> m_crops;
-    RTCBuildQuality m_leaf_quality;
+    std::optional<RTCBuildQuality> m_quality;  // nullopt: the automatic rule above
+    RTCBuildQuality m_leaf_quality;            // the geometries': m_quality or kLeafBuildQuality
     FilterData m_filter_data;
 };
 
